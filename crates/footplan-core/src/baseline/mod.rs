@@ -1,0 +1,1 @@
+//! The Kuffner/Chestnutt-style A* footstep planner used as a baseline.

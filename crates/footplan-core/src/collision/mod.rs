@@ -1,0 +1,1 @@
+//! Collision meshes between stances, against a BVH of obstacle edges.

@@ -1,0 +1,246 @@
+//! Small planar geometry shared by every module: poses on the floor, feet, angle helpers.
+//!
+//! Conventions (ROS REP-103): metres and radians, x and y on the floor, z up, angles
+//! counter-clockwise from +x.
+
+use nalgebra::{Point2, Rotation2, Vector2};
+use serde::{Deserialize, Serialize};
+
+/// A planar pose: position on the floor and heading.
+///
+/// ```
+/// use footplan_core::geometry::Pose2;
+/// let p = Pose2::new(1.0, 0.0, std::f64::consts::FRAC_PI_2);
+/// let q = p.compose(&Pose2::new(1.0, 0.0, 0.0));
+/// assert!((q.x - 1.0).abs() < 1e-12 && (q.y - 1.0).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Pose2 {
+    /// x in metres.
+    pub x: f64,
+    /// y in metres.
+    pub y: f64,
+    /// Heading in radians, counter-clockwise from +x.
+    pub theta: f64,
+}
+
+impl Pose2 {
+    /// A pose from its components.
+    ///
+    /// ```
+    /// let p = footplan_core::geometry::Pose2::new(0.5, -0.2, 0.1);
+    /// assert_eq!(p.theta, 0.1);
+    /// ```
+    pub const fn new(x: f64, y: f64, theta: f64) -> Self {
+        Self { x, y, theta }
+    }
+
+    /// The position as a point.
+    ///
+    /// ```
+    /// let p = footplan_core::geometry::Pose2::new(0.5, -0.2, 0.1);
+    /// assert_eq!(p.position().y, -0.2);
+    /// ```
+    pub fn position(&self) -> Point2<f64> {
+        Point2::new(self.x, self.y)
+    }
+
+    /// Unit vector along the heading.
+    ///
+    /// ```
+    /// let p = footplan_core::geometry::Pose2::new(0.0, 0.0, 0.0);
+    /// assert_eq!(p.forward().x, 1.0);
+    /// ```
+    pub fn forward(&self) -> Vector2<f64> {
+        Vector2::new(self.theta.cos(), self.theta.sin())
+    }
+
+    /// Unit vector pointing to the left of the heading.
+    ///
+    /// ```
+    /// let p = footplan_core::geometry::Pose2::new(0.0, 0.0, 0.0);
+    /// assert_eq!(p.left().y, 1.0);
+    /// ```
+    pub fn left(&self) -> Vector2<f64> {
+        Vector2::new(-self.theta.sin(), self.theta.cos())
+    }
+
+    /// `self ∘ other`: `other` expressed in this pose's frame, mapped to the world.
+    ///
+    /// ```
+    /// use footplan_core::geometry::Pose2;
+    /// let a = Pose2::new(1.0, 2.0, 0.3);
+    /// let b = a.compose(&a.inverse());
+    /// assert!(b.x.abs() < 1e-12 && b.y.abs() < 1e-12 && b.theta.abs() < 1e-12);
+    /// ```
+    pub fn compose(&self, other: &Pose2) -> Pose2 {
+        let r = Rotation2::new(self.theta);
+        let p = r * Vector2::new(other.x, other.y);
+        Pose2::new(self.x + p.x, self.y + p.y, wrap_angle(self.theta + other.theta))
+    }
+
+    /// The inverse transform.
+    ///
+    /// ```
+    /// use footplan_core::geometry::Pose2;
+    /// let a = Pose2::new(0.0, 0.0, 0.5);
+    /// assert!((a.inverse().theta + 0.5).abs() < 1e-12);
+    /// ```
+    pub fn inverse(&self) -> Pose2 {
+        let r = Rotation2::new(-self.theta);
+        let p = r * Vector2::new(-self.x, -self.y);
+        Pose2::new(p.x, p.y, wrap_angle(-self.theta))
+    }
+
+    /// `other` expressed in this pose's frame (`self⁻¹ ∘ other`).
+    ///
+    /// ```
+    /// use footplan_core::geometry::Pose2;
+    /// let a = Pose2::new(1.0, 1.0, 0.0);
+    /// let rel = a.relative(&Pose2::new(1.2, 0.9, 0.1));
+    /// assert!((rel.x - 0.2).abs() < 1e-12 && (rel.y + 0.1).abs() < 1e-12);
+    /// ```
+    pub fn relative(&self, other: &Pose2) -> Pose2 {
+        self.inverse().compose(other)
+    }
+
+    /// True when every component is finite.
+    ///
+    /// ```
+    /// assert!(!footplan_core::geometry::Pose2::new(f64::NAN, 0.0, 0.0).is_finite());
+    /// ```
+    pub fn is_finite(&self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()
+    }
+}
+
+/// Which foot.
+///
+/// ```
+/// use footplan_core::geometry::Foot;
+/// assert_eq!(Foot::Left.other(), Foot::Right);
+/// assert_eq!(Foot::Right.side(), -1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Foot {
+    /// The left foot.
+    Left,
+    /// The right foot.
+    Right,
+}
+
+impl Foot {
+    /// The other foot.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::geometry::Foot::Right.other(), footplan_core::geometry::Foot::Left);
+    /// ```
+    pub fn other(self) -> Foot {
+        match self {
+            Foot::Left => Foot::Right,
+            Foot::Right => Foot::Left,
+        }
+    }
+
+    /// +1 for the left foot, -1 for the right: the sign of its lateral offset from the body.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::geometry::Foot::Left.side(), 1.0);
+    /// ```
+    pub fn side(self) -> f64 {
+        match self {
+            Foot::Left => 1.0,
+            Foot::Right => -1.0,
+        }
+    }
+
+    /// Lower-case name, as used in JSON and on the command line.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::geometry::Foot::Left.name(), "left");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Foot::Left => "left",
+            Foot::Right => "right",
+        }
+    }
+}
+
+/// Wraps an angle to (-π, π].
+///
+/// ```
+/// use footplan_core::geometry::wrap_angle;
+/// assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+/// ```
+pub fn wrap_angle(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    let mut r = a.rem_euclid(2.0 * PI);
+    if r > PI {
+        r -= 2.0 * PI;
+    }
+    r
+}
+
+/// The four corners of a sole rectangle (length along the heading, width across), counter-clockwise.
+///
+/// ```
+/// use footplan_core::geometry::{sole_corners, Pose2};
+/// let c = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 0.2, 0.1);
+/// assert!((c[0].x - 0.1).abs() < 1e-12 && (c[0].y + 0.05).abs() < 1e-12);
+/// ```
+pub fn sole_corners(pose: &Pose2, length: f64, width: f64) -> [Point2<f64>; 4] {
+    let c = pose.position();
+    let f = pose.forward() * (length / 2.0);
+    let l = pose.left() * (width / 2.0);
+    [c + f - l, c + f + l, c - f + l, c - f - l]
+}
+
+/// 2-D cross product (z of the 3-D cross product).
+///
+/// ```
+/// use nalgebra::Vector2;
+/// assert_eq!(footplan_core::geometry::cross(&Vector2::new(1.0, 0.0), &Vector2::new(0.0, 1.0)), 1.0);
+/// ```
+pub fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// True when two convex polygons (corners in boundary order) overlap with positive area
+/// beyond `margin` (separating-axis test). Touching polygons do not overlap.
+///
+/// ```
+/// use footplan_core::geometry::{convex_overlap, sole_corners, Pose2};
+/// let a = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 0.2, 0.1);
+/// let b = sole_corners(&Pose2::new(0.15, 0.0, 0.0), 0.2, 0.1);
+/// let c = sole_corners(&Pose2::new(0.0, 0.2, 0.0), 0.2, 0.1);
+/// assert!(convex_overlap(&a, &b, 0.0));
+/// assert!(!convex_overlap(&a, &c, 0.0));
+/// ```
+pub fn convex_overlap(a: &[Point2<f64>], b: &[Point2<f64>], margin: f64) -> bool {
+    for poly in [a, b] {
+        let n = poly.len();
+        for i in 0..n {
+            let e = poly[(i + 1) % n] - poly[i];
+            let len = e.norm();
+            if len <= 0.0 {
+                continue;
+            }
+            let axis = Vector2::new(-e.y, e.x) / len;
+            let (amin, amax) = project(a, &axis);
+            let (bmin, bmax) = project(b, &axis);
+            if amax <= bmin + margin || bmax <= amin + margin {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+fn project(poly: &[Point2<f64>], axis: &Vector2<f64>) -> (f64, f64) {
+    poly.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+        let d = p.coords.dot(axis);
+        (lo.min(d), hi.max(d))
+    })
+}
