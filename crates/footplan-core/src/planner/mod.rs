@@ -1,4 +1,8 @@
-//! The human-like footstep planner.
+//! The human-like footstep planner (sections 3–5 of the chapter) and the plan types shared
+//! with the baseline planners.
+
+mod types;
+pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
 
 /// Errors from planner configuration.
 ///

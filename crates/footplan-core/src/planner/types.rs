@@ -1,0 +1,301 @@
+//! Plan, footstep and statistics types shared by every planner (human-like, A*, greedy).
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::{Foot, Pose2};
+use crate::robot::WalkingParams;
+
+/// Kind of a foot placement, with its heuristic cost from Table 1 of the chapter.
+///
+/// ```
+/// use footplan_core::planner::StepKind;
+/// assert_eq!(StepKind::Enhanced.cost(), 4);
+/// assert_eq!(StepKind::Straight.name(), "straight");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StepKind {
+    /// One of the two feet of the start stance (cost 0).
+    Initial,
+    /// A straight step in the normal posture (cost 1).
+    Straight,
+    /// A turning step about one foot (cost 2).
+    Turning,
+    /// An extended (on-walk) turning step: twist and step forward at once (cost 3).
+    Extended,
+    /// An enhanced (lowered-hip) step, used to step over an obstacle (cost 4).
+    Enhanced,
+}
+
+impl StepKind {
+    /// The step's cost (Table 1).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::planner::StepKind::Turning.cost(), 2);
+    /// ```
+    pub fn cost(self) -> u32 {
+        match self {
+            StepKind::Initial => 0,
+            StepKind::Straight => 1,
+            StepKind::Turning => 2,
+            StepKind::Extended => 3,
+            StepKind::Enhanced => 4,
+        }
+    }
+
+    /// Lower-case name used in JSON.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::planner::StepKind::Extended.name(), "extended");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            StepKind::Initial => "initial",
+            StepKind::Straight => "straight",
+            StepKind::Turning => "turning",
+            StepKind::Extended => "extended",
+            StepKind::Enhanced => "enhanced",
+        }
+    }
+}
+
+/// One foot placement: which foot, where its sole centre lands, and how it got there.
+///
+/// ```
+/// use footplan_core::geometry::{Foot, Pose2};
+/// use footplan_core::planner::{Footstep, StepKind};
+/// let f = Footstep::new(Foot::Left, Pose2::new(0.0, 0.08, 0.0), StepKind::Straight, 0.05);
+/// assert_eq!(f.cost, 1);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Footstep {
+    /// The foot placed.
+    pub foot: Foot,
+    /// Sole-centre pose on the floor.
+    pub pose: Pose2,
+    /// Step kind.
+    pub kind: StepKind,
+    /// Cost of this placement (`kind.cost()`).
+    pub cost: u32,
+    /// Peak foot lift of the swing trajectory, metres (0 for initial feet).
+    pub swing_height: f64,
+}
+
+impl Footstep {
+    /// A footstep whose cost follows from its kind.
+    ///
+    /// ```
+    /// use footplan_core::geometry::{Foot, Pose2};
+    /// use footplan_core::planner::{Footstep, StepKind};
+    /// assert_eq!(Footstep::new(Foot::Right, Pose2::default(), StepKind::Enhanced, 0.12).cost, 4);
+    /// ```
+    pub fn new(foot: Foot, pose: Pose2, kind: StepKind, swing_height: f64) -> Self {
+        Self { foot, pose, kind, cost: kind.cost(), swing_height }
+    }
+}
+
+/// How a planning run ended.
+///
+/// ```
+/// assert_eq!(footplan_core::planner::PlanStatus::NoPath.name(), "no_path");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanStatus {
+    /// A complete plan was found (and is optimal for the search that ran).
+    Found,
+    /// The search space was exhausted without reaching the goal.
+    NoPath,
+    /// A node or time budget ran out; the plan is the best found so far (possibly none).
+    BudgetExhausted,
+}
+
+impl PlanStatus {
+    /// Snake-case name used in JSON.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::planner::PlanStatus::BudgetExhausted.name(), "budget_exhausted");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            PlanStatus::Found => "found",
+            PlanStatus::NoPath => "no_path",
+            PlanStatus::BudgetExhausted => "budget_exhausted",
+        }
+    }
+}
+
+/// Counters of a planning run.
+///
+/// ```
+/// let s = footplan_core::planner::PlanStats::default();
+/// assert_eq!(s.nodes, 0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlanStats {
+    /// Nodes generated (tree nodes for the human-like planner, states for A*).
+    pub nodes: usize,
+    /// Nodes expanded.
+    pub expanded: usize,
+    /// Complete alternative paths found.
+    pub paths: usize,
+    /// Collision-mesh lines used (0 for planners without a mesh).
+    pub mesh_lines: usize,
+    /// Wall-clock planning time in milliseconds.
+    pub planning_time_ms: f64,
+}
+
+/// One complete alternative found by the planner, as body-centre waypoints.
+///
+/// ```
+/// let p = footplan_core::planner::AlternativePath { cost: 3, best: true, waypoints: vec![[0.0, 0.0], [1.0, 0.0]] };
+/// assert!(p.best);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlternativePath {
+    /// Total step cost of this alternative.
+    pub cost: u32,
+    /// True for the chosen path.
+    pub best: bool,
+    /// Body-centre waypoints from start to goal.
+    pub waypoints: Vec<[f64; 2]>,
+}
+
+/// The robot dimensions a plan was made with, as reported in the plan JSON.
+///
+/// ```
+/// use footplan_core::planner::RobotSummary;
+/// let r = RobotSummary::from(&footplan_core::robot::WalkingParams::example());
+/// assert!(r.max_step_length > 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RobotSummary {
+    /// Sole length.
+    pub foot_length: f64,
+    /// Sole width.
+    pub foot_width: f64,
+    /// Distance between sole centres in the normal stance.
+    pub stance_width: f64,
+    /// Full width across the arms.
+    pub arm_span: f64,
+    /// Lowest point of the arms above the floor.
+    pub arm_height: f64,
+    /// Longest straight step.
+    pub max_step_length: f64,
+    /// Tallest obstacle that can be stepped over.
+    pub step_over_height: f64,
+    /// Widest obstacle that can be stepped over.
+    pub step_over_width: f64,
+    /// Largest leg twist per step, radians.
+    pub max_twist: f64,
+}
+
+impl From<&WalkingParams> for RobotSummary {
+    fn from(p: &WalkingParams) -> Self {
+        Self {
+            foot_length: p.foot_length,
+            foot_width: p.foot_width,
+            stance_width: p.stance_width,
+            arm_span: p.arm_span,
+            arm_height: p.arm_height,
+            max_step_length: p.max_step_length,
+            step_over_height: p.step_over_height,
+            step_over_width: p.step_over_width,
+            max_twist: p.max_twist,
+        }
+    }
+}
+
+/// A planning result. Serialises to the documented plan JSON (`docs/plan-format.md`).
+///
+/// ```
+/// use footplan_core::planner::{Plan, PlanStatus};
+/// let p = Plan::empty("humanlike", &footplan_core::robot::WalkingParams::example(), PlanStatus::NoPath);
+/// assert!(!p.found);
+/// assert!(p.to_json().contains("\"planner\":\"humanlike\""));
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    /// True when `footsteps` reaches the goal.
+    pub found: bool,
+    /// How the run ended.
+    pub status: PlanStatus,
+    /// Which planner produced it: "humanlike", "astar" or "greedy".
+    pub planner: String,
+    /// Sum of the footsteps' costs (0 when not found).
+    pub cost: u32,
+    /// Robot dimensions used.
+    pub robot: RobotSummary,
+    /// The two initial feet, then every placement in order.
+    pub footsteps: Vec<Footstep>,
+    /// Counters.
+    pub stats: PlanStats,
+    /// Every complete alternative found (human-like planner), the best flagged.
+    pub paths: Vec<AlternativePath>,
+}
+
+impl Plan {
+    /// A plan with no footsteps, for runs that found nothing.
+    ///
+    /// ```
+    /// use footplan_core::planner::{Plan, PlanStatus};
+    /// let p = Plan::empty("astar", &footplan_core::robot::WalkingParams::example(), PlanStatus::BudgetExhausted);
+    /// assert_eq!(p.cost, 0);
+    /// ```
+    pub fn empty(planner: &str, params: &WalkingParams, status: PlanStatus) -> Self {
+        Self {
+            found: false,
+            status,
+            planner: planner.to_string(),
+            cost: 0,
+            robot: RobotSummary::from(params),
+            footsteps: Vec::new(),
+            stats: PlanStats::default(),
+            paths: Vec::new(),
+        }
+    }
+
+    /// The plan as compact JSON in the documented shape (footsteps flattened to
+    /// `foot, x, y, theta, kind, cost, swing_height`).
+    ///
+    /// ```
+    /// use footplan_core::planner::{Plan, PlanStatus};
+    /// let p = Plan::empty("greedy", &footplan_core::robot::WalkingParams::example(), PlanStatus::NoPath);
+    /// let v: serde_json::Value = serde_json::from_str(&p.to_json()).unwrap();
+    /// assert_eq!(v["found"], false);
+    /// ```
+    pub fn to_json(&self) -> String {
+        self.to_value().to_string()
+    }
+
+    /// The plan as a `serde_json::Value` in the documented shape.
+    ///
+    /// ```
+    /// use footplan_core::planner::{Plan, PlanStatus};
+    /// let p = Plan::empty("greedy", &footplan_core::robot::WalkingParams::example(), PlanStatus::NoPath);
+    /// assert_eq!(p.to_value()["status"], "no_path");
+    /// ```
+    pub fn to_value(&self) -> serde_json::Value {
+        use serde_json::json;
+        let steps: Vec<_> = self
+            .footsteps
+            .iter()
+            .map(|f| {
+                json!({
+                    "foot": f.foot.name(), "x": f.pose.x, "y": f.pose.y, "theta": f.pose.theta,
+                    "kind": f.kind.name(), "cost": f.cost, "swing_height": f.swing_height,
+                })
+            })
+            .collect();
+        json!({
+            "found": self.found,
+            "status": self.status.name(),
+            "planner": self.planner,
+            "cost": self.cost,
+            "robot": self.robot,
+            "footsteps": steps,
+            "stats": self.stats,
+            "paths": self.paths,
+        })
+    }
+}
