@@ -1,0 +1,291 @@
+//! The scene file format: a hand-written walk over `serde_json::Value` so that every error
+//! names its field path (`obstacles[3] (id 7).corners[1][0]`), and the writer.
+
+use std::collections::{HashMap, HashSet};
+
+use nalgebra::Point2;
+use serde::Serialize;
+use serde_json::{Map, Value};
+
+use super::obstacle::{check_coordinate, check_height, check_outline};
+use super::{Goal, Obstacle, Scene, SceneError, one_line};
+use crate::geometry::Pose2;
+
+const SCENE_FIELDS: &[&str] = &["name", "start", "goal", "obstacles"];
+const POSE_FIELDS: &[&str] = &["x", "y", "theta"];
+const OBSTACLE_FIELDS: &[&str] = &["id", "corners", "height"];
+
+pub(super) fn parse(text: &str) -> Result<Scene, SceneError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    if text.trim().is_empty() {
+        return Err(SceneError::Empty);
+    }
+    let v: Value = serde_json::from_str(text).map_err(|e| SceneError::Json(one_line(&e.to_string())))?;
+    from_value(&v)
+}
+
+/// A short description of a JSON value's type, for "expected X, got Y" messages.
+fn kind(v: &Value) -> String {
+    match v {
+        Value::Null => "null".into(),
+        Value::Bool(b) => format!("boolean {b}"),
+        Value::Number(n) => format!("number {n}"),
+        Value::String(_) => "a string".into(),
+        Value::Array(a) => format!("an array of {} elements", a.len()),
+        Value::Object(_) => "an object".into(),
+    }
+}
+
+fn object<'a>(v: &'a Value, path: &str, allowed: &[&str]) -> Result<&'a Map<String, Value>, SceneError> {
+    let Value::Object(m) = v else {
+        return Err(SceneError::invalid(path, format!("expected an object, got {}", kind(v))));
+    };
+    if let Some(k) = m.keys().find(|k| !allowed.contains(&k.as_str())) {
+        let shown: String = k.chars().take(40).collect();
+        let sep = if path.is_empty() { "" } else { "." };
+        return Err(SceneError::invalid(
+            format!("{path}{sep}{shown:?}"),
+            format!("unknown field (expected one of: {})", allowed.join(", ")),
+        ));
+    }
+    Ok(m)
+}
+
+fn join(path: &str, field: &str) -> String {
+    if path.is_empty() { field.to_string() } else { format!("{path}.{field}") }
+}
+
+fn required<'a>(m: &'a Map<String, Value>, path: &str, field: &str) -> Result<&'a Value, SceneError> {
+    m.get(field).ok_or_else(|| SceneError::invalid(join(path, field), "missing required field"))
+}
+
+fn number(v: &Value, path: &str) -> Result<f64, SceneError> {
+    match v {
+        Value::Number(n) => match n.as_f64() {
+            Some(x) => Ok(x),
+            None => Err(SceneError::invalid(path, format!("unrepresentable number {n}"))),
+        },
+        other => Err(SceneError::invalid(path, format!("expected a number, got {}", kind(other)))),
+    }
+}
+
+fn coordinate(v: &Value, path: &str) -> Result<f64, SceneError> {
+    let x = number(v, path)?;
+    check_coordinate(x).map_err(|m| SceneError::invalid(path, m))
+}
+
+fn pose_fields(v: &Value, path: &str) -> Result<(f64, f64, Option<f64>), SceneError> {
+    let m = object(v, path, POSE_FIELDS)?;
+    let x = coordinate(required(m, path, "x")?, &join(path, "x"))?;
+    let y = coordinate(required(m, path, "y")?, &join(path, "y"))?;
+    let theta = match m.get("theta") {
+        Some(t) => Some(coordinate(t, &join(path, "theta"))?),
+        None => None,
+    };
+    Ok((x, y, theta))
+}
+
+fn obstacle_id(v: &Value, path: &str) -> Result<u32, SceneError> {
+    let bad = || SceneError::invalid(path, format!("must be a positive integer, got {}", kind(v)));
+    let Value::Number(n) = v else { return Err(bad()) };
+    match n.as_u64() {
+        Some(0) | None => Err(bad()),
+        Some(k) => u32::try_from(k).map_err(|_| SceneError::invalid(path, format!("id {k} exceeds the largest allowed id {}", u32::MAX))),
+    }
+}
+
+/// One obstacle as read, before id assignment.
+struct Parsed {
+    id: Option<u32>,
+    corners: [Point2<f64>; 4],
+    height: f64,
+}
+
+fn obstacle(v: &Value, index: usize) -> Result<Parsed, SceneError> {
+    let base = format!("obstacles[{index}]");
+    // The id first, so that every later message can name it.
+    let id = match v.as_object().and_then(|m| m.get("id")) {
+        Some(idv) => Some(obstacle_id(idv, &format!("{base}.id"))?),
+        None => None,
+    };
+    let label = match id {
+        Some(id) => format!("{base} (id {id})"),
+        None => base,
+    };
+    let m = object(v, &label, OBSTACLE_FIELDS)?;
+    let cpath = format!("{label}.corners");
+    let cv = required(m, &label, "corners")?;
+    let Value::Array(list) = cv else {
+        return Err(SceneError::invalid(&cpath, format!("expected an array of 4 corners, got {}", kind(cv))));
+    };
+    if list.len() != 4 {
+        return Err(SceneError::invalid(&cpath, format!("expected 4 corners, got {}", list.len())));
+    }
+    let mut corners = [Point2::origin(); 4];
+    for (i, c) in list.iter().enumerate() {
+        let p = format!("{cpath}[{i}]");
+        let xy = match c {
+            Value::Array(xy) if xy.len() == 2 => xy,
+            other => return Err(SceneError::invalid(&p, format!("expected a corner [x, y], got {}", kind(other)))),
+        };
+        corners[i] = Point2::new(coordinate(&xy[0], &format!("{p}[0]"))?, coordinate(&xy[1], &format!("{p}[1]"))?);
+    }
+    let corners = check_outline(&corners).map_err(|msg| SceneError::invalid(&cpath, msg))?;
+    let hpath = format!("{label}.height");
+    let height = number(required(m, &label, "height")?, &hpath)?;
+    let height = check_height(height).map_err(|msg| SceneError::invalid(&hpath, msg))?;
+    Ok(Parsed { id, corners, height })
+}
+
+pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
+    let m = object(v, "", SCENE_FIELDS).map_err(|e| match e {
+        SceneError::Invalid { path, message } if path.is_empty() => SceneError::Invalid { path: "scene".into(), message },
+        other => other,
+    })?;
+    let name = match m.get("name") {
+        None => None,
+        Some(Value::String(s)) => Some(s.clone()),
+        Some(other) => return Err(SceneError::invalid("name", format!("expected a string, got {}", kind(other)))),
+    };
+    let (sx, sy, st) = pose_fields(required(m, "", "start")?, "start")?;
+    let (gx, gy, gt) = pose_fields(required(m, "", "goal")?, "goal")?;
+    let ov = required(m, "", "obstacles")?;
+    let Value::Array(list) = ov else {
+        return Err(SceneError::invalid("obstacles", format!("expected an array, got {}", kind(ov))));
+    };
+    let mut parsed = Vec::with_capacity(list.len());
+    let mut first_with: HashMap<u32, usize> = HashMap::new();
+    for (i, o) in list.iter().enumerate() {
+        let p = obstacle(o, i)?;
+        if let Some(id) = p.id {
+            if let Some(first) = first_with.insert(id, i) {
+                return Err(SceneError::DuplicateId { id, first: format!("obstacles[{first}]"), second: format!("obstacles[{i}] (id {id})") });
+            }
+        }
+        parsed.push(p);
+    }
+    let taken: HashSet<u32> = first_with.keys().copied().collect();
+    let mut next: u32 = 1;
+    let mut obstacles = Vec::with_capacity(parsed.len());
+    for (i, p) in parsed.into_iter().enumerate() {
+        let id = match p.id {
+            Some(id) => id,
+            None => {
+                while taken.contains(&next) {
+                    next = next.checked_add(1).ok_or_else(|| SceneError::invalid(format!("obstacles[{i}].id"), "no unused id left to assign"))?;
+                }
+                let id = next;
+                next = next.saturating_add(1);
+                id
+            }
+        };
+        obstacles.push(Obstacle { id, corners: p.corners, height: p.height });
+    }
+    Ok(Scene { name, start: Pose2::new(sx, sy, st.unwrap_or(0.0)), goal: Goal::new(gx, gy, gt), obstacles })
+}
+
+#[derive(Serialize)]
+struct FilePose {
+    x: f64,
+    y: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    theta: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct FileObstacle {
+    id: u32,
+    corners: [[f64; 2]; 4],
+    height: f64,
+}
+
+/// The file shape, for writing.
+#[derive(Serialize)]
+pub(super) struct FileScene {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    name: Option<String>,
+    start: FilePose,
+    goal: FilePose,
+    obstacles: Vec<FileObstacle>,
+}
+
+impl From<&Scene> for FileScene {
+    fn from(s: &Scene) -> FileScene {
+        FileScene {
+            name: s.name.clone(),
+            start: FilePose { x: s.start.x, y: s.start.y, theta: Some(s.start.theta) },
+            goal: FilePose { x: s.goal.x, y: s.goal.y, theta: s.goal.theta },
+            obstacles: s
+                .obstacles
+                .iter()
+                .map(|o| FileObstacle { id: o.id, corners: o.corners.map(|c| [c.x, c.y]), height: o.height })
+                .collect(),
+        }
+    }
+}
+
+pub(super) fn write(s: &Scene) -> String {
+    // Serialising plain structs of numbers and strings cannot fail; non-finite numbers (only
+    // possible in a scene mutated after validation) come out as `null` and are then rejected
+    // by `from_json`.
+    serde_json::to_string_pretty(&FileScene::from(s)).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OK: &str = r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": []}"#;
+
+    #[test]
+    fn minimal_scene_parses() {
+        let s = parse(OK).unwrap();
+        assert_eq!(s.start, Pose2::new(0.0, 0.0, 0.0));
+        assert!(s.obstacles.is_empty() && s.name.is_none() && s.goal.theta.is_none());
+    }
+
+    #[test]
+    fn paths_in_messages() {
+        let e = parse(r#"{"start": {"x": 0, "y": "a"}, "goal": {"x": 3, "y": 0}, "obstacles": []}"#).unwrap_err();
+        assert_eq!(e.to_string(), "invalid scene: start.y: expected a number, got a string");
+        let e = parse(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}}"#).unwrap_err();
+        assert_eq!(e.to_string(), "invalid scene: obstacles: missing required field");
+        let e = parse(r#"[1]"#).unwrap_err();
+        assert_eq!(e.to_string(), "invalid scene: scene: expected an object, got an array of 1 elements");
+        let e = parse(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": [], "nmae": "x"}"#).unwrap_err();
+        assert!(e.to_string().contains("\"nmae\": unknown field"), "{e}");
+    }
+
+    #[test]
+    fn unknown_field_with_newline_stays_one_line() {
+        let e = parse("{\"start\": {\"x\": 0, \"y\": 0, \"a\\nb\": 1}, \"goal\": {\"x\": 3, \"y\": 0}, \"obstacles\": []}").unwrap_err();
+        assert!(!e.to_string().contains('\n'), "{e}");
+        assert!(e.to_string().contains("start."), "{e}");
+    }
+
+    #[test]
+    fn ids_assigned_around_explicit_ones() {
+        let sq = |x: f64| format!(r#"[[{x},5],[{},5],[{},6],[{x},6]]"#, x + 0.5, x + 0.5);
+        let text = format!(
+            r#"{{"start": {{"x": 0, "y": 0}}, "goal": {{"x": 3, "y": 0}}, "obstacles": [
+              {{"corners": {}, "height": 1}}, {{"id": 1, "corners": {}, "height": 1}},
+              {{"corners": {}, "height": 1}}, {{"id": 3, "corners": {}, "height": 1}},
+              {{"corners": {}, "height": 1}}]}}"#,
+            sq(0.0),
+            sq(1.0),
+            sq(2.0),
+            sq(3.0),
+            sq(4.0)
+        );
+        let ids: Vec<u32> = parse(&text).unwrap().obstacles.iter().map(|o| o.id).collect();
+        assert_eq!(ids, vec![2, 1, 4, 3, 5]);
+    }
+
+    #[test]
+    fn writer_round_trips() {
+        let s = parse(r#"{"name": "n", "start": {"x": 0.1, "y": -0.3, "theta": 3}, "goal": {"x": 3, "y": 0, "theta": -1e-300},
+            "obstacles": [{"corners": [[1,0],[1,1],[2,1],[2,0]], "height": 0.25}]}"#)
+        .unwrap();
+        assert_eq!(parse(&write(&s)).unwrap(), s);
+    }
+}
