@@ -1,0 +1,46 @@
+"""Shared fixtures of the Python test suite."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import footplan  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[2]
+ASSETS = REPO / "assets"
+SCENES = ASSETS / "scenes"
+SAIKA3_URDF = ASSETS / "saika3.urdf"
+
+
+@pytest.fixture(scope="session")
+def robot() -> footplan.Robot:
+    return footplan.Robot.saika3()
+
+
+@pytest.fixture(scope="session")
+def params(robot) -> dict:
+    return robot.walking_params
+
+
+def corridor_scene(with_box: bool = True) -> footplan.Scene:
+    """A short walk with one tall box off to the side of the straight line."""
+    obstacles = []
+    if with_box:
+        obstacles.append({"id": 1, "corners": [[0.8, 0.25], [1.1, 0.25], [1.1, 0.55], [0.8, 0.55]],
+                          "height": 0.9})
+    return footplan.Scene(start={"x": 0.0, "y": 0.0, "theta": 0.0}, goal={"x": 1.6, "y": 0.0},
+                          obstacles=obstacles, name="corridor")
+
+
+@pytest.fixture()
+def simple_scene() -> footplan.Scene:
+    return corridor_scene()
+
+
+def bundled_scenes():
+    return sorted(SCENES.glob("*.json"))

@@ -1,0 +1,136 @@
+"""Scenes: constructor, JSON parsing, files, round trips and error reporting."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import footplan
+
+from conftest import SCENES, bundled_scenes
+
+SQUARE = [[1.0, 0.2], [1.3, 0.2], [1.3, 0.5], [1.0, 0.5]]
+TEXT = json.dumps({
+    "name": "one box",
+    "start": {"x": 0.0, "y": 0.0, "theta": 0.1},
+    "goal": {"x": 4.0, "y": 2.5},
+    "obstacles": [{"id": 3, "corners": SQUARE, "height": 0.08}],
+})
+
+
+def test_from_json_fields():
+    s = footplan.Scene.from_json(TEXT)
+    assert s.name == "one box"
+    assert s.start == {"x": 0.0, "y": 0.0, "theta": 0.1}
+    assert s.goal == {"x": 4.0, "y": 2.5, "theta": None}
+    assert len(s) == 1
+    (o,) = s.obstacles
+    assert o["id"] == 3 and o["height"] == 0.08
+    assert o["corners"] == SQUARE
+
+
+def test_constructor_matches_json():
+    a = footplan.Scene.from_json(TEXT)
+    b = footplan.Scene(start=(0.0, 0.0, 0.1), goal=(4.0, 2.5),
+                       obstacles=[{"id": 3, "corners": SQUARE, "height": 0.08}], name="one box")
+    c = footplan.Scene(start={"x": 0, "y": 0, "theta": 0.1}, goal={"x": 4, "y": 2.5},
+                       obstacles=[(3, np.array(SQUARE), np.float64(0.08))], name="one box")
+    assert a == b == c
+    assert not (a == "not a scene")
+
+
+def test_constructor_defaults_and_auto_ids():
+    s = footplan.Scene(start=(0, 0), goal=(1, 0))
+    assert s.obstacles == [] and s.name is None and s.start["theta"] == 0.0
+    s = footplan.Scene(start=(0, 0), goal=(3, 0, math.pi / 2),
+                       obstacles=[(SQUARE, 0.5), {"id": 1, "corners": [[2, 2], [3, 2], [3, 3], [2, 3]], "height": 1}])
+    assert [o["id"] for o in s.obstacles] == [2, 1]
+    assert s.goal["theta"] == pytest.approx(math.pi / 2)
+
+
+def test_clockwise_corners_are_normalised():
+    s = footplan.Scene(start=(0, 0), goal=(3, 0), obstacles=[(list(reversed(SQUARE)), 0.5)])
+    c = np.asarray(s.obstacles[0]["corners"])
+    x, y = c[:, 0], c[:, 1]
+    signed = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
+    assert signed > 0
+
+
+def test_round_trip(tmp_path):
+    s = footplan.Scene.from_json(TEXT)
+    again = footplan.Scene.from_json(s.to_json())
+    assert again == s
+    f = tmp_path / "scene.json"
+    f.write_text(s.to_json())
+    assert footplan.Scene.load(str(f)) == s
+    assert footplan.Scene.load(f) == s  # os.PathLike works too
+    assert json.loads(s.to_json())["obstacles"][0]["id"] == 3
+
+
+@pytest.mark.parametrize("path", bundled_scenes(), ids=lambda p: p.name)
+def test_bundled_scenes_load_and_round_trip(path):
+    s = footplan.Scene.load(path)
+    assert footplan.Scene.from_json(s.to_json()) == s
+
+
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("", "empty"),
+        ("   ", "empty"),
+        ("{", "invalid scene JSON"),
+        ("[1, 2]", "expected an object"),
+        ('{"start": {"x": 0, "y": 0}, "obstacles": []}', "goal"),
+        ('{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": [], "extra": 1}', "unknown field"),
+        ('{"start": {"x": "a", "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": []}', "start.x"),
+        ('{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": [{"id": 7, "corners": [[2,0],[3,0],[3,1]], "height": 1}]}',
+         "invalid scene: obstacles[0] (id 7).corners: expected 4 corners, got 3"),
+        ('{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": [{"id": 1, "corners": [[0,0],[1,1],[1,0],[0,1]], "height": 1}]}',
+         "self-intersecting"),
+        ('{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": [{"id": 1, "corners": [[2,0],[3,0],[3,1],[2,1]], "height": 0}]}',
+         "height"),
+        ('{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": [{"id": 1, "corners": [[2,0],[3,0],[3,1],[2,1]], "height": 1},'
+         '{"id": 1, "corners": [[5,0],[6,0],[6,1],[5,1]], "height": 1}]}', "duplicate obstacle id 1"),
+    ],
+)
+def test_malformed_json_raises_scene_error(text, fragment):
+    with pytest.raises(footplan.SceneError) as info:
+        footplan.Scene.from_json(text)
+    message = str(info.value)
+    assert fragment in message
+    assert "\n" not in message
+    assert isinstance(info.value, footplan.FootplanError)
+    assert isinstance(info.value, ValueError)
+
+
+@pytest.mark.parametrize(
+    "kwargs, fragment",
+    [
+        (dict(start=(float("nan"), 0.0), goal=(1, 0)), "start.x"),
+        (dict(start=(0, 0), goal=(1, float("inf"))), "goal.y"),
+        (dict(start="nowhere", goal=(1, 0)), "start"),
+        (dict(start=(0, 0), goal=(1, 0), obstacles=[{"corners": SQUARE}]), "height"),
+        (dict(start=(0, 0), goal=(1, 0), obstacles=[{"corners": SQUARE, "height": 1, "colour": "red"}]), "unknown field"),
+        (dict(start=(0, 0), goal=(1, 0), obstacles=[(0, SQUARE, 1.0)]), "positive integer"),
+        (dict(start=(0, 0), goal=(1, 0), obstacles=[(SQUARE, object())]), "obstacles[0]"),
+    ],
+)
+def test_constructor_errors(kwargs, fragment):
+    with pytest.raises(footplan.SceneError, match=None) as info:
+        footplan.Scene(**kwargs)
+    assert fragment in str(info.value)
+
+
+def test_load_missing_file_names_path(tmp_path):
+    missing = tmp_path / "nope.json"
+    with pytest.raises(footplan.SceneError) as info:
+        footplan.Scene.load(missing)
+    assert str(missing) in str(info.value)
+
+
+def test_scene_files_exist():
+    # The README's first command plans this scene.
+    assert (SCENES / "room20.json").is_file()
