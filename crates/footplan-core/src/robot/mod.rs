@@ -1,24 +1,770 @@
-//! Robot model: URDF loading, kinematics, centre of gravity, static stability, stepping areas.
-//! (Being built; see issue "Workspace and robot model".)
+//! Robot model: URDF loading, kinematics, centre of gravity, static stability, stepping areas
+//! (section 4 of Ayaz et al.).
+//!
+//! Frames. Kinematic queries ([`Robot::forward_kinematics`], [`Robot::center_of_mass`],
+//! [`Robot::zmp`]) use the URDF root (pelvis) frame. Stepping queries use the **support sole
+//! frame**: origin at the support sole centre on the floor, x along the support foot, y to its
+//! left, z up. In every posture the pelvis is upright and aligned with the support foot, so the
+//! root x-y plane is parallel to the floor.
+//!
+//! ```
+//! use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot}};
+//! let robot = Robot::saika3().unwrap();
+//! let w = robot.stance_width();
+//! // A short forward step of the right foot while standing on the left.
+//! assert!(robot.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(0.1, -w, 0.0)));
+//! ```
 
+mod area;
+mod error;
+mod legs;
+mod model;
 mod params;
-pub use params::WalkingParams;
+mod sidecar;
+mod stability;
 
-/// Errors from loading or analysing a robot model.
+use std::path::Path;
+
+use nalgebra::{Isometry3, Point2, Point3, Translation3};
+
+pub use area::{SteppingArea, SteppingAreaOptions};
+pub use error::RobotError;
+pub use model::{JointInfo, JointKind, KinematicModel, LinkInfo};
+pub use params::WalkingParams;
+pub use sidecar::{LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights};
+pub use stability::{convex_hull, is_statically_stable, support_polygon};
+
+use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};
+use legs::{Ik, Leg, iso};
+
+const SAIKA3_URDF: &str = include_str!("../../../../assets/saika3.urdf");
+const SAIKA3_SIDECAR: &str = include_str!("../../../../assets/saika3.footplan.json");
+
+/// Tolerance for "on the boundary counts as usable" (m, rad).
+const USABLE_TOL: f64 = 1e-6;
+
+/// Standing posture for a step (sections 4.1.2 and 4.3.1).
 ///
 /// ```
-/// let e = footplan_core::robot::RobotError::Io { path: "x.urdf".into(), message: "not found".into() };
-/// assert!(e.to_string().contains("x.urdf"));
+/// use footplan_core::robot::Posture;
+/// assert_ne!(Posture::Normal, Posture::Enhanced);
 /// ```
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum RobotError {
-    /// The file could not be read.
-    #[error("cannot read robot file {path}: {message}")]
-    Io {
-        /// The path given.
-        path: String,
-        /// The operating system's message.
-        message: String,
-    },
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Posture {
+    /// Knee bent, hip straight: the ordinary walking posture.
+    Normal,
+    /// Hip lowered by bending the supporting knee and hip: longer reach for stepping over.
+    Enhanced,
 }
+
+impl Posture {
+    fn index(self) -> usize {
+        match self {
+            Posture::Normal => 0,
+            Posture::Enhanced => 1,
+        }
+    }
+
+    /// Lower-case name.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Posture::Enhanced.name(), "enhanced");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Posture::Normal => "normal",
+            Posture::Enhanced => "enhanced",
+        }
+    }
+}
+
+/// Class of one swing-foot placement (Fig. 2 legend).
+///
+/// ```
+/// use footplan_core::robot::CellClass;
+/// assert_eq!(CellClass::Unstable as i8, 3);
+/// ```
+#[repr(i8)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum CellClass {
+    /// Statically stable and reachable with leg twist equal to the foot turn.
+    StableReachable = 0,
+    /// Would be stable, but a leg joint limit prevents it (twist equal to the foot turn).
+    JointLimited = 1,
+    /// Stable and reachable, but the soles would overlap or the legs cross.
+    OnOtherFoot = 2,
+    /// The ZMP leaves the support sole, or the leg cannot reach at all.
+    Unstable = 3,
+}
+
+fn foot_index(f: Foot) -> usize {
+    match f {
+        Foot::Left => 0,
+        Foot::Right => 1,
+    }
+}
+
+/// A balanced standing configuration: pelvis pose in the support sole frame and full q.
+#[derive(Debug, Clone)]
+struct Stance {
+    pelvis: Isometry3<f64>,
+    q: Vec<f64>,
+}
+
+/// A humanoid robot model with its legs, soles, postures and derived walking parameters.
+///
+/// ```
+/// let r = footplan_core::robot::Robot::saika3().unwrap();
+/// assert_eq!(r.joint_names().len(), 12);
+/// assert!(r.walking_params().unwrap().validate().is_ok());
+/// ```
+#[derive(Debug, Clone)]
+pub struct Robot {
+    model: KinematicModel,
+    legs: [Leg; 2],
+    /// Sole centre frame in each foot link's frame (root-aligned at q = 0).
+    soles: [Isometry3<f64>; 2],
+    foot_length: f64,
+    foot_width: f64,
+    stance_width: f64,
+    ankle_height: f64,
+    sidecar: Sidecar,
+    arm_links: Vec<usize>,
+    /// [posture][support foot].
+    stances: [[Stance; 2]; 2],
+    params: Result<WalkingParams, RobotError>,
+}
+
+impl Robot {
+    /// Loads a URDF file and, if present, the sidecar `<stem>.footplan.json` beside it.
+    ///
+    /// ```
+    /// let e = footplan_core::robot::Robot::from_urdf_file("/no/such.urdf").unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Io { .. }));
+    /// ```
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, RobotError> {
+        let path = path.as_ref();
+        let io = |p: &Path, e: std::io::Error| RobotError::Io { path: p.display().to_string(), message: e.to_string() };
+        let urdf = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
+        let side = path.with_file_name(format!(
+            "{}.footplan.json",
+            path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+        ));
+        let sidecar = if side.is_file() {
+            let text = std::fs::read_to_string(&side).map_err(|e| io(&side, e))?;
+            Some(Sidecar::from_json(&text, &side.display().to_string())?)
+        } else {
+            None
+        };
+        Self::build(KinematicModel::from_urdf_str(&urdf)?, sidecar)
+    }
+
+    /// Loads URDF text with optional sidecar JSON.
+    ///
+    /// ```
+    /// let e = footplan_core::robot::Robot::from_urdf_str("not xml", None).unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
+    /// ```
+    pub fn from_urdf_str(urdf: &str, sidecar_json: Option<&str>) -> Result<Robot, RobotError> {
+        let sidecar = sidecar_json.map(|s| Sidecar::from_json(s, "(string)")).transpose()?;
+        Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar)
+    }
+
+    /// The bundled Saika-3-like model (`assets/saika3.urdf` + sidecar).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().name(), "saika3");
+    /// ```
+    pub fn saika3() -> Result<Robot, RobotError> {
+        Self::from_urdf_str(SAIKA3_URDF, Some(SAIKA3_SIDECAR))
+    }
+
+    fn build(model: KinematicModel, sidecar: Option<Sidecar>) -> Result<Robot, RobotError> {
+        let sidecar = sidecar.unwrap_or_default();
+        let feet = find_feet(&model, &sidecar)?;
+        let names = |f: Foot| {
+            sidecar.legs.as_ref().map(|l| match f {
+                Foot::Left => l.left.joints.clone(),
+                Foot::Right => l.right.joints.clone(),
+            })
+        };
+        let (ln, rn) = (names(Foot::Left), names(Foot::Right));
+        let left = Leg::new(&model, Foot::Left, feet[0], ln.as_deref())?;
+        let right = Leg::new(&model, Foot::Right, feet[1], rn.as_deref())?;
+        if left.q_idx.iter().any(|i| right.q_idx.contains(i)) {
+            return Err(RobotError::Feet { message: "the two legs share joints".into() });
+        }
+        let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
+        // Sole frames: from the sidecar, else from the bottom face of the foot's collision box.
+        let mut soles = [Isometry3::identity(); 2];
+        let mut dims = [(0.0, 0.0); 2];
+        for (k, &fl) in feet.iter().enumerate() {
+            let r0 = t0[fl].rotation;
+            let (centre, l, w) = match sidecar.sole {
+                Some(s) => {
+                    let y = if k == 1 { -s.offset[1] } else { s.offset[1] };
+                    (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
+                }
+                None => {
+                    let link = &model.links()[fl];
+                    let Some((p, size)) = link.boxes.first() else {
+                        return Err(RobotError::Feet {
+                            message: format!("foot link '{}' has no <collision><box> and the sidecar gives no sole", link.name),
+                        });
+                    };
+                    let c = p * Point3::new(0.0, 0.0, -size.z / 2.0);
+                    (c.coords, size.x, size.y)
+                }
+            };
+            soles[k] = Isometry3::from_parts(Translation3::from(centre), r0.inverse());
+            dims[k] = (l, w);
+        }
+        if (dims[0].0 - dims[1].0).abs() > 1e-9 || (dims[0].1 - dims[1].1).abs() > 1e-9 {
+            return Err(RobotError::Feet { message: format!("left and right soles differ ({:?} vs {:?})", dims[0], dims[1]) });
+        }
+        let (foot_length, foot_width) = dims[0];
+        let sole0 = [t0[feet[0]] * soles[0], t0[feet[1]] * soles[1]];
+        let stance_width = match sidecar.stance_width {
+            Some(w) => w,
+            None => (sole0[0].translation.vector.y - sole0[1].translation.vector.y).abs(),
+        };
+        if stance_width <= foot_width {
+            return Err(RobotError::Feet {
+                message: format!("stance width {stance_width:.4} m does not exceed the sole width {foot_width:.4} m: the soles overlap"),
+            });
+        }
+        let ankle_height = (t0[feet[0]].translation.vector.z - sole0[0].translation.vector.z).max(0.0);
+        let arm_links = match &sidecar.arm_links {
+            Some(list) => list
+                .iter()
+                .map(|n| {
+                    model.link_index(n).ok_or_else(|| RobotError::Sidecar {
+                        source_name: "arm_links".into(),
+                        message: format!("arm link '{n}' is not in the URDF"),
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            None => (0..model.links().len())
+                .filter(|&i| {
+                    let n = model.links()[i].name.to_lowercase();
+                    n.contains("arm") || n.contains("hand")
+                })
+                .collect(),
+        };
+        let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
+        let mut robot = Robot {
+            model,
+            legs: [left, right],
+            soles,
+            foot_length,
+            foot_width,
+            stance_width,
+            ankle_height,
+            sidecar,
+            arm_links,
+            stances: [[placeholder.clone(), placeholder.clone()], [placeholder.clone(), placeholder]],
+            params: Err(RobotError::Analysis("not computed".into())),
+        };
+        for posture in [Posture::Normal, Posture::Enhanced] {
+            for support in [Foot::Left, Foot::Right] {
+                let feet = [(support, Pose2::new(0.0, 0.0, 0.0)), (support.other(), robot.swing_home(support))];
+                let st = robot.balance(posture, &feet).map_err(|e| {
+                    RobotError::Analysis(format!("cannot balance the {} posture on the {} foot: {e}", posture.name(), support.name()))
+                })?;
+                robot.stances[posture.index()][foot_index(support)] = st;
+            }
+        }
+        robot.params = area::derive_params(&robot);
+        Ok(robot)
+    }
+
+    /// Pelvis height above the floor for a posture: the straight-leg height minus the
+    /// shortening of the hip-ankle distance by the posture's knee bend.
+    fn pelvis_height(&self, posture: Posture) -> f64 {
+        let knee = match posture {
+            Posture::Normal => self.sidecar.postures.normal.knee,
+            Posture::Enhanced => self.sidecar.postures.enhanced.knee,
+        };
+        let leg = &self.legs[0];
+        let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
+        let z0 = -(t0[leg.foot_link] * self.soles[0]).translation.vector.z;
+        let d = (leg.l1 * leg.l1 + leg.l2 * leg.l2 + 2.0 * leg.l1 * leg.l2 * knee.cos()).sqrt();
+        z0 - leg.straight_length + d
+    }
+
+    /// Finds the pelvis position (upright, yaw 0, posture height) that puts the ZMP at the
+    /// origin of the frame the feet are given in, with the feet at the given sole poses.
+    fn balance(&self, posture: Posture, feet: &[(Foot, Pose2)]) -> Result<Stance, RobotError> {
+        let z = self.pelvis_height(posture);
+        let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
+        // Start with the pelvis where it stands above the first foot at q = 0.
+        let s0 = (t0[self.legs[foot_index(feet[0].0)].foot_link] * self.soles[foot_index(feet[0].0)]).translation.vector;
+        let (mut x, mut y) = (feet[0].1.x - s0.x, feet[0].1.y - s0.y);
+        let mut q = vec![0.0; self.model.dof()];
+        for leg in &self.legs {
+            q[leg.q_idx[3]] = 0.3_f64.clamp(self.model.joints()[leg.joint_idx[3]].lower, self.model.joints()[leg.joint_idx[3]].upper);
+        }
+        for _ in 0..200 {
+            let pelvis = iso(x, y, z, 0.0);
+            for &(f, sole) in feet {
+                let leg = &self.legs[foot_index(f)];
+                let target = self.foot_target(&pelvis, f, &sole);
+                let seed = leg.q_idx.map(|i| q[i]);
+                match leg.solve(&self.model, &q, &target, &seed) {
+                    Ik::Ok(v) => leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a),
+                    Ik::Limited(_, j) => {
+                        return Err(RobotError::Unreachable { reason: format!("joint '{}' out of limits", self.model.joints()[j].name) });
+                    }
+                    Ik::None => return Err(RobotError::Unreachable { reason: format!("{} foot out of reach", f.name()) }),
+                }
+            }
+            let c = pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
+            if c.x.abs() < 1e-13 && c.y.abs() < 1e-13 {
+                return Ok(Stance { pelvis, q });
+            }
+            x -= c.x;
+            y -= c.y;
+        }
+        Err(RobotError::Analysis("COG balancing did not converge".into()))
+    }
+
+    /// Foot-link pose in the root frame that puts foot `f`'s sole at `sole` (floor frame).
+    fn foot_target(&self, pelvis: &Isometry3<f64>, f: Foot, sole: &Pose2) -> Isometry3<f64> {
+        pelvis.inverse() * iso(sole.x, sole.y, 0.0, sole.theta) * self.soles[foot_index(f)].inverse()
+    }
+
+    /// Robot name from the URDF.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().name(), "saika3");
+    /// ```
+    pub fn name(&self) -> &str {
+        self.model.name()
+    }
+
+    /// The underlying kinematic tree.
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().model().dof() == 12);
+    /// ```
+    pub fn model(&self) -> &KinematicModel {
+        &self.model
+    }
+
+    /// Movable joints in URDF order: the order of `q`.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(r.joint_names()[3], "l_knee");
+    /// ```
+    pub fn joint_names(&self) -> &[String] {
+        self.model.joint_names()
+    }
+
+    /// Link names in URDF order.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(r.link_names()[0], "pelvis");
+    /// ```
+    pub fn link_names(&self) -> &[String] {
+        self.model.link_names()
+    }
+
+    /// Total mass (kg).
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().mass() > 1.0);
+    /// ```
+    pub fn mass(&self) -> f64 {
+        self.model.mass()
+    }
+
+    /// Pose of every link in the URDF root frame, in [`Self::link_names`] order.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let t = r.forward_kinematics(&vec![0.0; 12]).unwrap();
+    /// assert_eq!(t.len(), r.link_names().len());
+    /// ```
+    pub fn forward_kinematics(&self, q: &[f64]) -> Result<Vec<Isometry3<f64>>, RobotError> {
+        self.model.forward_kinematics(q)
+    }
+
+    /// Pose of one link in the URDF root frame.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(r.link_pose("l_foot", &vec![0.0; 12]).unwrap().translation.vector.y > 0.0);
+    /// assert!(r.link_pose("nope", &vec![0.0; 12]).is_err());
+    /// ```
+    pub fn link_pose(&self, link: &str, q: &[f64]) -> Result<Isometry3<f64>, RobotError> {
+        let i = self.model.link_index(link).ok_or_else(|| RobotError::UnknownLink(link.to_string()))?;
+        Ok(self.model.forward_kinematics(q)?[i])
+    }
+
+    /// Centre of gravity in the root frame: `P_COG = Σ m_i T_i P_i / m` (section 4.1.1).
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(r.center_of_mass(&vec![0.0; 12]).unwrap().z < 0.5);
+    /// ```
+    pub fn center_of_mass(&self, q: &[f64]) -> Result<Point3<f64>, RobotError> {
+        self.model.center_of_mass(q)
+    }
+
+    /// Static ZMP (eq. 1): the COG projected along the root's −z onto the root x-y plane,
+    /// i.e. `(x_COG, y_COG)` in the root frame. The pelvis is upright in every posture used
+    /// here, so this is the floor projection.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let q = vec![0.0; 12];
+    /// let (z, c) = (r.zmp(&q).unwrap(), r.center_of_mass(&q).unwrap());
+    /// assert_eq!((z.x, z.y), (c.x, c.y));
+    /// ```
+    pub fn zmp(&self, q: &[f64]) -> Result<Point2<f64>, RobotError> {
+        let c = self.model.center_of_mass(q)?;
+        Ok(Point2::new(c.x, c.y))
+    }
+
+    /// Sole-centre pose of a foot projected on the root x-y plane (yaw about root z).
+    ///
+    /// ```
+    /// use footplan_core::geometry::Foot;
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let s = r.sole_pose(Foot::Right, &vec![0.0; 12]).unwrap();
+    /// assert!(s.y < 0.0);
+    /// ```
+    pub fn sole_pose(&self, foot: Foot, q: &[f64]) -> Result<Pose2, RobotError> {
+        let t = self.forward_kinematics(q)?;
+        let k = foot_index(foot);
+        let s = t[self.legs[k].foot_link] * self.soles[k];
+        let (_, _, yaw) = s.rotation.euler_angles();
+        Ok(Pose2::new(s.translation.vector.x, s.translation.vector.y, yaw))
+    }
+
+    /// Support polygon (root x-y plane) of the given feet at `q`: one foot gives its sole,
+    /// two the convex hull of both soles.
+    ///
+    /// ```
+    /// use footplan_core::geometry::Foot;
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let q = vec![0.0; 12];
+    /// let poly = r.support_polygon(&q, &[Foot::Left, Foot::Right]).unwrap();
+    /// assert!(footplan_core::robot::is_statically_stable(&r.zmp(&q).unwrap(), &poly));
+    /// ```
+    pub fn support_polygon(&self, q: &[f64], feet: &[Foot]) -> Result<Vec<Point2<f64>>, RobotError> {
+        let soles = feet.iter().map(|&f| self.sole_pose(f, q)).collect::<Result<Vec<_>, _>>()?;
+        Ok(support_polygon(&soles, self.foot_length, self.foot_width))
+    }
+
+    /// True when the ZMP at `q` lies in the support polygon of `feet`.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::Foot, robot::{Posture, Robot}};
+    /// let r = Robot::saika3().unwrap();
+    /// let q = r.posture_q(Posture::Normal, Foot::Left).unwrap();
+    /// assert!(r.is_statically_stable(&q, &[Foot::Left]).unwrap());
+    /// assert!(!r.is_statically_stable(&q, &[Foot::Right]).unwrap());
+    /// ```
+    pub fn is_statically_stable(&self, q: &[f64], feet: &[Foot]) -> Result<bool, RobotError> {
+        Ok(is_statically_stable(&self.zmp(q)?, &self.support_polygon(q, feet)?))
+    }
+
+    /// Sole length (along the foot).
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().foot_length() > 0.1);
+    /// ```
+    pub fn foot_length(&self) -> f64 {
+        self.foot_length
+    }
+
+    /// Sole width (across the foot).
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().foot_width() > 0.05);
+    /// ```
+    pub fn foot_width(&self) -> f64 {
+        self.foot_width
+    }
+
+    /// Distance between the sole centres in the normal stance.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(r.stance_width() > r.foot_width());
+    /// ```
+    pub fn stance_width(&self) -> f64 {
+        self.stance_width
+    }
+
+    /// Height of the ankle (foot link origin) above the sole.
+    ///
+    /// ```
+    /// assert!((footplan_core::robot::Robot::saika3().unwrap().ankle_height() - 0.106).abs() < 1e-9);
+    /// ```
+    pub fn ankle_height(&self) -> f64 {
+        self.ankle_height
+    }
+
+    /// True when both legs use the closed-form IK (else damped least squares).
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().has_closed_form_ik());
+    /// ```
+    pub fn has_closed_form_ik(&self) -> bool {
+        self.legs.iter().all(Leg::is_analytic)
+    }
+
+    /// Where the swing foot sits in the normal stance, in the support sole frame:
+    /// `(0, ∓stance_width, 0)`.
+    ///
+    /// ```
+    /// use footplan_core::geometry::Foot;
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(r.swing_home(Foot::Left).y < 0.0 && r.swing_home(Foot::Right).y > 0.0);
+    /// ```
+    pub fn swing_home(&self, support: Foot) -> Pose2 {
+        Pose2::new(0.0, -support.side() * self.stance_width, 0.0)
+    }
+
+    /// Pelvis pose in the support sole frame for a posture balanced on `support`.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::Foot, robot::{Posture, Robot}};
+    /// let r = Robot::saika3().unwrap();
+    /// let hn = r.pelvis_pose(Posture::Normal, Foot::Left).translation.vector.z;
+    /// let he = r.pelvis_pose(Posture::Enhanced, Foot::Left).translation.vector.z;
+    /// assert!(he < hn);
+    /// ```
+    pub fn pelvis_pose(&self, posture: Posture, support: Foot) -> Isometry3<f64> {
+        self.stances[posture.index()][foot_index(support)].pelvis
+    }
+
+    /// Joint vector of a posture balanced on `support` (ZMP at the support sole centre),
+    /// swing foot at its normal position [`Self::swing_home`].
+    ///
+    /// ```
+    /// use footplan_core::{geometry::Foot, robot::{Posture, Robot}};
+    /// let r = Robot::saika3().unwrap();
+    /// let q = r.posture_q(Posture::Normal, Foot::Right).unwrap();
+    /// assert_eq!(q.len(), 12);
+    /// ```
+    pub fn posture_q(&self, posture: Posture, support: Foot) -> Result<Vec<f64>, RobotError> {
+        Ok(self.stances[posture.index()][foot_index(support)].q.clone())
+    }
+
+    /// Full joint vector placing the swing foot's sole centre at `swing` (support sole frame)
+    /// with the leg twist (hip yaw) equal to the foot turn; the support leg and pelvis stay as
+    /// the posture puts them. Kinematics only: joint limits are enforced, stability is not
+    /// (see [`Self::classify_step`]). Never returns a wrong solution: every answer is checked
+    /// by forward kinematics.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot, RobotError}};
+    /// let r = Robot::saika3().unwrap();
+    /// assert!(r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(0.1, -0.16, 0.1)).is_ok());
+    /// let far = r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(2.0, -0.16, 0.0));
+    /// assert!(matches!(far, Err(RobotError::Unreachable { .. })));
+    /// ```
+    pub fn leg_ik(&self, posture: Posture, support: Foot, swing: Pose2) -> Result<Vec<f64>, RobotError> {
+        if !swing.is_finite() {
+            return Err(RobotError::InvalidArgument(format!("swing pose {swing:?} is not finite")));
+        }
+        let (ik, mut q) = self.swing_ik(posture, support, &swing);
+        let leg = &self.legs[foot_index(support.other())];
+        match ik {
+            Ik::Ok(v) => {
+                leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
+                Ok(q)
+            }
+            Ik::Limited(v, j) => {
+                let joint = &self.model.joints()[j];
+                let k = leg.joint_idx.iter().position(|&x| x == j).unwrap_or(0);
+                Err(RobotError::Unreachable {
+                    reason: format!(
+                        "joint '{}' would need {:.4}, outside [{:.4}, {:.4}]",
+                        joint.name, v[k], joint.lower, joint.upper
+                    ),
+                })
+            }
+            Ik::None => Err(RobotError::Unreachable {
+                reason: format!("{} foot cannot reach ({:.4}, {:.4}, {:.4})", support.other().name(), swing.x, swing.y, swing.theta),
+            }),
+        }
+    }
+
+    fn swing_ik(&self, posture: Posture, support: Foot, swing: &Pose2) -> (Ik, Vec<f64>) {
+        let st = &self.stances[posture.index()][foot_index(support)];
+        let leg = &self.legs[foot_index(support.other())];
+        let target = self.foot_target(&st.pelvis, support.other(), swing);
+        let seed = leg.q_idx.map(|i| st.q[i]);
+        (leg.solve(&self.model, &st.q, &target, &seed), st.q.clone())
+    }
+
+    /// Classifies a swing-foot placement (support sole frame) for a posture, Fig. 2 legend.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::{Foot, Pose2}, robot::{CellClass, Posture, Robot}};
+    /// let r = Robot::saika3().unwrap();
+    /// assert_eq!(r.classify_step(Posture::Normal, Foot::Left, r.swing_home(Foot::Left)), CellClass::StableReachable);
+    /// assert_eq!(r.classify_step(Posture::Normal, Foot::Left, Pose2::new(0.05, 0.0, 0.0)), CellClass::OnOtherFoot);
+    /// ```
+    pub fn classify_step(&self, posture: Posture, support: Foot, swing: Pose2) -> CellClass {
+        if !swing.is_finite() {
+            return CellClass::Unstable;
+        }
+        let (ik, mut q) = self.swing_ik(posture, support, &swing);
+        let leg = &self.legs[foot_index(support.other())];
+        let (v, limited) = match ik {
+            Ik::Ok(v) => (v, false),
+            Ik::Limited(v, _) => (v, true),
+            Ik::None => return CellClass::Unstable,
+        };
+        leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
+        let st = &self.stances[posture.index()][foot_index(support)];
+        let c = st.pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
+        let poly = support_polygon(&[Pose2::new(0.0, 0.0, 0.0)], self.foot_length, self.foot_width);
+        if !is_statically_stable(&Point2::new(c.x, c.y), &poly) {
+            return CellClass::Unstable;
+        }
+        if limited {
+            return CellClass::JointLimited;
+        }
+        let a = sole_corners(&Pose2::new(0.0, 0.0, 0.0), self.foot_length, self.foot_width);
+        let b = sole_corners(&swing, self.foot_length, self.foot_width);
+        // Crossing: the swing sole centre on the far side of the support foot's centre line.
+        let crossed = swing.y * (-support.side()) < 0.0;
+        if crossed || convex_overlap(&a, &b, 0.0) {
+            return CellClass::OnOtherFoot;
+        }
+        CellClass::StableReachable
+    }
+
+    /// A placement the planner may use: [`CellClass::StableReachable`], not backwards
+    /// (x ≥ 0) and not inside the inner semicircle (lateral offset ≥ stance width), each with a
+    /// 1e-6 tolerance so boundary placements like the side-by-side stance count.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot}};
+    /// let r = Robot::saika3().unwrap();
+    /// assert!(r.is_usable_step(Posture::Normal, Foot::Left, r.swing_home(Foot::Left)));
+    /// assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(-0.05, -r.stance_width(), 0.0)));
+    /// ```
+    pub fn is_usable_step(&self, posture: Posture, support: Foot, swing: Pose2) -> bool {
+        swing.is_finite()
+            && swing.x >= -USABLE_TOL
+            && -support.side() * swing.y >= self.stance_width - USABLE_TOL
+            && self.classify_step(posture, support, swing) == CellClass::StableReachable
+    }
+
+    /// Rasterizes the stepping area (Figs. 2 and 4). See [`SteppingAreaOptions`].
+    ///
+    /// ```
+    /// use footplan_core::robot::{Robot, SteppingAreaOptions};
+    /// let r = Robot::saika3().unwrap();
+    /// let a = r.stepping_area(&SteppingAreaOptions::default()).unwrap();
+    /// assert_eq!(a.xs.len(), 41);
+    /// assert!(a.usable_area > 0.0);
+    /// ```
+    pub fn stepping_area(&self, opts: &SteppingAreaOptions) -> Result<SteppingArea, RobotError> {
+        area::stepping_area(self, opts)
+    }
+
+    /// Walking parameters derived from the analysis at load time (cached).
+    ///
+    /// ```
+    /// let p = footplan_core::robot::Robot::saika3().unwrap().walking_params().unwrap();
+    /// assert!(p.max_step_length > 0.1);
+    /// ```
+    pub fn walking_params(&self) -> Result<WalkingParams, RobotError> {
+        self.params.clone()
+    }
+
+    /// Arm span and arm height (lowest arm point above the floor) in the normal double-support
+    /// stance; from the arm links' collision boxes, else their centres of mass.
+    pub(crate) fn arm_extent(&self) -> Result<(f64, f64), RobotError> {
+        let w = self.stance_width;
+        let feet = [(Foot::Left, Pose2::new(0.0, w / 2.0, 0.0)), (Foot::Right, Pose2::new(0.0, -w / 2.0, 0.0))];
+        let st = self.balance(Posture::Normal, &feet)?;
+        if self.arm_links.is_empty() {
+            return Ok((w + self.foot_width, st.pelvis.translation.vector.z));
+        }
+        let t = self.model.fk_unchecked(&st.q);
+        let (mut lo_y, mut hi_y, mut lo_z) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
+        for &l in &self.arm_links {
+            let link = &self.model.links()[l];
+            let tw = st.pelvis * t[l];
+            let mut pts = Vec::new();
+            for (p, s) in &link.boxes {
+                for k in 0..8 {
+                    let c = Point3::new(
+                        if k & 1 == 0 { -s.x } else { s.x } / 2.0,
+                        if k & 2 == 0 { -s.y } else { s.y } / 2.0,
+                        if k & 4 == 0 { -s.z } else { s.z } / 2.0,
+                    );
+                    pts.push(tw * (p * c));
+                }
+            }
+            if pts.is_empty() {
+                pts.push(tw * link.com);
+            }
+            for p in pts {
+                lo_y = lo_y.min(p.y);
+                hi_y = hi_y.max(p.y);
+                lo_z = lo_z.min(p.z);
+            }
+        }
+        Ok((hi_y - lo_y, lo_z))
+    }
+
+    pub(crate) fn swing_heights(&self) -> SwingHeights {
+        self.sidecar.swing_height
+    }
+}
+
+/// Foot links: from the sidecar, else the two links named like *foot*/*ankle*/*sole* that
+/// carry a collision box and end a 6-joint chain; left is the one with larger y at q = 0.
+fn find_feet(model: &KinematicModel, sidecar: &Sidecar) -> Result<[usize; 2], RobotError> {
+    if let Some(l) = &sidecar.legs {
+        let find = |n: &str| {
+            model.link_index(n).ok_or_else(|| RobotError::Feet { message: format!("foot link '{n}' named in the sidecar is not in the URDF") })
+        };
+        let (a, b) = (find(&l.left.foot)?, find(&l.right.foot)?);
+        if a == b {
+            return Err(RobotError::Feet { message: format!("both feet are link '{}'", l.left.foot) });
+        }
+        return Ok([a, b]);
+    }
+    let cands: Vec<usize> = (0..model.links().len())
+        .filter(|&i| {
+            let link = &model.links()[i];
+            let n = link.name.to_lowercase();
+            (n.contains("foot") || n.contains("ankle") || n.contains("sole")) && !link.boxes.is_empty()
+        })
+        .collect();
+    if cands.len() != 2 {
+        let names: Vec<&str> = cands.iter().map(|&i| model.links()[i].name.as_str()).collect();
+        return Err(RobotError::Feet {
+            message: format!(
+                "expected exactly two links named like foot/ankle/sole with a collision box, found {} [{}]; name them in a sidecar",
+                cands.len(),
+                names.join(", ")
+            ),
+        });
+    }
+    let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
+    let (a, b) = (cands[0], cands[1]);
+    let (ya, yb) = (t0[a].translation.vector.y, t0[b].translation.vector.y);
+    if (ya - yb).abs() < 1e-9 {
+        return Err(RobotError::Feet { message: "cannot tell left from right: both feet at the same y".into() });
+    }
+    Ok(if ya > yb { [a, b] } else { [b, a] })
+}
+
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,122 @@
+//! Typed errors of the robot module.
+
+/// Errors from loading or analysing a robot model. Every message is one line and names the
+/// file, link or joint concerned.
+///
+/// ```
+/// let e = footplan_core::robot::RobotError::Io { path: "x.urdf".into(), message: "not found".into() };
+/// assert!(e.to_string().contains("x.urdf"));
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RobotError {
+    /// The file could not be read.
+    #[error("cannot read robot file {path}: {message}")]
+    Io {
+        /// The path given.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// The URDF text is not well-formed XML or not a URDF `<robot>`.
+    #[error("malformed URDF: {message}")]
+    Xml {
+        /// The parser's message (flattened to one line).
+        message: String,
+    },
+    /// The URDF has no links.
+    #[error("URDF robot '{robot}' has no links")]
+    Empty {
+        /// Robot name.
+        robot: String,
+    },
+    /// Two links or two joints share a name.
+    #[error("duplicate {kind} name '{name}' in URDF")]
+    Duplicate {
+        /// "link" or "joint".
+        kind: &'static str,
+        /// The repeated name.
+        name: String,
+    },
+    /// A joint names a parent or child link that does not exist.
+    #[error("joint '{joint}' references missing link '{link}'")]
+    MissingLink {
+        /// The joint.
+        joint: String,
+        /// The link it names.
+        link: String,
+    },
+    /// The links do not form a tree: a loop, a link with several parents, or several roots.
+    #[error("URDF is not a tree: {message}")]
+    NotATree {
+        /// What is wrong, naming the links involved.
+        message: String,
+    },
+    /// A link has no usable inertial (mass missing, zero, negative or not finite).
+    #[error("link '{link}' has invalid mass {mass} (every link needs an <inertial> with mass > 0)")]
+    BadMass {
+        /// The link.
+        link: String,
+        /// The mass found (0 when `<inertial>` is missing).
+        mass: f64,
+    },
+    /// A joint is unsupported or malformed (floating/planar, zero axis, bad limits, NaN origin).
+    #[error("joint '{joint}': {message}")]
+    BadJoint {
+        /// The joint.
+        joint: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The feet could not be identified (none, one, or too many candidates).
+    #[error("cannot identify the feet: {message}")]
+    Feet {
+        /// What was found.
+        message: String,
+    },
+    /// A leg chain is not the expected 6-joint chain from the base link to the foot.
+    #[error("{foot} leg: {message}")]
+    Leg {
+        /// "left" or "right".
+        foot: &'static str,
+        /// What is wrong, naming the joints involved.
+        message: String,
+    },
+    /// The sidecar JSON is malformed or inconsistent with the URDF.
+    #[error("sidecar {source_name}: {message}")]
+    Sidecar {
+        /// The sidecar's file name, or "(string)".
+        source_name: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A name passed to a query does not exist in the model.
+    #[error("unknown link '{0}'")]
+    UnknownLink(String),
+    /// A joint vector of the wrong length or with non-finite entries.
+    #[error("joint vector: expected {expected} finite values, got {got}")]
+    BadJointVector {
+        /// Number of movable joints.
+        expected: usize,
+        /// Number supplied (or the index of the first non-finite one).
+        got: usize,
+    },
+    /// A requested pose or option is not finite or out of range.
+    #[error("invalid argument: {0}")]
+    InvalidArgument(String),
+    /// The swing foot cannot be placed there: no IK solution, a joint limit, or no
+    /// balanced posture.
+    #[error("unreachable: {reason}")]
+    Unreachable {
+        /// Why, naming the limiting joint when there is one.
+        reason: String,
+    },
+    /// The stepping analysis of the model failed (e.g. the posture itself is unbalanced).
+    #[error("robot analysis failed: {0}")]
+    Analysis(String),
+}
+
+/// Flattens a multi-line message to a single line.
+pub(crate) fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}

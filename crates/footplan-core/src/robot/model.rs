@@ -1,0 +1,534 @@
+//! The owned kinematic tree loaded from URDF: links with inertials and collision boxes,
+//! joints with axes and limits, forward kinematics and the centre of gravity.
+
+use std::collections::HashMap;
+
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use super::error::{RobotError, one_line};
+
+/// Kind of a URDF joint the model supports.
+///
+/// ```
+/// use footplan_core::robot::JointKind;
+/// assert!(JointKind::Revolute.is_movable() && !JointKind::Fixed.is_movable());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Rotation about the axis within limits.
+    Revolute,
+    /// Rotation about the axis without limits.
+    Continuous,
+    /// Translation along the axis within limits.
+    Prismatic,
+    /// Rigid attachment.
+    Fixed,
+}
+
+impl JointKind {
+    /// True for joints that take an entry of the joint vector `q`.
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::JointKind::Prismatic.is_movable());
+    /// ```
+    pub fn is_movable(self) -> bool {
+        !matches!(self, JointKind::Fixed)
+    }
+}
+
+/// One link: its mass properties (in the link frame) and collision boxes.
+///
+/// ```
+/// let m = footplan_core::robot::KinematicModel::from_urdf_str(
+///     r#"<robot name="r"><link name="a"><inertial><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#,
+/// ).unwrap();
+/// assert_eq!(m.links()[0].mass, 2.0);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkInfo {
+    /// Link name.
+    pub name: String,
+    /// Mass in kg (0 only for pure frames on fixed joints, see [`KinematicModel`]).
+    pub mass: f64,
+    /// Centre of mass in the link frame.
+    pub com: Point3<f64>,
+    /// Inertia tensor about the centre of mass, in the inertial frame.
+    pub inertia: Matrix3<f64>,
+    /// Collision boxes: pose in the link frame and full size (x, y, z).
+    pub boxes: Vec<(Isometry3<f64>, Vector3<f64>)>,
+    /// Index of the joint whose child this link is (`None` for the root).
+    pub parent_joint: Option<usize>,
+}
+
+/// One joint.
+///
+/// ```
+/// let m = footplan_core::robot::KinematicModel::from_urdf_str(
+///     r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+///        <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+///        <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
+/// ).unwrap();
+/// assert_eq!(m.joints()[0].q_index, Some(0));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointInfo {
+    /// Joint name.
+    pub name: String,
+    /// Kind.
+    pub kind: JointKind,
+    /// Parent link index.
+    pub parent: usize,
+    /// Child link index.
+    pub child: usize,
+    /// Child frame relative to the parent frame at q = 0.
+    pub origin: Isometry3<f64>,
+    /// Unit axis in the joint frame.
+    pub axis: Unit<Vector3<f64>>,
+    /// Lower limit (−∞ for continuous joints).
+    pub lower: f64,
+    /// Upper limit (+∞ for continuous joints).
+    pub upper: f64,
+    /// Index into the joint vector for movable joints.
+    pub q_index: Option<usize>,
+}
+
+impl JointInfo {
+    /// The child frame relative to the parent frame at joint value `v`.
+    ///
+    /// ```
+    /// # let m = footplan_core::robot::KinematicModel::from_urdf_str(
+    /// #   r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    /// #      <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    /// #      <joint name="j" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#).unwrap();
+    /// let t = m.joints()[0].transform(0.5);
+    /// assert!((t.translation.vector.z - 0.5).abs() < 1e-12);
+    /// ```
+    pub fn transform(&self, v: f64) -> Isometry3<f64> {
+        match self.kind {
+            JointKind::Fixed => self.origin,
+            JointKind::Revolute | JointKind::Continuous => {
+                self.origin * UnitQuaternion::from_axis_angle(&self.axis, v)
+            }
+            JointKind::Prismatic => self.origin * Translation3::from(self.axis.into_inner() * v),
+        }
+    }
+
+    /// True when `v` is within the limits (with tolerance `tol`).
+    ///
+    /// ```
+    /// # let m = footplan_core::robot::KinematicModel::from_urdf_str(
+    /// #   r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    /// #      <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    /// #      <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#).unwrap();
+    /// assert!(m.joints()[0].within_limits(0.9, 0.0) && !m.joints()[0].within_limits(1.1, 0.0));
+    /// ```
+    pub fn within_limits(&self, v: f64, tol: f64) -> bool {
+        v >= self.lower - tol && v <= self.upper + tol
+    }
+}
+
+/// An owned kinematic tree with mass properties, loaded from URDF.
+///
+/// Rules checked at load: unique link and joint names; every joint's links exist; exactly one
+/// root; every link reachable from it with one parent (no loops); finite origins; non-zero
+/// axes; `lower <= upper` for revolute and prismatic joints (continuous joints are
+/// unlimited); floating/planar/spherical joints are rejected. Every link needs a finite
+/// mass > 0, with one exception: a link hung on a **fixed** joint whose inertial is absent
+/// or all zero is a pure frame (a sensor or sole frame) and contributes nothing.
+///
+/// ```
+/// use footplan_core::robot::KinematicModel;
+/// let m = KinematicModel::from_urdf_str(
+///     r#"<robot name="r"><link name="a"><inertial><origin xyz="0 0 1"/><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#,
+/// ).unwrap();
+/// assert!((m.center_of_mass(&[]).unwrap().z - 1.0).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone)]
+pub struct KinematicModel {
+    name: String,
+    links: Vec<LinkInfo>,
+    joints: Vec<JointInfo>,
+    link_names: Vec<String>,
+    joint_names: Vec<String>,
+    movable: Vec<usize>,
+    order: Vec<usize>,
+    root: usize,
+    mass: f64,
+    link_index: HashMap<String, usize>,
+}
+
+fn vec3(v: &urdf_rs::Vec3) -> Vector3<f64> {
+    Vector3::new(v[0], v[1], v[2])
+}
+
+fn pose(p: &urdf_rs::Pose) -> Option<Isometry3<f64>> {
+    let t = vec3(&p.xyz);
+    let r = vec3(&p.rpy);
+    if !(t.iter().chain(r.iter()).all(|v| v.is_finite())) {
+        return None;
+    }
+    // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
+    Some(Isometry3::from_parts(
+        Translation3::from(t),
+        UnitQuaternion::from_euler_angles(r.x, r.y, r.z),
+    ))
+}
+
+impl KinematicModel {
+    /// Parses URDF text.
+    ///
+    /// ```
+    /// let e = footplan_core::robot::KinematicModel::from_urdf_str("<robot").unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
+    /// ```
+    pub fn from_urdf_str(urdf: &str) -> Result<Self, RobotError> {
+        // The XML stack below urdf-rs is third-party; contain any panic on hostile input.
+        let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(urdf));
+        let robot = match parsed {
+            Ok(Ok(r)) => r,
+            Ok(Err(e)) => return Err(RobotError::Xml { message: one_line(&e.to_string()) }),
+            Err(_) => return Err(RobotError::Xml { message: "XML parser failed on this input".into() }),
+        };
+        Self::from_urdf_robot(&robot)
+    }
+
+    /// Builds the model from an already parsed `urdf_rs::Robot`.
+    ///
+    /// ```
+    /// let r = urdf_rs::read_from_string(r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#).unwrap();
+    /// assert_eq!(footplan_core::robot::KinematicModel::from_urdf_robot(&r).unwrap().name(), "r");
+    /// ```
+    pub fn from_urdf_robot(robot: &urdf_rs::Robot) -> Result<Self, RobotError> {
+        if robot.links.is_empty() {
+            return Err(RobotError::Empty { robot: robot.name.clone() });
+        }
+        let mut link_index = HashMap::new();
+        for (i, l) in robot.links.iter().enumerate() {
+            if link_index.insert(l.name.clone(), i).is_some() {
+                return Err(RobotError::Duplicate { kind: "link", name: l.name.clone() });
+            }
+        }
+        let mut seen_joint = HashMap::new();
+        let mut joints = Vec::with_capacity(robot.joints.len());
+        let mut parent_of: Vec<Option<usize>> = vec![None; robot.links.len()];
+        let mut q_count = 0usize;
+        for (ji, j) in robot.joints.iter().enumerate() {
+            if seen_joint.insert(j.name.clone(), ji).is_some() {
+                return Err(RobotError::Duplicate { kind: "joint", name: j.name.clone() });
+            }
+            let find = |name: &str| {
+                link_index.get(name).copied().ok_or_else(|| RobotError::MissingLink {
+                    joint: j.name.clone(),
+                    link: name.to_string(),
+                })
+            };
+            let parent = find(&j.parent.link)?;
+            let child = find(&j.child.link)?;
+            if parent == child {
+                return Err(RobotError::NotATree {
+                    message: format!("joint '{}' connects link '{}' to itself", j.name, j.parent.link),
+                });
+            }
+            if let Some(prev) = parent_of[child] {
+                return Err(RobotError::NotATree {
+                    message: format!(
+                        "link '{}' has several parents (joints '{}' and '{}')",
+                        j.child.link, robot.joints[prev].name, j.name
+                    ),
+                });
+            }
+            parent_of[child] = Some(ji);
+            let bad = |m: &str| RobotError::BadJoint { joint: j.name.clone(), message: m.to_string() };
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Revolute => JointKind::Revolute,
+                urdf_rs::JointType::Continuous => JointKind::Continuous,
+                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+                urdf_rs::JointType::Fixed => JointKind::Fixed,
+                _ => return Err(bad("unsupported joint type (only revolute, continuous, prismatic, fixed)")),
+            };
+            let origin = pose(&j.origin).ok_or_else(|| bad("origin is not finite"))?;
+            let a = vec3(&j.axis.xyz);
+            let norm = a.norm();
+            if !norm.is_finite() || norm < 1e-9 {
+                if kind.is_movable() {
+                    return Err(bad("axis is zero or not finite"));
+                }
+            }
+            let axis = if norm.is_finite() && norm >= 1e-9 { Unit::new_normalize(a) } else { Vector3::x_axis() };
+            let (lower, upper) = match kind {
+                JointKind::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
+                JointKind::Fixed => (0.0, 0.0),
+                _ => {
+                    let (lo, hi) = (j.limit.lower, j.limit.upper);
+                    if lo.is_nan() || hi.is_nan() || lo > hi {
+                        return Err(bad(&format!("limits lower {lo} > upper {hi} or not numbers")));
+                    }
+                    (lo, hi)
+                }
+            };
+            let q_index = if kind.is_movable() {
+                q_count += 1;
+                Some(q_count - 1)
+            } else {
+                None
+            };
+            joints.push(JointInfo { name: j.name.clone(), kind, parent, child, origin, axis, lower, upper, q_index });
+        }
+        let roots: Vec<usize> = (0..robot.links.len()).filter(|&i| parent_of[i].is_none()).collect();
+        let root = match roots.as_slice() {
+            [r] => *r,
+            [] => {
+                return Err(RobotError::NotATree { message: "no root link: the joints form a kinematic loop".into() });
+            }
+            many => {
+                let names: Vec<&str> = many.iter().take(4).map(|&i| robot.links[i].name.as_str()).collect();
+                return Err(RobotError::NotATree {
+                    message: format!("several root links ({})", names.join(", ")),
+                });
+            }
+        };
+        // Parent-first joint order by a walk from the root; anything not reached is on a loop.
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
+        for (ji, j) in joints.iter().enumerate() {
+            children[j.parent].push(ji);
+        }
+        let mut order = Vec::with_capacity(joints.len());
+        let mut reached = vec![false; robot.links.len()];
+        reached[root] = true;
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            for &ji in &children[l] {
+                let c = joints[ji].child;
+                if !reached[c] {
+                    reached[c] = true;
+                    order.push(ji);
+                    stack.push(c);
+                }
+            }
+        }
+        if let Some(i) = reached.iter().position(|r| !r) {
+            return Err(RobotError::NotATree {
+                message: format!("link '{}' is on a kinematic loop, not reachable from root '{}'", robot.links[i].name, robot.links[root].name),
+            });
+        }
+        let mut links = Vec::with_capacity(robot.links.len());
+        let mut total = 0.0;
+        for (i, l) in robot.links.iter().enumerate() {
+            let m = l.inertial.mass.value;
+            let it = &l.inertial.inertia;
+            let inertia = Matrix3::new(it.ixx, it.ixy, it.ixz, it.ixy, it.iyy, it.iyz, it.ixz, it.iyz, it.izz);
+            let on_fixed = parent_of[i].is_some_and(|ji| joints[ji].kind == JointKind::Fixed);
+            let is_frame = on_fixed && m == 0.0 && inertia.iter().all(|v| *v == 0.0);
+            if !is_frame && !(m.is_finite() && m > 0.0) {
+                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
+            }
+            if !inertia.iter().all(|v| v.is_finite()) {
+                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
+            }
+            let com_pose = pose(&l.inertial.origin).ok_or_else(|| RobotError::BadMass { link: l.name.clone(), mass: m })?;
+            let mut boxes = Vec::new();
+            for c in &l.collision {
+                if let urdf_rs::Geometry::Box { size } = &c.geometry {
+                    let s = vec3(size);
+                    if let Some(p) = pose(&c.origin) {
+                        if s.iter().all(|v| v.is_finite() && *v > 0.0) {
+                            boxes.push((p, s));
+                        }
+                    }
+                }
+            }
+            total += m;
+            links.push(LinkInfo {
+                name: l.name.clone(),
+                mass: m,
+                com: Point3::from(com_pose.translation.vector),
+                inertia,
+                boxes,
+                parent_joint: parent_of[i],
+            });
+        }
+        let movable: Vec<usize> = (0..joints.len()).filter(|&j| joints[j].kind.is_movable()).collect();
+        Ok(Self {
+            name: robot.name.clone(),
+            link_names: links.iter().map(|l| l.name.clone()).collect(),
+            joint_names: movable.iter().map(|&j| joints[j].name.clone()).collect(),
+            links,
+            joints,
+            movable,
+            order,
+            root,
+            mass: total,
+            link_index,
+        })
+    }
+
+    /// Robot name from the URDF.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().name(), "saika3");
+    /// ```
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Links in URDF order.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().links().len(), m.link_names().len());
+    /// ```
+    pub fn links(&self) -> &[LinkInfo] {
+        &self.links
+    }
+
+    /// Joints in URDF order (movable and fixed).
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(m.model().joints().len() >= 12);
+    /// ```
+    pub fn joints(&self) -> &[JointInfo] {
+        &self.joints
+    }
+
+    /// Link names in URDF order.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(m.model().link_names().iter().any(|n| n == "pelvis"));
+    /// ```
+    pub fn link_names(&self) -> &[String] {
+        &self.link_names
+    }
+
+    /// Movable joint names in URDF order: the order of `q`.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().joint_names().len(), 12);
+    /// ```
+    pub fn joint_names(&self) -> &[String] {
+        &self.joint_names
+    }
+
+    /// Number of movable joints (length of `q`).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().model().dof(), 12);
+    /// ```
+    pub fn dof(&self) -> usize {
+        self.movable.len()
+    }
+
+    /// Index of the root link.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().link_names()[m.model().root()], "pelvis");
+    /// ```
+    pub fn root(&self) -> usize {
+        self.root
+    }
+
+    /// Total mass in kg.
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().model().mass() > 0.0);
+    /// ```
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Index of a link by name.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(m.model().link_index("nope").is_none());
+    /// ```
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.link_index.get(name).copied()
+    }
+
+    /// Index into `q` of a joint by name (movable joints only).
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().q_index("l_hip_yaw"), Some(0));
+    /// ```
+    pub fn q_index(&self, joint: &str) -> Option<usize> {
+        self.joints.iter().find(|j| j.name == joint).and_then(|j| j.q_index)
+    }
+
+    /// Joint indices (into [`Self::joints`]) from the root down to `link`, root first.
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// let l = m.model().link_index("l_foot").unwrap();
+    /// assert_eq!(m.model().chain_to(l).len(), 6);
+    /// ```
+    pub fn chain_to(&self, link: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut l = link;
+        while let Some(ji) = self.links.get(l).and_then(|x| x.parent_joint) {
+            out.push(ji);
+            l = self.joints[ji].parent;
+        }
+        out.reverse();
+        out
+    }
+
+    /// Checks `q` has one finite value per movable joint.
+    pub(crate) fn check_q(&self, q: &[f64]) -> Result<(), RobotError> {
+        if q.len() != self.movable.len() {
+            return Err(RobotError::BadJointVector { expected: self.movable.len(), got: q.len() });
+        }
+        if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+            return Err(RobotError::BadJointVector { expected: self.movable.len(), got: i });
+        }
+        Ok(())
+    }
+
+    /// Pose of every link in the root frame, in link order.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let q = vec![0.0; r.model().dof()];
+    /// let t = r.model().forward_kinematics(&q).unwrap();
+    /// assert_eq!(t[r.model().root()], nalgebra::Isometry3::identity());
+    /// ```
+    pub fn forward_kinematics(&self, q: &[f64]) -> Result<Vec<Isometry3<f64>>, RobotError> {
+        self.check_q(q)?;
+        Ok(self.fk_unchecked(q))
+    }
+
+    pub(crate) fn fk_unchecked(&self, q: &[f64]) -> Vec<Isometry3<f64>> {
+        let mut t = vec![Isometry3::identity(); self.links.len()];
+        for &ji in &self.order {
+            let j = &self.joints[ji];
+            let v = j.q_index.map_or(0.0, |i| q[i]);
+            t[j.child] = t[j.parent] * j.transform(v);
+        }
+        t
+    }
+
+    /// Centre of gravity in the root frame: `Σ m_i T_i P_i / m` (section 4.1.1).
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// let c = r.model().center_of_mass(&vec![0.0; 12]).unwrap();
+    /// assert!(c.coords.iter().all(|v| v.is_finite()));
+    /// ```
+    pub fn center_of_mass(&self, q: &[f64]) -> Result<Point3<f64>, RobotError> {
+        self.check_q(q)?;
+        Ok(self.com_of(&self.fk_unchecked(q)))
+    }
+
+    pub(crate) fn com_of(&self, t: &[Isometry3<f64>]) -> Point3<f64> {
+        let mut s = Vector3::zeros();
+        for (l, ti) in self.links.iter().zip(t) {
+            s += (ti * l.com).coords * l.mass;
+        }
+        Point3::from(s / self.mass)
+    }
+}

@@ -1,0 +1,197 @@
+//! The `<stem>.footplan.json` sidecar: what a URDF does not say about walking.
+//!
+//! ```json
+//! {
+//!   "legs": {
+//!     "left":  { "foot": "l_foot", "joints": ["l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"] },
+//!     "right": { "foot": "r_foot", "joints": ["r_hip_yaw", "r_hip_roll", "r_hip_pitch", "r_knee", "r_ankle_pitch", "r_ankle_roll"] }
+//!   },
+//!   "sole": { "length": 0.18, "width": 0.10, "offset": [0.0, 0.0, -0.106] },
+//!   "postures": { "normal": { "knee": 0.9 }, "enhanced": { "knee": 1.5 } },
+//!   "swing_height": { "normal": 0.05, "enhanced": 0.12 },
+//!   "arm_links": ["l_upper_arm", "l_forearm", "r_upper_arm", "r_forearm"]
+//! }
+//! ```
+//! `sole` is optional when the foot links carry a `<collision><box>` (its bottom face is the
+//! sole); `postures`, `swing_height` and `arm_links` are optional with the defaults of
+//! [`Sidecar::default`].
+
+use serde::{Deserialize, Serialize};
+
+/// Parsed sidecar. See the module docs for the format.
+///
+/// ```
+/// let s = footplan_core::robot::Sidecar::from_json(r#"{"swing_height": {"normal": 0.04, "enhanced": 0.1}}"#, "x.json").unwrap();
+/// assert_eq!(s.swing_height.normal, 0.04);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sidecar {
+    /// The two legs; inferred from link names when absent.
+    #[serde(default)]
+    pub legs: Option<LegsSpec>,
+    /// The sole rectangle; read from the foot links' collision boxes when absent.
+    #[serde(default)]
+    pub sole: Option<SoleSpec>,
+    /// Posture definitions.
+    #[serde(default)]
+    pub postures: PosturesSpec,
+    /// Foot lift per posture.
+    #[serde(default)]
+    pub swing_height: SwingHeights,
+    /// Links whose collision boxes (or centres of mass) give arm span and arm height;
+    /// inferred from names containing "arm" or "hand" when absent.
+    #[serde(default)]
+    pub arm_links: Option<Vec<String>>,
+    /// Distance between sole centres in the normal stance; by default the distance at q = 0.
+    #[serde(default)]
+    pub stance_width: Option<f64>,
+}
+
+impl Default for Sidecar {
+    fn default() -> Self {
+        Self { legs: None, sole: None, postures: PosturesSpec::default(), swing_height: SwingHeights::default(), arm_links: None, stance_width: None }
+    }
+}
+
+/// Both legs.
+///
+/// ```
+/// let l: footplan_core::robot::LegsSpec = serde_json::from_str(
+///     r#"{"left": {"foot": "lf", "joints": []}, "right": {"foot": "rf", "joints": []}}"#).unwrap();
+/// assert_eq!(l.right.foot, "rf");
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LegsSpec {
+    /// Left leg.
+    pub left: LegSpec,
+    /// Right leg.
+    pub right: LegSpec,
+}
+
+/// One leg: foot link and its six joints from hip yaw to ankle roll.
+///
+/// ```
+/// let l: footplan_core::robot::LegSpec = serde_json::from_str(r#"{"foot": "lf", "joints": ["a"]}"#).unwrap();
+/// assert_eq!(l.joints.len(), 1);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LegSpec {
+    /// Foot link name.
+    pub foot: String,
+    /// Hip yaw, hip roll, hip pitch, knee pitch, ankle pitch, ankle roll (root to foot).
+    pub joints: Vec<String>,
+}
+
+/// Sole rectangle in the foot link frame.
+///
+/// ```
+/// let s: footplan_core::robot::SoleSpec = serde_json::from_str(r#"{"length": 0.2, "width": 0.1, "offset": [0, 0, -0.1]}"#).unwrap();
+/// assert_eq!(s.offset[2], -0.1);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SoleSpec {
+    /// Length along the foot (m).
+    pub length: f64,
+    /// Width across the foot (m).
+    pub width: f64,
+    /// Sole centre (on the floor) in the foot link frame (m).
+    pub offset: [f64; 3],
+}
+
+/// The two postures.
+///
+/// ```
+/// let p = footplan_core::robot::PosturesSpec::default();
+/// assert!(p.enhanced.knee > p.normal.knee);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PosturesSpec {
+    /// Normal walking posture: knee bent, hip straight (upper body upright).
+    pub normal: PostureSpec,
+    /// Enhanced posture: the hip lowered by bending the supporting knee and hip further.
+    pub enhanced: PostureSpec,
+}
+
+impl Default for PosturesSpec {
+    fn default() -> Self {
+        Self { normal: PostureSpec { knee: 0.6 }, enhanced: PostureSpec { knee: 1.2 } }
+    }
+}
+
+/// A posture: the knee bend (rad) of a leg standing straight under its hip; it fixes the
+/// pelvis height. The upper body stays upright; the hip pitch and ankle pitch compensate.
+///
+/// ```
+/// let p: footplan_core::robot::PostureSpec = serde_json::from_str(r#"{"knee": 0.7}"#).unwrap();
+/// assert_eq!(p.knee, 0.7);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PostureSpec {
+    /// Knee angle in radians (0 = straight).
+    pub knee: f64,
+}
+
+/// Swing-foot lift per posture (m).
+///
+/// ```
+/// assert_eq!(footplan_core::robot::SwingHeights::default().enhanced, 0.12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwingHeights {
+    /// Ordinary step.
+    pub normal: f64,
+    /// Stepping over.
+    pub enhanced: f64,
+}
+
+impl Default for SwingHeights {
+    fn default() -> Self {
+        Self { normal: 0.05, enhanced: 0.12 }
+    }
+}
+
+impl Sidecar {
+    /// Parses sidecar JSON; `source` names it in errors.
+    ///
+    /// ```
+    /// let e = footplan_core::robot::Sidecar::from_json("{", "s.json").unwrap_err();
+    /// assert!(e.to_string().contains("s.json"));
+    /// ```
+    pub fn from_json(json: &str, source: &str) -> Result<Self, super::RobotError> {
+        let s: Sidecar = serde_json::from_str(json).map_err(|e| super::RobotError::Sidecar {
+            source_name: source.to_string(),
+            message: super::error::one_line(&e.to_string()),
+        })?;
+        let bad = |m: String| Err(super::RobotError::Sidecar { source_name: source.to_string(), message: m });
+        for (name, k) in [("normal", s.postures.normal.knee), ("enhanced", s.postures.enhanced.knee)] {
+            if !(k.is_finite() && (0.0..std::f64::consts::PI).contains(&k)) {
+                return bad(format!("posture {name}: knee {k} must be in [0, π)"));
+            }
+        }
+        if s.postures.enhanced.knee <= s.postures.normal.knee {
+            return bad("the enhanced posture must bend the knee more than the normal one".into());
+        }
+        let h = s.swing_height;
+        if !(h.normal.is_finite() && h.normal > 0.0 && h.enhanced.is_finite() && h.enhanced > 0.0) {
+            return bad("swing heights must be finite and > 0".into());
+        }
+        if let Some(sole) = s.sole {
+            if !(sole.length.is_finite() && sole.length > 0.0 && sole.width.is_finite() && sole.width > 0.0 && sole.offset.iter().all(|v| v.is_finite())) {
+                return bad("sole length and width must be > 0 and the offset finite".into());
+            }
+        }
+        if let Some(w) = s.stance_width {
+            if !(w.is_finite() && w > 0.0) {
+                return bad(format!("stance_width {w} must be > 0"));
+            }
+        }
+        Ok(s)
+    }
+}
