@@ -24,9 +24,9 @@ __all__ = ["stepping_area", "plan", "CLASS_STYLES", "OBSTACLE_STYLES"]
 
 #: (label, face colour, hatch) per stepping-area class code, after Fig. 2 of the chapter.
 CLASS_STYLES = {
-    0: ("stable and reachable", "#f2d31b", "++"),
-    1: ("stable, joint-limited", "#3b73d9", "||"),
-    2: ("stable, on the other foot", "#d93b3b", "--"),
+    0: ("stable and reachable", "#f2d31b", "+"),
+    1: ("stable, joint-limited", "#3b73d9", "|"),
+    2: ("stable, on the other foot", "#d93b3b", "-"),
     3: ("unstable", "#e8e8e8", ""),
 }
 
@@ -139,8 +139,11 @@ def stepping_area(area: "SteppingArea", ax: Optional["Axes"] = None, legend: boo
     ax.set_xlabel("x, forward (m)")
     ax.set_ylabel("y, left (m)")
     ax.set_aspect("equal")
-    ax.set_xlim(_edges(xs)[0], _edges(xs)[-1])
-    ax.set_ylim(_edges(ys)[0], _edges(ys)[-1])
+    ex, ey = _edges(xs), _edges(ys)
+    pad = 0.01
+    ax.set_xlim(min(ex[0], -length / 2 - pad), max(ex[-1], length / 2 + pad))
+    ax.set_ylim(min(ey[0], side * stance - width / 2 - pad, -width / 2 - pad),
+                max(ey[-1], side * stance + width / 2 + pad, width / 2 + pad))
     return ax
 
 

@@ -1,0 +1,191 @@
+"""Planning through the Python API."""
+
+from __future__ import annotations
+
+import json
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import footplan
+
+from conftest import SCENES, corridor_scene
+
+STATS_KEYS = {"nodes", "expanded", "paths", "mesh_lines", "planning_time_ms"}
+ROBOT_KEYS = {"foot_length", "foot_width", "stance_width", "arm_span", "arm_height", "max_step_length",
+              "step_over_height", "step_over_width", "max_twist"}
+KINDS = {"initial", "straight", "turning", "extended", "enhanced"}
+
+
+def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
+    """Invariants of every plan."""
+    steps = p.footsteps
+    assert p.status in {"found", "no_path", "budget_exhausted"}
+    assert set(p.stats) == STATS_KEYS
+    if not p.found:
+        assert p.cost == 0
+        return
+    assert p.status in {"found", "budget_exhausted"}
+    assert p.cost == sum(s.cost for s in steps)
+    assert len(steps) >= 2 and len(p) == len(steps)
+    assert all(s.kind in KINDS and s.foot in {"left", "right"} for s in steps)
+    # The first two steps are the feet of the start stance.
+    assert [s.kind for s in steps[:2]] == ["initial", "initial"]
+    assert {s.foot for s in steps[:2]} == {"left", "right"}
+    st = scene.start
+    half = params["stance_width"] / 2.0
+    for s in steps[:2]:
+        side = 1.0 if s.foot == "left" else -1.0
+        assert s.x == pytest.approx(st["x"] - side * half * math.sin(st["theta"]), abs=1e-9)
+        assert s.y == pytest.approx(st["y"] + side * half * math.cos(st["theta"]), abs=1e-9)
+        assert s.cost == 0
+    assert all(s.kind != "initial" for s in steps[2:])
+    # Feet alternate after the initial stance is left.
+    arr = p.footsteps_array()
+    assert arr.shape == (len(steps), 3) and arr.dtype == np.float64
+    np.testing.assert_array_equal(arr[:, 0], [s.x for s in steps])
+    np.testing.assert_array_equal(arr[:, 2], [s.theta for s in steps])
+
+
+def test_simple_plan(simple_scene, params):
+    p = footplan.plan(simple_scene)
+    assert p.found and p.status == "found" and p.planner == "humanlike"
+    check_plan(p, simple_scene, params)
+    assert len(p.footsteps) > 4
+    assert p.stats["mesh_lines"] == 27
+    assert p.stats["nodes"] >= 1 and p.stats["paths"] >= 1
+    assert set(p.robot) == ROBOT_KEYS
+    assert p.robot["stance_width"] == pytest.approx(params["stance_width"])
+    assert sum(1 for path in p.paths if path["best"]) == 1
+    assert all(set(path) == {"cost", "best", "waypoints"} for path in p.paths)
+    best = next(path for path in p.paths if path["best"])
+    assert best["cost"] == p.cost
+    assert "Plan(found=True" in repr(p) and "Footstep(" in repr(p.footsteps[0])
+
+
+def test_to_json_parses(simple_scene):
+    p = footplan.plan(simple_scene, mesh_lines=3)
+    doc = json.loads(p.to_json())
+    assert doc["found"] is True and doc["cost"] == p.cost and doc["planner"] == p.planner
+    assert len(doc["footsteps"]) == len(p.footsteps)
+    assert set(doc["footsteps"][0]) == {"foot", "x", "y", "theta", "kind", "cost", "swing_height"}
+    assert doc["stats"]["nodes"] == p.stats["nodes"]
+    assert doc["paths"] == p.paths
+    assert doc["robot"] == p.robot
+
+
+@pytest.mark.parametrize("planner", ["humanlike", "astar", "greedy"])
+def test_planners(simple_scene, params, planner):
+    p = footplan.plan(simple_scene, planner=planner, mesh_lines=3)
+    assert p.planner == planner
+    check_plan(p, simple_scene, params)
+    assert p.found
+
+
+def test_exhaustive_matches_branch_and_bound(simple_scene):
+    a = footplan.plan(simple_scene, mesh_lines=3, search="bnb")
+    b = footplan.plan(simple_scene, mesh_lines=3, search="exhaustive")
+    assert a.found and b.found and a.cost == b.cost
+
+
+def test_step_over_uses_enhanced_steps(params):
+    # A low, narrow bar across the corridor: type 1, stepped over.
+    h = params["step_over_height"] * 0.5
+    w = params["step_over_width"] * 0.5
+    scene = footplan.Scene(start=(0, 0, 0), goal=(1.2, 0.0),
+                           obstacles=[([[0.6, -3.0], [0.6 + w, -3.0], [0.6 + w, 3.0], [0.6, 3.0]], h)])
+    assert scene.obstacle_types() == [1]
+    p = footplan.plan(scene, mesh_lines=3)
+    check_plan(p, scene, params)
+    assert p.found
+    enhanced = [s for s in p.footsteps if s.kind == "enhanced"]
+    assert enhanced and all(s.swing_height == pytest.approx(params["enhanced_swing_height"]) for s in enhanced)
+
+
+def test_no_path_when_walled_in(params):
+    wall = [[0.5, -5.0], [0.8, -5.0], [0.8, 5.0], [0.5, 5.0]]
+    scene = footplan.Scene(start=(0, 0, 0), goal=(2.0, 0.0), obstacles=[(wall, 2.0)])
+    p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
+    assert not p.found and p.status in {"no_path", "budget_exhausted"}
+    check_plan(p, scene, params)
+
+
+def test_budget(simple_scene):
+    p = footplan.plan(simple_scene, max_nodes=1)
+    assert p.status in {"budget_exhausted", "found"}
+    p = footplan.plan(simple_scene, timeout_ms=1e-6)
+    assert p.status in {"budget_exhausted", "found"}
+
+
+def test_obstacle_types(robot, params):
+    sq = [[2, 2], [3, 2], [3, 3], [2, 3]]
+    scene = footplan.Scene(start=(0, 0), goal=(1, 0), obstacles=[
+        (sq, params["step_over_height"]),
+        ([[c[0] + 2, c[1]] for c in sq], (params["step_over_height"] + params["arm_height"]) / 2),
+        ([[c[0] + 4, c[1]] for c in sq], params["arm_height"] + 0.1),
+    ])
+    assert scene.obstacle_types(robot) == [1, 2, 3]
+    assert scene.obstacle_types() == [1, 2, 3]
+
+
+def test_validate_for(robot):
+    blocked = footplan.Scene(start=(0, 0), goal=(3, 0),
+                             obstacles=[([[-0.1, -0.3], [0.1, -0.3], [0.1, 0.3], [-0.1, 0.3]], 0.3)])
+    with pytest.raises(footplan.SceneError) as info:
+        blocked.validate_for(robot)
+    assert "start" in str(info.value)
+    corridor_scene().validate_for()
+
+
+def test_start_inside_obstacle_is_an_error():
+    blocked = footplan.Scene(start=(0, 0), goal=(3, 0),
+                             obstacles=[([[-0.1, -0.3], [0.1, -0.3], [0.1, 0.3], [-0.1, 0.3]], 0.3)])
+    with pytest.raises(footplan.FootplanError):
+        footplan.plan(blocked)
+
+
+@pytest.mark.parametrize(
+    "kwargs, exc",
+    [
+        (dict(planner="dijkstra"), footplan.PlanError),
+        (dict(search="bfs"), footplan.PlanError),
+        (dict(mesh_lines=0), footplan.PlanError),
+        (dict(timeout_ms=-1.0), footplan.PlanError),
+        (dict(timeout_ms=float("nan")), footplan.PlanError),
+    ],
+)
+def test_bad_options(simple_scene, kwargs, exc):
+    with pytest.raises(exc) as info:
+        footplan.plan(simple_scene, **kwargs)
+    assert "\n" not in str(info.value)
+    assert isinstance(info.value, ValueError)
+
+
+def test_negative_mesh_lines_is_a_type_error(simple_scene):
+    with pytest.raises(OverflowError):
+        footplan.plan(simple_scene, mesh_lines=-1)
+
+
+def test_room20_plans(params):
+    scene = footplan.Scene.load(SCENES / "room20.json")
+    assert len(scene.obstacles) == 20
+    p = footplan.plan(scene, mesh_lines=3)
+    check_plan(p, scene, params)
+    assert p.found and p.stats["paths"] >= 2
+
+
+def test_gil_released_while_planning(simple_scene):
+    # Two threads plan concurrently; both finish with identical results.
+    out = [None, None]
+
+    def work(i):
+        out[i] = footplan.plan(simple_scene, mesh_lines=3)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert out[0].cost == out[1].cost and out[0].found

@@ -1,0 +1,72 @@
+"""Plotting smoke tests (Agg backend)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+
+import footplan  # noqa: E402
+from footplan import plot  # noqa: E402
+
+from conftest import SCENES  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _close():
+    yield
+    plt.close("all")
+
+
+@pytest.mark.parametrize("posture", ["normal", "enhanced"])
+@pytest.mark.parametrize("support", ["left", "right"])
+def test_stepping_area_plot(robot, posture, support, tmp_path):
+    area = footplan.stepping_area(robot, posture=posture, support=support)
+    ax = plot.stepping_area(area)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert len(labels) >= 4  # the four classes, and the outlines
+    assert ax.get_aspect() == 1.0
+    out = tmp_path / "area.png"
+    ax.figure.savefig(out)
+    assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_stepping_area_on_given_axes(robot):
+    fig, (a, b) = plt.subplots(1, 2)
+    assert plot.stepping_area(footplan.stepping_area(robot), ax=a, legend=False) is a
+    assert plot.stepping_area(footplan.stepping_area(robot, posture="enhanced"), ax=b) is b
+
+
+def test_plan_plot(tmp_path):
+    scene = footplan.Scene.load(SCENES / "room20.json")
+    p = footplan.plan(scene, mesh_lines=3)
+    ax = plot.plan(p, scene)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "best path" in labels and "start" in labels and "goal" in labels
+    assert "left foot" in labels and "right foot" in labels
+    assert len(ax.patches) >= len(scene.obstacles) + len(p.footsteps)
+    assert ax.get_aspect() == 1.0
+    out = tmp_path / "plan.png"
+    ax.figure.savefig(out)
+    assert out.stat().st_size > 1000
+
+
+def test_plan_plot_without_alternatives_and_no_plan():
+    wall = [[0.5, -5.0], [0.8, -5.0], [0.8, 5.0], [0.5, 5.0]]
+    scene = footplan.Scene(start=(0, 0, 0), goal=(2.0, 0.0, 0.0), obstacles=[(wall, 2.0)])
+    p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
+    ax = plot.plan(p, scene, alternatives=False)
+    assert "no plan" in ax.get_title()
+
+
+def test_type3_hatched():
+    scene = footplan.Scene.load(SCENES / "fig14_type3.json")
+    p = footplan.plan(scene, mesh_lines=3)
+    ax = plot.plan(p, scene)
+    types = scene.obstacle_types()
+    assert 3 in types
+    hatched = [patch for patch in ax.patches[: len(types)] if patch.get_hatch()]
+    assert len(hatched) == types.count(3)
