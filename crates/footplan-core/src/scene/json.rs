@@ -20,7 +20,7 @@ pub(super) fn parse(text: &str) -> Result<Scene, SceneError> {
     if text.trim().is_empty() {
         return Err(SceneError::Empty);
     }
-    let v: Value = serde_json::from_str(text).map_err(|e| SceneError::Json(one_line(&e.to_string())))?;
+    let v: Value = super::parse::parse_json(text).map_err(|e| SceneError::Json(one_line(&e)))?;
     from_value(&v)
 }
 
@@ -157,10 +157,10 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
     let mut first_with: HashMap<u32, usize> = HashMap::new();
     for (i, o) in list.iter().enumerate() {
         let p = obstacle(o, i)?;
-        if let Some(id) = p.id {
-            if let Some(first) = first_with.insert(id, i) {
-                return Err(SceneError::DuplicateId { id, first: format!("obstacles[{first}]"), second: format!("obstacles[{i}] (id {id})") });
-            }
+        if let Some(id) = p.id
+            && let Some(first) = first_with.insert(id, i)
+        {
+            return Err(SceneError::DuplicateId { id, first: format!("obstacles[{first}]"), second: format!("obstacles[{i}] (id {id})") });
         }
         parsed.push(p);
     }
@@ -224,11 +224,45 @@ impl From<&Scene> for FileScene {
     }
 }
 
+/// The shortest decimal that parses back to exactly `x` (the reader parses numbers with
+/// correct rounding, so this round-trips bit for bit); `null` for non-finite values.
+fn number_text(x: f64) -> String {
+    if x.is_finite() { format!("{x:?}") } else { "null".to_string() }
+}
+
+fn pose_text(x: f64, y: f64, theta: Option<f64>) -> String {
+    match theta {
+        Some(t) => format!(r#"{{"x": {}, "y": {}, "theta": {}}}"#, number_text(x), number_text(y), number_text(t)),
+        None => format!(r#"{{"x": {}, "y": {}}}"#, number_text(x), number_text(y)),
+    }
+}
+
 pub(super) fn write(s: &Scene) -> String {
-    // Serialising plain structs of numbers and strings cannot fail; non-finite numbers (only
-    // possible in a scene mutated after validation) come out as `null` and are then rejected
-    // by `from_json`.
-    serde_json::to_string_pretty(&FileScene::from(s)).unwrap_or_default()
+    let mut out = String::from("{\n");
+    if let Some(name) = &s.name {
+        // Serialising a string cannot fail.
+        let quoted = serde_json::to_string(name).unwrap_or_else(|_| "\"\"".to_string());
+        out.push_str(&format!("  \"name\": {quoted},\n"));
+    }
+    out.push_str(&format!("  \"start\": {},\n", pose_text(s.start.x, s.start.y, Some(s.start.theta))));
+    out.push_str(&format!("  \"goal\": {},\n", pose_text(s.goal.x, s.goal.y, s.goal.theta)));
+    if s.obstacles.is_empty() {
+        out.push_str("  \"obstacles\": []\n}\n");
+        return out;
+    }
+    out.push_str("  \"obstacles\": [\n");
+    for (i, o) in s.obstacles.iter().enumerate() {
+        let corners: Vec<String> = o.corners.iter().map(|c| format!("[{}, {}]", number_text(c.x), number_text(c.y))).collect();
+        let sep = if i + 1 == s.obstacles.len() { "" } else { "," };
+        out.push_str(&format!(
+            "    {{\"id\": {}, \"corners\": [{}], \"height\": {}}}{sep}\n",
+            o.id,
+            corners.join(", "),
+            number_text(o.height)
+        ));
+    }
+    out.push_str("  ]\n}\n");
+    out
 }
 
 #[cfg(test)]
@@ -279,6 +313,15 @@ mod tests {
         );
         let ids: Vec<u32> = parse(&text).unwrap().obstacles.iter().map(|o| o.id).collect();
         assert_eq!(ids, vec![2, 1, 4, 3, 5]);
+    }
+
+    #[test]
+    fn number_text_parses_back_exactly() {
+        for x in [0.0, -0.0, 1.0, 0.1, 1e-7, 123456.789, 0.9088565756040213, 0.30000000000000004, 41.682617194948804, 1e-300, -5e-324, 999999.9999999999] {
+            let t = number_text(x);
+            assert_eq!(super::super::parse::parse_json(&t).unwrap().as_f64().unwrap().to_bits(), x.to_bits(), "{x} -> {t}");
+        }
+        assert_eq!(number_text(f64::NAN), "null");
     }
 
     #[test]

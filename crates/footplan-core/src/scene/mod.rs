@@ -23,6 +23,7 @@
 
 mod json;
 mod obstacle;
+mod parse;
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -50,7 +51,8 @@ pub const GOAL_HEADINGS: usize = 32;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SceneError {
-    /// The text is not valid JSON (syntax error, truncation, nesting too deep).
+    /// The text is not valid JSON (syntax error, truncation, duplicate object key, number out
+    /// of range, nesting deeper than 128), with line and column.
     #[error("invalid scene JSON: {0}")]
     Json(String),
     /// The text is empty or whitespace only.

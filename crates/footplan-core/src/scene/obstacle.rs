@@ -431,7 +431,7 @@ pub(crate) fn check_outline(c: &[Point2<f64>; 4]) -> Result<[Point2<f64>; 4], St
         return Err("self-intersecting outline: edges 1-2 and 3-0 cross".to_string());
     }
     let area = signed_area(c);
-    if !(area.abs() > 0.0) {
+    if area.is_nan() || area.abs() <= 0.0 {
         return Err("degenerate outline: zero area".to_string());
     }
     if area > 0.0 { Ok(*c) } else { Ok([c[0], c[3], c[2], c[1]]) }
