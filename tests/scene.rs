@@ -740,3 +740,18 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn format_document_example_is_valid() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scene-format.md")).unwrap();
+    let start = doc.find("```json\n").unwrap() + "```json\n".len();
+    let end = start + doc[start..].find("```").unwrap();
+    let s = Scene::from_json(&doc[start..end]).unwrap();
+    assert_eq!(s.obstacles.iter().map(|o| o.id).collect::<Vec<_>>(), vec![1, 2, 7]);
+    assert!(!s.obstacles[1].is_convex());
+    assert_eq!(s.obstacles[2].corners[1], Point2::new(3.5, 0.0)); // clockwise input reversed
+    let p = WalkingParams::example();
+    let types: Vec<u8> = s.obstacles.iter().map(|o| o.classify(&p).number()).collect();
+    assert_eq!(types, vec![1, 2, 3]);
+    s.validate_for(&p).unwrap();
+}
