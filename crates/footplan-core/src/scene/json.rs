@@ -185,7 +185,7 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
 }
 
 #[derive(Serialize)]
-struct FilePose {
+pub(super) struct FilePose {
     x: f64,
     y: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -193,7 +193,7 @@ struct FilePose {
 }
 
 #[derive(Serialize)]
-struct FileObstacle {
+pub(super) struct FileObstacle {
     id: u32,
     corners: [[f64; 2]; 4],
     height: f64,
@@ -209,17 +209,25 @@ pub(super) struct FileScene {
     obstacles: Vec<FileObstacle>,
 }
 
+impl From<&Goal> for FilePose {
+    fn from(g: &Goal) -> FilePose {
+        FilePose { x: g.x, y: g.y, theta: g.theta }
+    }
+}
+
+impl From<&Obstacle> for FileObstacle {
+    fn from(o: &Obstacle) -> FileObstacle {
+        FileObstacle { id: o.id, corners: o.corners.map(|c| [c.x, c.y]), height: o.height }
+    }
+}
+
 impl From<&Scene> for FileScene {
     fn from(s: &Scene) -> FileScene {
         FileScene {
             name: s.name.clone(),
             start: FilePose { x: s.start.x, y: s.start.y, theta: Some(s.start.theta) },
-            goal: FilePose { x: s.goal.x, y: s.goal.y, theta: s.goal.theta },
-            obstacles: s
-                .obstacles
-                .iter()
-                .map(|o| FileObstacle { id: o.id, corners: o.corners.map(|c| [c.x, c.y]), height: o.height })
-                .collect(),
+            goal: FilePose::from(&s.goal),
+            obstacles: s.obstacles.iter().map(FileObstacle::from).collect(),
         }
     }
 }

@@ -407,19 +407,62 @@ impl Scene {
     }
 }
 
+/// Serialises in the scene file format (the same shape as [`Scene::to_json`]).
+///
+/// ```
+/// use footplan_core::scene::Scene;
+/// let s = Scene::from_json(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": []}"#).unwrap();
+/// let v = serde_json::to_value(&s).unwrap();
+/// assert_eq!(v["goal"]["x"], 1.0);
+/// ```
 impl serde::Serialize for Scene {
-    /// Serialises in the scene file format (the same shape as [`Scene::to_json`]).
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         json::FileScene::from(self).serialize(s)
     }
 }
 
+/// Deserialises from the scene file format with the same validation and messages as
+/// [`Scene::from_json`]. Numbers are only as exact as the outer deserializer parses them
+/// (`serde_json` without `float_roundtrip` may be one unit in the last place off); use
+/// [`Scene::from_json`] for bit-exact reading.
+///
+/// ```
+/// use footplan_core::scene::Scene;
+/// let s: Scene = serde_json::from_str(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 1, "y": 0}, "obstacles": []}"#).unwrap();
+/// assert_eq!(s.goal.x, 1.0);
+/// assert!(serde_json::from_str::<Scene>(r#"{"start": 1}"#).is_err());
+/// ```
 impl<'de> serde::Deserialize<'de> for Scene {
-    /// Deserialises from the scene file format with the same validation and messages as
-    /// [`Scene::from_json`].
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Scene, D::Error> {
         let v = serde_json::Value::deserialize(d)?;
         json::from_value(&v).map_err(serde::de::Error::custom)
+    }
+}
+
+/// Serialises as in the scene file: `{"id", "corners": [[x, y]; 4], "height"}`.
+///
+/// ```
+/// use footplan_core::scene::Obstacle;
+/// let o = Obstacle::new(2, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], 0.5).unwrap();
+/// let v = serde_json::to_value(&o).unwrap();
+/// assert_eq!(v["id"], 2);
+/// assert_eq!(v["corners"][2][0], 1.0);
+/// ```
+impl serde::Serialize for Obstacle {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        json::FileObstacle::from(self).serialize(s)
+    }
+}
+
+/// Serialises as in the scene file: `{"x", "y"}` plus `"theta"` when present.
+///
+/// ```
+/// let v = serde_json::to_value(footplan_core::scene::Goal::new(1.0, 2.0, None)).unwrap();
+/// assert!(v.get("theta").is_none());
+/// ```
+impl serde::Serialize for Goal {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        json::FilePose::from(self).serialize(s)
     }
 }
 
