@@ -1,1 +1,463 @@
-//! Collision meshes between stances, against a BVH of obstacle edges.
+//! Collision detection (section 5.2): the chapter's mesh of segments between a current and a
+//! destination stance, tested against a parry BVH of obstacle edges, plus the footprint
+//! queries (soles, swing sweeps, arms) every planner and every invariant test shares.
+//!
+//! Two BVHs are built once per scene: one over obstacle *edges* (for the mesh lines, ray casts
+//! with parry's `Segment`) and one over obstacle *outlines* (for sole and arm rectangles). No
+//! query loops over all obstacles.
+
+use nalgebra::{Point2, Vector2};
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::math::Vector as PVec;
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::query::{Ray, RayCast};
+use parry2d_f64::shape::Segment;
+
+use crate::geometry::{sole_corners, Pose2};
+use crate::robot::WalkingParams;
+use crate::scene::{Obstacle, ObstacleType, Scene};
+
+/// Where the mesh first meets an obstacle.
+///
+/// ```
+/// use footplan_core::collision::MeshHit;
+/// let h = MeshHit { obstacle: 0, distance: 0.5, point: nalgebra::Point2::new(0.5, 0.0), line: 13 };
+/// assert_eq!(h.obstacle, 0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshHit {
+    /// Index of the obstacle in the scene's obstacle list.
+    pub obstacle: usize,
+    /// Distance along the line of motion from the rear of the current stance to the hit.
+    pub distance: f64,
+    /// The intersection point on the floor.
+    pub point: Point2<f64>,
+    /// Index of the mesh line that hit (0 = rightmost foot line; arm lines follow the foot lines).
+    pub line: usize,
+}
+
+/// One obstacle edge, a BVH leaf.
+#[derive(Debug, Clone, Copy)]
+struct Edge {
+    seg: Segment,
+    obstacle: u32,
+}
+
+/// Collision world of one scene for one robot: obstacle types, edge and outline BVHs.
+///
+/// ```
+/// use footplan_core::collision::CollisionWorld;
+/// use footplan_core::geometry::Pose2;
+/// use footplan_core::robot::WalkingParams;
+/// use footplan_core::scene::Scene;
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":2,"y":0},
+///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}]}"#).unwrap();
+/// let world = CollisionWorld::new(&scene, &WalkingParams::example());
+/// let hit = world.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(2.0, 0.0, 0.0), 27).unwrap();
+/// assert_eq!(hit.obstacle, 0);
+/// assert!((hit.point.x - 1.0).abs() < 1e-9);
+/// ```
+#[derive(Debug)]
+pub struct CollisionWorld {
+    params: WalkingParams,
+    obstacles: Vec<Obstacle>,
+    types: Vec<ObstacleType>,
+    edges: Vec<Edge>,
+    edge_bvh: Bvh,
+    outline_bvh: Bvh,
+}
+
+fn pv(p: &Point2<f64>) -> PVec {
+    PVec::new(p.x, p.y)
+}
+
+fn aabb_of(points: &[Point2<f64>]) -> Aabb {
+    let (mut lo, mut hi) = (PVec::new(f64::INFINITY, f64::INFINITY), PVec::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+    for p in points {
+        lo = lo.min(pv(p));
+        hi = hi.max(pv(p));
+    }
+    Aabb::new(lo, hi)
+}
+
+impl CollisionWorld {
+    /// Builds the BVHs for `scene`'s obstacles and classifies them for `params`.
+    ///
+    /// ```
+    /// use footplan_core::collision::CollisionWorld;
+    /// use footplan_core::scene::Scene;
+    /// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// let w = CollisionWorld::new(&scene, &footplan_core::robot::WalkingParams::example());
+    /// assert_eq!(w.obstacles().len(), 0);
+    /// ```
+    pub fn new(scene: &Scene, params: &WalkingParams) -> Self {
+        let obstacles = scene.obstacles.clone();
+        let types = obstacles.iter().map(|o| o.classify(params)).collect();
+        let mut edges = Vec::with_capacity(obstacles.len() * 4);
+        let mut edge_boxes = Vec::with_capacity(obstacles.len() * 4);
+        let mut outline_boxes = Vec::with_capacity(obstacles.len());
+        for (i, o) in obstacles.iter().enumerate() {
+            for k in 0..4 {
+                let a = o.corners[k];
+                let b = o.corners[(k + 1) % 4];
+                edges.push(Edge { seg: Segment::new(pv(&a), pv(&b)), obstacle: i as u32 });
+                edge_boxes.push(aabb_of(&[a, b]));
+            }
+            outline_boxes.push(aabb_of(&o.corners));
+        }
+        let edge_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &edge_boxes);
+        let outline_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &outline_boxes);
+        Self { params: *params, obstacles, types, edges, edge_bvh, outline_bvh }
+    }
+
+    /// The walking parameters the world was built for.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams};
+    /// # let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// assert_eq!(w.params().foot_length, WalkingParams::example().foot_length);
+    /// ```
+    pub fn params(&self) -> &WalkingParams {
+        &self.params
+    }
+
+    /// The obstacles, in scene order.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams};
+    /// # let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// assert!(CollisionWorld::new(&s, &WalkingParams::example()).obstacles().is_empty());
+    /// ```
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// The type (section 5.1) of obstacle `index`.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::{Scene, ObstacleType}, robot::WalkingParams};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,1],[1.2,1],[1.2,1.2],[1,1.2]],"height":0.05}]}"#).unwrap();
+    /// assert_eq!(CollisionWorld::new(&s, &WalkingParams::example()).obstacle_type(0), ObstacleType::StepOver);
+    /// ```
+    pub fn obstacle_type(&self, index: usize) -> ObstacleType {
+        self.types[index]
+    }
+
+    /// The chapter's collision mesh between two body poses (section 5.2, Fig. 7).
+    ///
+    /// `from` and `to` are body-centre poses whose heading is the line of motion. The gallery
+    /// runs from the rear edge of the stance at `from` to the front edge of the stance at `to`;
+    /// `lines` equidistant segments (odd, ≥ 3) span the double-support width, and further
+    /// lines out to the arms' ends (same spacing, at least one each side) count only type-3
+    /// obstacles. Returns the nearest intersection along the line of motion.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,0.4],[1.2,0.4],[1.2,0.6],[1,0.6]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// // Off to the side of the feet and too low for the arms: no hit.
+    /// assert!(w.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(3.0, 0.0, 0.0), 27).is_none());
+    /// ```
+    pub fn mesh_first_hit(&self, from: &Pose2, to: &Pose2, lines: usize) -> Option<MeshHit> {
+        let p = &self.params;
+        let lines = lines.max(2);
+        let heading = Pose2::new(from.x, from.y, from.theta);
+        let e = heading.forward();
+        let n = heading.left();
+        let half = p.foot_length / 2.0;
+        let start = from.position() - e * half;
+        let end = to.position() + e * half;
+        let feet_half = (p.stance_width + p.foot_width) / 2.0;
+        let spacing = 2.0 * feet_half / (lines - 1) as f64;
+        let arm_half = p.arm_span / 2.0;
+        let arm_lines = if arm_half > feet_half + 1e-9 { ((arm_half - feet_half) / spacing).ceil().max(1.0) as usize } else { 0 };
+        let mut best: Option<MeshHit> = None;
+        let cast = |offset: f64, line: usize, tall_only: bool, best: &mut Option<MeshHit>| {
+            let a = start + n * offset;
+            let b = end + n * offset;
+            let dir = b - a;
+            let len = dir.norm();
+            if len <= 0.0 {
+                return;
+            }
+            let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));
+            let max_toi = best.map_or(1.0, |h| (h.distance / len).min(1.0));
+            let hit = self.edge_bvh.cast_ray(&ray, max_toi, |leaf, so_far| {
+                let edge = &self.edges[leaf as usize];
+                if tall_only && self.types[edge.obstacle as usize] != ObstacleType::Tall {
+                    return None;
+                }
+                edge.seg.cast_local_ray(&ray, so_far, true)
+            });
+            if let Some((leaf, toi)) = hit {
+                let d = toi * len;
+                if best.is_none_or(|h| d < h.distance) {
+                    *best = Some(MeshHit {
+                        obstacle: self.edges[leaf as usize].obstacle as usize,
+                        distance: d,
+                        point: a + dir * toi,
+                        line,
+                    });
+                }
+            }
+        };
+        for i in 0..lines {
+            cast(-feet_half + spacing * i as f64, i, false, &mut best);
+        }
+        for k in 1..=arm_lines {
+            let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
+            cast(-off, lines + 2 * (k - 1), true, &mut best);
+            cast(off, lines + 2 * (k - 1) + 1, true, &mut best);
+        }
+        best
+    }
+
+    /// The lowest-index obstacle whose outline overlaps the convex polygon `poly` (positive-area
+    /// overlap) and passes `filter`, if any. BVH-pruned: only obstacles whose bounding box meets
+    /// the polygon's are tested exactly.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::{Pose2, sole_corners}};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let sole = sole_corners(&Pose2::new(1.1, 0.0, 0.0), 0.2, 0.1);
+    /// assert_eq!(w.first_overlap(&sole, |_| true), Some(0));
+    /// assert_eq!(w.first_overlap(&sole, |i| i != 0), None);
+    /// ```
+    pub fn first_overlap(&self, poly: &[Point2<f64>], filter: impl Fn(usize) -> bool) -> Option<usize> {
+        let bb = aabb_of(poly);
+        let mut best: Option<usize> = None;
+        for leaf in self.outline_bvh.intersect_aabb(&bb) {
+            let i = leaf as usize;
+            if best.is_some_and(|b| b <= i) || !filter(i) {
+                continue;
+            }
+            if self.obstacles[i].overlaps_polygon(poly) {
+                best = Some(i);
+            }
+        }
+        best
+    }
+
+    /// Calls `f` with every obstacle index whose outline overlaps the convex polygon `poly`
+    /// (in no particular order).
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::{Pose2, sole_corners}};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let mut n = 0;
+    /// w.for_each_overlap(&sole_corners(&Pose2::new(1.1, 0.0, 0.0), 0.2, 0.1), |_| n += 1);
+    /// assert_eq!(n, 1);
+    /// ```
+    pub fn for_each_overlap(&self, poly: &[Point2<f64>], mut f: impl FnMut(usize)) {
+        let bb = aabb_of(poly);
+        for leaf in self.outline_bvh.intersect_aabb(&bb) {
+            let i = leaf as usize;
+            if self.obstacles[i].overlaps_polygon(poly) {
+                f(i);
+            }
+        }
+    }
+
+    /// The lowest-index obstacle a sole at `pose` overlaps, if any.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// assert_eq!(w.sole_overlap(&Pose2::new(1.05, 0.0, 0.3)), Some(0));
+    /// assert_eq!(w.sole_overlap(&Pose2::new(0.5, 0.0, 0.0)), None);
+    /// ```
+    pub fn sole_overlap(&self, pose: &Pose2) -> Option<usize> {
+        let sole = sole_corners(pose, self.params.foot_length, self.params.foot_width);
+        self.first_overlap(&sole, |_| true)
+    }
+
+    /// The convex region swept by a sole moving from `from` to `to` (hull of both soles).
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// # let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let hull = w.swing_hull(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(0.3, 0.0, 0.0));
+    /// assert_eq!(hull.len(), 4);
+    /// ```
+    pub fn swing_hull(&self, from: &Pose2, to: &Pose2) -> Hull8 {
+        let a = sole_corners(from, self.params.foot_length, self.params.foot_width);
+        let b = sole_corners(to, self.params.foot_length, self.params.foot_width);
+        let mut pts = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]];
+        Hull8::of(&mut pts)
+    }
+
+    /// The arms' footprint at a stance: a rectangle `arm_span` wide and one sole long, centred
+    /// on the midpoint of the two soles and aligned with their mean heading.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// # let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let arms = w.arm_box(&Pose2::new(0.0, 0.08, 0.0), &Pose2::new(0.0, -0.08, 0.0));
+    /// assert!((arms[1].y - WalkingParams::example().arm_span / 2.0).abs() < 1e-12);
+    /// ```
+    pub fn arm_box(&self, left: &Pose2, right: &Pose2) -> [Point2<f64>; 4] {
+        let body = stance_body(left, right);
+        sole_corners(&body, self.params.foot_length, self.params.arm_span)
+    }
+
+    /// The lowest-index type-3 obstacle the arms overlap at a stance, if any.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[-0.1,0.2],[0.1,0.2],[0.1,0.4],[-0.1,0.4]],"height":1.0}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// assert_eq!(w.arms_overlap(&Pose2::new(0.0, 0.08, 0.0), &Pose2::new(0.0, -0.08, 0.0)), Some(0));
+    /// ```
+    pub fn arms_overlap(&self, left: &Pose2, right: &Pose2) -> Option<usize> {
+        let arms = self.arm_box(left, right);
+        self.first_overlap(&arms, |i| self.types[i] == ObstacleType::Tall)
+    }
+}
+
+/// Body pose of a stance: midpoint of the two sole centres, mean heading.
+///
+/// ```
+/// use footplan_core::collision::stance_body;
+/// use footplan_core::geometry::Pose2;
+/// let b = stance_body(&Pose2::new(0.0, 0.08, 0.2), &Pose2::new(0.0, -0.08, 0.0));
+/// assert!((b.theta - 0.1).abs() < 1e-12 && b.y.abs() < 1e-12);
+/// ```
+pub fn stance_body(left: &Pose2, right: &Pose2) -> Pose2 {
+    let d = crate::geometry::wrap_angle(left.theta - right.theta);
+    Pose2::new(
+        (left.x + right.x) / 2.0,
+        (left.y + right.y) / 2.0,
+        crate::geometry::wrap_angle(right.theta + d / 2.0),
+    )
+}
+
+/// A convex hull of at most eight points (two soles), stored inline so the search never
+/// allocates for it. Dereferences to the counter-clockwise vertex slice.
+///
+/// ```
+/// use footplan_core::collision::Hull8;
+/// use nalgebra::Point2;
+/// let mut p = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.5, 0.2), Point2::new(1.0, 1.0),
+///              Point2::new(0.0, 1.0), Point2::new(0.5, 0.5), Point2::new(0.2, 0.2), Point2::new(0.9, 0.9)];
+/// assert_eq!(Hull8::of(&mut p).len(), 4);
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct Hull8 {
+    pts: [Point2<f64>; 17],
+    len: usize,
+}
+
+impl Hull8 {
+    /// Monotone-chain hull of `pts` (sorted in place); collinear points dropped.
+    ///
+    /// ```
+    /// # use footplan_core::collision::Hull8;
+    /// # use nalgebra::Point2;
+    /// let mut p = [Point2::new(0.0, 0.0); 8];
+    /// p[1] = Point2::new(1.0, 0.0);
+    /// p[2] = Point2::new(0.0, 1.0);
+    /// assert_eq!(Hull8::of(&mut p).len(), 3);
+    /// ```
+    pub fn of(pts: &mut [Point2<f64>; 8]) -> Hull8 {
+        pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+        let cross = |o: &Point2<f64>, a: &Point2<f64>, b: &Point2<f64>| -> f64 {
+            let u: Vector2<f64> = a - o;
+            let v: Vector2<f64> = b - o;
+            u.x * v.y - u.y * v.x
+        };
+        let mut h = Hull8 { pts: [Point2::origin(); 17], len: 0 };
+        for pass in 0..2 {
+            let start = h.len;
+            for k in 0..8 {
+                let p = if pass == 0 { pts[k] } else { pts[7 - k] };
+                while h.len >= start + 2 && cross(&h.pts[h.len - 2], &h.pts[h.len - 1], &p) <= 1e-15 {
+                    h.len -= 1;
+                }
+                h.pts[h.len] = p;
+                h.len += 1;
+            }
+            h.len -= 1;
+        }
+        h
+    }
+}
+
+impl std::ops::Deref for Hull8 {
+    type Target = [Point2<f64>];
+    fn deref(&self) -> &[Point2<f64>] {
+        &self.pts[..self.len]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(obstacles: &str) -> Scene {
+        Scene::from_json(&format!(r#"{{"start":{{"x":0,"y":0}},"goal":{{"x":5,"y":0}},"obstacles":[{obstacles}]}}"#))
+            .expect("test scene parses")
+    }
+
+    #[test]
+    fn three_lines_miss_what_27_lines_catch() {
+        // A thin post between the centre line and a body-end line.
+        let s = scene(r#"{"id":1,"corners":[[1,0.06],[1.02,0.06],[1.02,0.08],[1,0.08]],"height":0.3}"#);
+        let w = CollisionWorld::new(&s, &WalkingParams::example());
+        let a = Pose2::new(0.0, 0.0, 0.0);
+        let b = Pose2::new(3.0, 0.0, 0.0);
+        assert!(w.mesh_first_hit(&a, &b, 3).is_none());
+        assert_eq!(w.mesh_first_hit(&a, &b, 27).map(|h| h.obstacle), Some(0));
+    }
+
+    #[test]
+    fn nearest_obstacle_wins() {
+        let s = scene(
+            r#"{"id":1,"corners":[[2,-0.1],[2.2,-0.1],[2.2,0.1],[2,0.1]],"height":0.3},
+               {"id":2,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}"#,
+        );
+        let w = CollisionWorld::new(&s, &WalkingParams::example());
+        let h = w.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(4.0, 0.0, 0.0), 27).expect("hit");
+        assert_eq!(h.obstacle, 1);
+    }
+
+    #[test]
+    fn arm_band_sees_only_tall_obstacles() {
+        let p = WalkingParams::example();
+        let y = (p.stance_width + p.foot_width) / 2.0 + 0.03;
+        for (height, expect) in [(0.3, None), (1.0, Some(0))] {
+            let s = scene(&format!(r#"{{"id":1,"corners":[[1,{y}],[1.1,{y}],[1.1,{}],[1,{}]],"height":{height}}}"#, y + 0.5, y + 0.5));
+            let w = CollisionWorld::new(&s, &p);
+            let h = w.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(3.0, 0.0, 0.0), 27);
+            assert_eq!(h.map(|h| h.obstacle), expect, "height {height}");
+        }
+    }
+
+    #[test]
+    fn rotated_line_of_motion() {
+        let s = scene(r#"{"id":1,"corners":[[-0.1,1],[0.1,1],[0.1,1.2],[-0.1,1.2]],"height":0.3}"#);
+        let w = CollisionWorld::new(&s, &WalkingParams::example());
+        let th = std::f64::consts::FRAC_PI_2;
+        let h = w.mesh_first_hit(&Pose2::new(0.0, 0.0, th), &Pose2::new(0.0, 3.0, th), 27).expect("hit");
+        assert!((h.point.y - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn hull_of_two_soles() {
+        let s = scene("");
+        let w = CollisionWorld::new(&s, &WalkingParams::example());
+        let h = w.swing_hull(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(0.2, 0.1, 0.3));
+        assert!(h.len() >= 5 && h.len() <= 8);
+    }
+}

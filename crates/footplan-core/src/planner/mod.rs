@@ -1,8 +1,20 @@
-//! The human-like footstep planner (sections 3–5 of the chapter) and the plan types shared
-//! with the baseline planners.
+//! Footstep planners: the human-like planner of the chapter (sections 3–5), and the shared
+//! plan types and options. The A* / greedy baseline lives in [`crate::baseline`] and is
+//! reached through the same [`plan`] entry point.
 
+mod humanlike;
+mod steps;
 mod types;
+
+use std::str::FromStr;
+
+pub use steps::Stance;
 pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
+
+use crate::geometry::Foot;
+use crate::geometry::Pose2;
+use crate::robot::WalkingParams;
+use crate::scene::Scene;
 
 /// Errors from planner configuration.
 ///
@@ -16,4 +28,210 @@ pub enum PlanError {
     /// An option is out of range.
     #[error("invalid planner option: {0}")]
     Config(String),
+}
+
+/// Which planner to run.
+///
+/// ```
+/// use footplan_core::planner::PlannerKind;
+/// assert_eq!("astar".parse::<PlannerKind>().unwrap(), PlannerKind::AStar);
+/// assert!("dijkstra".parse::<PlannerKind>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PlannerKind {
+    /// The chapter's human-like planner.
+    #[default]
+    HumanLike,
+    /// Kuffner/Chestnutt-style A* over a fixed set of footstep placements.
+    AStar,
+    /// Greedy best-first variant of the same (Kuffner 2001).
+    Greedy,
+}
+
+impl PlannerKind {
+    /// Name used on the command line and in the plan JSON.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::planner::PlannerKind::HumanLike.name(), "humanlike");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerKind::HumanLike => "humanlike",
+            PlannerKind::AStar => "astar",
+            PlannerKind::Greedy => "greedy",
+        }
+    }
+}
+
+impl FromStr for PlannerKind {
+    type Err = PlanError;
+    fn from_str(s: &str) -> Result<Self, PlanError> {
+        match s {
+            "humanlike" => Ok(PlannerKind::HumanLike),
+            "astar" => Ok(PlannerKind::AStar),
+            "greedy" => Ok(PlannerKind::Greedy),
+            other => Err(PlanError::Config(format!("planner must be humanlike, astar or greedy, got {other:?}"))),
+        }
+    }
+}
+
+/// How the human-like planner searches its tree.
+///
+/// ```
+/// use footplan_core::planner::SearchMode;
+/// assert_eq!("exhaustive".parse::<SearchMode>().unwrap(), SearchMode::Exhaustive);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SearchMode {
+    /// Depth-first, pruning branches whose cost so far plus an admissible bound cannot beat
+    /// the best path found: the same best path as `Exhaustive`, far fewer nodes.
+    #[default]
+    BranchAndBound,
+    /// The chapter's plain exhaustive depth-first search (section 5.7): every alternative.
+    Exhaustive,
+}
+
+impl FromStr for SearchMode {
+    type Err = PlanError;
+    fn from_str(s: &str) -> Result<Self, PlanError> {
+        match s {
+            "bnb" | "branch-and-bound" => Ok(SearchMode::BranchAndBound),
+            "exhaustive" => Ok(SearchMode::Exhaustive),
+            other => Err(PlanError::Config(format!("search must be bnb or exhaustive, got {other:?}"))),
+        }
+    }
+}
+
+/// Planner options. `Default` gives the chapter's 27-line mesh and branch-and-bound search.
+///
+/// ```
+/// let o = footplan_core::planner::PlanOptions::default();
+/// assert_eq!(o.mesh_lines, 27);
+/// assert!(o.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanOptions {
+    /// Which planner runs.
+    pub planner: PlannerKind,
+    /// Collision-mesh lines across the feet (odd, ≥ 3; section 5.2).
+    pub mesh_lines: usize,
+    /// Tree search of the human-like planner.
+    pub search: SearchMode,
+    /// Stop after generating this many footsteps (tree nodes or search states).
+    pub max_nodes: Option<usize>,
+    /// Stop after this many milliseconds of planning.
+    pub timeout_ms: Option<f64>,
+    /// Extra distance kept from obstacles by soles and pivots, metres.
+    pub clearance: f64,
+    /// How close the final body centre must be to the goal, metres.
+    pub goal_tolerance: f64,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        Self {
+            planner: PlannerKind::HumanLike,
+            mesh_lines: 27,
+            search: SearchMode::BranchAndBound,
+            max_nodes: Some(5_000_000),
+            timeout_ms: None,
+            clearance: 0.01,
+            goal_tolerance: 0.02,
+        }
+    }
+}
+
+impl PlanOptions {
+    /// Checks ranges: odd mesh lines ≥ 3 (at most 1001), positive budgets, sane clearances.
+    ///
+    /// ```
+    /// let mut o = footplan_core::planner::PlanOptions::default();
+    /// o.mesh_lines = 4;
+    /// assert!(o.validate().unwrap_err().to_string().contains("mesh_lines"));
+    /// ```
+    pub fn validate(&self) -> Result<(), PlanError> {
+        if self.mesh_lines < 3 || self.mesh_lines % 2 == 0 || self.mesh_lines > 1001 {
+            return Err(PlanError::Config(format!("mesh_lines must be an odd number from 3 to 1001, got {}", self.mesh_lines)));
+        }
+        if self.max_nodes == Some(0) {
+            return Err(PlanError::Config("max_nodes must be at least 1".into()));
+        }
+        if let Some(t) = self.timeout_ms
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(PlanError::Config(format!("timeout_ms must be a positive number, got {t}")));
+        }
+        if !(self.clearance.is_finite() && (0.0..=0.5).contains(&self.clearance)) {
+            return Err(PlanError::Config(format!("clearance must be within [0, 0.5] m, got {}", self.clearance)));
+        }
+        if !(self.goal_tolerance.is_finite() && self.goal_tolerance > 0.0 && self.goal_tolerance <= 1.0) {
+            return Err(PlanError::Config(format!("goal_tolerance must be within (0, 1] m, got {}", self.goal_tolerance)));
+        }
+        Ok(())
+    }
+}
+
+/// What a planner needs of a robot: its walking parameters and a test of whether a swing-foot
+/// placement lies in the usable stepping area. Implemented by [`crate::robot::Robot`] (the
+/// real kinematic and stability analysis) and by [`WalkingParams`] (a parametric stand-in).
+///
+/// ```
+/// use footplan_core::planner::StepModel;
+/// use footplan_core::geometry::{Foot, Pose2};
+/// let p = footplan_core::robot::WalkingParams::example();
+/// assert!(p.is_usable_step(false, Foot::Left, &Pose2::new(0.1, -p.stance_width, 0.0)));
+/// assert!(!p.is_usable_step(false, Foot::Left, &Pose2::new(-0.1, -p.stance_width, 0.0)));
+/// ```
+pub trait StepModel: Sync {
+    /// Walking parameters derived from the model.
+    fn params(&self) -> &WalkingParams;
+    /// True when the swing sole may land at `swing` (its pose in the `support` sole's frame),
+    /// in the enhanced posture if `enhanced`, else the normal one.
+    fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool;
+}
+
+impl StepModel for WalkingParams {
+    fn params(&self) -> &WalkingParams {
+        self
+    }
+
+    /// Forward and outward of the normal placement, within the reach disc of the posture,
+    /// twist at most `max_twist`.
+    fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool {
+        let tol = 1e-6;
+        let outward = -support.side() * swing.y - self.stance_width;
+        let reach = if enhanced { self.enhanced_reach } else { self.max_step_length };
+        swing.x >= -tol
+            && outward >= -tol
+            && swing.theta.abs() <= self.max_twist + tol
+            && (swing.x * swing.x + outward * outward).sqrt() <= reach + tol
+    }
+}
+
+/// Plans footsteps through `scene` for the robot described by `model`.
+///
+/// Validates the options and the scene against the robot (start and goal stances clear of
+/// obstacles) first; a plan that is not found is still `Ok` with `found == false`.
+///
+/// ```
+/// use footplan_core::planner::{plan, PlanOptions};
+/// use footplan_core::scene::Scene;
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":2,"y":0},
+///   "obstacles":[{"id":1,"corners":[[1,-0.2],[1.3,-0.2],[1.3,0.2],[1,0.2]],"height":0.3}]}"#).unwrap();
+/// let params = footplan_core::robot::WalkingParams::example();
+/// let p = plan(&scene, &params, &PlanOptions::default()).unwrap();
+/// assert!(p.found);
+/// assert_eq!(p.cost, p.footsteps.iter().map(|f| f.cost).sum::<u32>());
+/// ```
+pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
+    opts.validate()?;
+    model.params().validate().map_err(PlanError::Config)?;
+    scene.validate_for(model.params())?;
+    let plan = match opts.planner {
+        PlannerKind::HumanLike => humanlike::plan(scene, model, opts),
+        kind => {
+            return Err(PlanError::Config(format!("planner {} is not available in this build", kind.name())).into());
+        }
+    };
+    Ok(plan)
 }

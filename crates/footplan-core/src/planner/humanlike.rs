@@ -1,0 +1,629 @@
+//! The human-like planner (sections 3 and 5): try the straight line; when an obstacle hinders
+//! it, branch into dodging it on the right, on the left and — for low, thin obstacles —
+//! stepping over it; check every leg again; prune paths that meet an obstacle twice; keep only
+//! the cheapest of alternatives converging on a pivot; pick the cheapest complete path.
+//!
+//! The tree lives in an arena: nodes, footsteps and obstacle histories are indices into three
+//! vectors, so expanding a node allocates nothing.
+
+use std::time::Instant;
+
+use nalgebra::{Point2, Vector2};
+
+use crate::collision::CollisionWorld;
+use crate::geometry::{convex_overlap, cross, sole_corners, wrap_angle, Foot, Pose2};
+use crate::planner::steps::{self, LegFail, Line, Stance};
+use crate::planner::{
+    AlternativePath, Footstep, Plan, PlanOptions, PlanStats, PlanStatus, SearchMode, StepKind, StepModel,
+};
+use crate::robot::WalkingParams;
+use crate::scene::{ObstacleType, Scene};
+
+const NONE: u32 = u32::MAX;
+/// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
+/// the native stack whatever the scene.
+const MAX_DEPTH: u32 = 192;
+/// Most alternatives reported in `Plan::paths` (all are counted in the stats).
+const MAX_REPORTED_PATHS: usize = 4096;
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    parent: u32,
+    stance: Stance,
+    cost: u32,
+    steps_start: u32,
+    steps_end: u32,
+    /// Head of this path's obstacle history (index into `hist`).
+    hist: u32,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct HistEntry {
+    obstacle: u32,
+    next: u32,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Bound {
+    /// Bound on the complete path's cost.
+    Global,
+    /// Bound inside the sub-search for the cheapest way to a pivot (index into `groups`).
+    Group(usize),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Target {
+    point: Point2<f64>,
+    is_goal: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Clear,
+    Blocked(usize),
+    Infeasible,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Side {
+    Right,
+    Left,
+}
+
+struct Search<'a> {
+    world: &'a CollisionWorld,
+    model: &'a dyn StepModel,
+    p: WalkingParams,
+    opts: &'a PlanOptions,
+    goal: Point2<f64>,
+    goal_theta: Option<f64>,
+    nodes: Vec<Node>,
+    steps: Vec<Footstep>,
+    hist: Vec<HistEntry>,
+    scratch: Vec<Footstep>,
+    arrivals: Vec<u32>,
+    groups: Vec<(Point2<f64>, u32)>,
+    complete: Vec<u32>,
+    best: Option<u32>,
+    legs: usize,
+    generated: usize,
+    budget_hit: bool,
+    started: Instant,
+}
+
+/// Runs the human-like planner. Called through [`crate::planner::plan`].
+pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> Plan {
+    let started = Instant::now();
+    let p = *model.params();
+    let world = CollisionWorld::new(scene, &p);
+    let start = Stance::from_body(&scene.start, p.stance_width);
+    let mut s = Search {
+        world: &world,
+        model,
+        p,
+        opts,
+        goal: scene.goal.position(),
+        goal_theta: scene.goal.theta,
+        nodes: Vec::with_capacity(256),
+        steps: Vec::with_capacity(4096),
+        hist: Vec::with_capacity(256),
+        scratch: Vec::with_capacity(256),
+        arrivals: Vec::with_capacity(64),
+        groups: Vec::with_capacity(32),
+        complete: Vec::with_capacity(64),
+        best: None,
+        legs: 0,
+        generated: 0,
+        budget_hit: false,
+        started,
+    };
+    s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
+    let goal = Target { point: s.goal, is_goal: true };
+    s.reach(0, goal, NONE, Bound::Global, 0);
+    s.finish(scene, start, started)
+}
+
+impl Search<'_> {
+    fn out_of_budget(&mut self) -> bool {
+        if self.budget_hit {
+            return true;
+        }
+        if self.opts.max_nodes.is_some_and(|m| self.generated >= m) {
+            self.budget_hit = true;
+        } else if let Some(t) = self.opts.timeout_ms
+            && self.legs % 16 == 0
+            && self.started.elapsed().as_secs_f64() * 1e3 > t
+        {
+            self.budget_hit = true;
+        }
+        self.budget_hit
+    }
+
+    fn hist_contains(&self, mut h: u32, obstacle: usize) -> bool {
+        while h != NONE {
+            let e = self.hist[h as usize];
+            if e.obstacle as usize == obstacle {
+                return true;
+            }
+            h = e.next;
+        }
+        false
+    }
+
+    fn push_hist(&mut self, h: u32, obstacle: usize) -> u32 {
+        self.hist.push(HistEntry { obstacle: obstacle as u32, next: h });
+        (self.hist.len() - 1) as u32
+    }
+
+    /// Admissible lower bound on the cost from `from` to `to`: each step costs at least 1 and
+    /// moves the body centre at most one maximum step length.
+    fn lower_bound(&self, from: &Pose2, to: &Point2<f64>) -> u32 {
+        let d = (to - from.position()).norm() - self.opts.goal_tolerance;
+        if d <= 0.0 { 0 } else { (d / self.p.max_step_length).ceil().min(u32::MAX as f64 / 2.0) as u32 }
+    }
+
+    fn pruned_by_bound(&self, node: &Node, bound: Bound) -> bool {
+        if self.opts.search != SearchMode::BranchAndBound {
+            return false;
+        }
+        let body = node.stance.body();
+        match bound {
+            Bound::Global => match self.best {
+                Some(b) => node.cost + self.lower_bound(&body, &self.goal) >= self.nodes[b as usize].cost,
+                None => false,
+            },
+            Bound::Group(g) => {
+                let (target, best) = self.groups[g];
+                best != NONE && node.cost + self.lower_bound(&body, &target) >= best
+            }
+        }
+    }
+
+    /// Explores every way from node `from` to `target`, recording arrivals.
+    fn reach(&mut self, from: u32, target: Target, hist: u32, bound: Bound, depth: u32) {
+        if depth > MAX_DEPTH || self.out_of_budget() {
+            return;
+        }
+        let node = self.nodes[from as usize];
+        if self.pruned_by_bound(&node, bound) {
+            return;
+        }
+        let verdict = self.evaluate(&node.stance, target);
+        self.handle(from, target, hist, bound, depth, verdict);
+    }
+
+    /// Builds the leg from `stance` to `target` into `scratch` and checks it.
+    fn evaluate(&mut self, stance: &Stance, target: Target) -> Verdict {
+        self.legs += 1;
+        self.scratch.clear();
+        match self.build_leg(stance, target) {
+            Ok((from, to)) => {
+                self.generated += self.scratch.len();
+                self.first_hindrance(stance, from, to)
+            }
+            Err(_) => Verdict::Infeasible,
+        }
+    }
+
+    fn handle(&mut self, from: u32, target: Target, hist: u32, bound: Bound, depth: u32, verdict: Verdict) {
+        match verdict {
+            Verdict::Clear => {
+                let id = self.add_node(from, hist);
+                self.arrive(id, target, bound);
+            }
+            Verdict::Blocked(o) => self.overcome(from, o, target, hist, bound, depth),
+            Verdict::Infeasible => {}
+        }
+    }
+
+    fn add_node(&mut self, parent: u32, hist: u32) -> u32 {
+        let par = self.nodes[parent as usize];
+        let mut stance = par.stance;
+        let start = self.steps.len() as u32;
+        let mut cost = par.cost;
+        for s in &self.scratch {
+            stance.set(s.foot, s.pose);
+            cost += s.cost;
+        }
+        self.steps.extend_from_slice(&self.scratch);
+        self.nodes.push(Node { parent, stance, cost, steps_start: start, steps_end: self.steps.len() as u32, hist });
+        (self.nodes.len() - 1) as u32
+    }
+
+    fn arrive(&mut self, id: u32, target: Target, bound: Bound) {
+        let cost = self.nodes[id as usize].cost;
+        if target.is_goal {
+            self.complete.push(id);
+            if self.best.is_none_or(|b| cost < self.nodes[b as usize].cost) {
+                self.best = Some(id);
+            }
+        } else {
+            self.arrivals.push(id);
+        }
+        if let Bound::Group(g) = bound {
+            let best = &mut self.groups[g].1;
+            *best = (*best).min(cost);
+        }
+    }
+
+    /// Section 5.6: of all alternatives that reach `pivot`, only the cheapest continues.
+    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, hist: u32, depth: u32) -> Option<u32> {
+        let mark = self.arrivals.len();
+        self.groups.push((pivot, NONE));
+        let g = self.groups.len() - 1;
+        self.reach(from, Target { point: pivot, is_goal: false }, hist, Bound::Group(g), depth + 1);
+        self.groups.pop();
+        let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
+        self.arrivals.truncate(mark);
+        best
+    }
+
+    /// Branches on a hindering obstacle: right, left, over (section 3.1, 5.3, 5.4).
+    fn overcome(&mut self, from: u32, o: usize, target: Target, hist: u32, bound: Bound, depth: u32) {
+        if self.hist_contains(hist, o) {
+            // Section 5.4: meeting an obstacle twice is a local loop or deadlock.
+            return;
+        }
+        let h = self.push_hist(hist, o);
+        let here = self.nodes[from as usize].stance.body();
+        for side in [Side::Right, Side::Left] {
+            let Some((p1, p2)) = self.pivots(&here, o, side, &target.point) else { continue };
+            let Some(a) = self.reach_best(from, p1, h, depth) else { continue };
+            let a_hist = self.nodes[a as usize].hist;
+            let a_stance = self.nodes[a as usize].stance;
+            let verdict = self.evaluate(&a_stance, target);
+            if verdict == Verdict::Blocked(o) {
+                // Still in the way from the first pivot: round its far corner first.
+                if let Some(b) = self.reach_best(a, p2, a_hist, depth) {
+                    let b_hist = self.nodes[b as usize].hist;
+                    self.reach(b, target, b_hist, bound, depth + 1);
+                }
+            } else {
+                self.handle(a, target, a_hist, bound, depth + 1, verdict);
+            }
+        }
+        if let Some(c) = self.step_over(from, o, &target, h) {
+            let c_hist = self.nodes[c as usize].hist;
+            self.reach(c, target, c_hist, bound, depth + 1);
+        }
+    }
+
+    /// Convex hull of an obstacle (drops a reflex corner), counter-clockwise.
+    fn hull(&self, o: usize) -> ([Point2<f64>; 4], usize) {
+        let c = self.world.obstacles()[o].corners;
+        let mut out = [Point2::origin(); 4];
+        let mut n = 0;
+        for i in 0..4 {
+            let prev = c[(i + 3) % 4];
+            let next = c[(i + 1) % 4];
+            if cross(&(c[i] - prev), &(next - c[i])) > 0.0 {
+                out[n] = c[i];
+                n += 1;
+            }
+        }
+        (out, n)
+    }
+
+    /// Pivot points for dodging obstacle `o` on `side` (section 5.3, Fig. 8): near the corner
+    /// that is extreme on that side as seen from `here`, and near its neighbour on the far
+    /// side, each set off from both sides meeting at the corner by `d`.
+    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>) -> Option<(Point2<f64>, Point2<f64>)> {
+        let (hull, n) = self.hull(o);
+        if n < 3 {
+            return None;
+        }
+        let to = target - here.position();
+        let e = if to.norm() > 1e-9 { to.normalize() } else { here.forward() };
+        let angle = |v: &Point2<f64>| {
+            let d = v - here.position();
+            cross(&e, &d).atan2(e.dot(&d))
+        };
+        let mut k = 0;
+        for i in 1..n {
+            let better = match side {
+                Side::Right => angle(&hull[i]) < angle(&hull[k]),
+                Side::Left => angle(&hull[i]) > angle(&hull[k]),
+            };
+            if better {
+                k = i;
+            }
+        }
+        let prev = (k + n - 1) % n;
+        let next = (k + 1) % n;
+        let along = |i: usize| (hull[i] - here.position()).dot(&e);
+        let far = if along(next) >= along(prev) { next } else { prev };
+        let d = match self.world.obstacle_type(o) {
+            ObstacleType::Tall => self.p.arm_half_diagonal(),
+            _ => self.p.support_half_diagonal(),
+        } + self.opts.clearance;
+        let offset = |i: usize| -> Point2<f64> {
+            let v = hull[i];
+            let a = hull[(i + n - 1) % n];
+            let b = hull[(i + 1) % n];
+            let e1 = (v - a).normalize();
+            let e2 = (v - b).normalize();
+            let bis = e1 + e2;
+            let dir = if bis.norm() > 1e-9 { bis.normalize() } else { Vector2::new(-e1.y, e1.x) };
+            // Distance d from both side lines: t = d / sin(α/2), α the interior angle.
+            let cos_a = (a - v).normalize().dot(&(b - v).normalize()).clamp(-1.0, 1.0);
+            let half = cos_a.acos() / 2.0;
+            v + dir * (d / half.sin().max(0.3))
+        };
+        Some((offset(k), offset(far)))
+    }
+
+    /// Generates the leg into `scratch`: turn to face `target`, walk there, and at the goal turn
+    /// to its heading. Returns the body poses bounding the collision gallery.
+    fn build_leg(&mut self, stance: &Stance, target: Target) -> Result<(Pose2, Pose2), LegFail> {
+        let p = self.p;
+        let mut st = *stance;
+        let (pivot, heading) = steps::choose_turn(&st, &target.point, &p, self.opts.goal_tolerance)?;
+        let line = Line { target: target.point, heading };
+        let mut prefer = Foot::Left;
+        let r = p.turning_radius();
+        if let Some(pv) = pivot {
+            let foot = st.foot(pv);
+            let delta = wrap_angle(heading - foot.theta);
+            let u0 = line.u(&foot);
+            let s_e = p.extended_step_length.min(-u0);
+            let other = st.foot(pv.other());
+            let landing = line.foot_at(pv, u0 + s_e, r);
+            let extended = delta.abs() <= p.max_twist
+                && delta.signum() == pv.side()
+                && s_e >= 0.5 * p.extended_step_length
+                && self.model.is_usable_step(false, pv.other(), &other.relative(&landing));
+            if extended {
+                steps::push(&mut self.scratch, &mut st, pv, landing, StepKind::Extended, p.normal_swing_height);
+                prefer = pv.other();
+            } else {
+                steps::pivot_turn(&mut self.scratch, &mut st, pv, heading, &p);
+                prefer = pv;
+            }
+        }
+        let u_start = line.u(&st.left).min(line.u(&st.right));
+        let from = line.body_at(u_start.min(0.0));
+        steps::walk(&mut self.scratch, &mut st, &line, 0.0, prefer, &p);
+        let to = line.body_at(0.0);
+        if target.is_goal
+            && let Some(theta) = self.goal_theta
+        {
+            steps::turn_in_place(&mut self.scratch, &mut st, theta, &p);
+            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
+                return Err(LegFail::GoalDrift);
+            }
+        }
+        Ok((from, to))
+    }
+
+    /// The nearest obstacle hindering the leg in `scratch`: the mesh's nearest hit, unless a
+    /// footstep check (soles, swing sweeps, arms) fails earlier along the leg.
+    fn first_hindrance(&self, stance: &Stance, from: Pose2, to: Pose2) -> Verdict {
+        let moving = (to.position() - from.position()).norm() > steps::EPS;
+        let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
+        let rear = from.position() - from.forward() * (self.p.foot_length / 2.0);
+        let limit = hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
+        let e = from.forward();
+        match self.verify(stance, 0, self.scratch.len(), None, |s| (s.pose.position() - rear).dot(&e) <= limit) {
+            Verdict::Clear => hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)),
+            v => v,
+        }
+    }
+
+    /// Checks `scratch[lo..hi]` from `stance`: soles on the floor, swing sweeps clear (enhanced
+    /// steps may pass over `allowed`), soles apart, arms clear of type-3 obstacles. Stops at the
+    /// first step for which `keep_going` is false.
+    fn verify(&self, stance: &Stance, lo: usize, hi: usize, allowed: Option<usize>, keep_going: impl Fn(&Footstep) -> bool) -> Verdict {
+        let p = &self.p;
+        let mut st = *stance;
+        for s in &self.scratch[lo..hi] {
+            if !keep_going(s) {
+                break;
+            }
+            if let Some(i) = self.world.sole_overlap(&s.pose) {
+                return Verdict::Blocked(i);
+            }
+            let old = st.foot(s.foot);
+            let hull = self.world.swing_hull(&old, &s.pose);
+            let pass_over = |i: usize| s.kind == StepKind::Enhanced && Some(i) == allowed;
+            if let Some(i) = self.world.first_overlap(&hull, |i| !pass_over(i)) {
+                return Verdict::Blocked(i);
+            }
+            let other = st.foot(s.foot.other());
+            let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
+            let b = sole_corners(&other, p.foot_length, p.foot_width);
+            if convex_overlap(&a, &b, 0.0) {
+                return Verdict::Infeasible;
+            }
+            st.set(s.foot, s.pose);
+            if let Some(i) = self.world.arms_overlap(&st.left, &st.right) {
+                return Verdict::Blocked(i);
+            }
+        }
+        Verdict::Clear
+    }
+
+    /// Entry and exit coordinates of obstacle `o` along the strip a sole sweeps on `line`.
+    fn strip_extent(&self, o: usize, line: &Line, foot: Foot) -> Option<(f64, f64)> {
+        let obs = &self.world.obstacles()[o];
+        let r = self.p.turning_radius();
+        let e = line.dir();
+        let n = line.left();
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        // Clip each of five lines across the sole's width against the obstacle's triangles.
+        for k in 0..5 {
+            let off = foot.side() * r + (k as f64 / 4.0 - 0.5) * self.p.foot_width;
+            let base = line.target + n * off;
+            for tri in obs.triangles() {
+                let mut t0 = f64::NEG_INFINITY;
+                let mut t1 = f64::INFINITY;
+                let mut empty = false;
+                for i in 0..3 {
+                    let a = tri[i];
+                    let b = tri[(i + 1) % 3];
+                    let edge = b - a;
+                    let sgn = if cross(&(tri[1] - tri[0]), &(tri[2] - tri[0])) >= 0.0 { 1.0 } else { -1.0 };
+                    // Inside when sgn * cross(edge, x - a) >= 0, with x = base + e t.
+                    let c0 = sgn * cross(&edge, &(base - a));
+                    let c1 = sgn * cross(&edge, &e);
+                    if c1.abs() < 1e-15 {
+                        if c0 < 0.0 {
+                            empty = true;
+                        }
+                    } else if c1 > 0.0 {
+                        t0 = t0.max(-c0 / c1);
+                    } else {
+                        t1 = t1.min(-c0 / c1);
+                    }
+                }
+                if !empty && t0 < t1 {
+                    lo = lo.min(t0);
+                    hi = hi.max(t1);
+                }
+            }
+        }
+        (lo < hi).then_some((lo, hi))
+    }
+
+    /// Section 4.3 / 5.3 / Fig. 6: stop one step short, put the lead foot forward, cross with
+    /// enhanced steps, the crossing foot turned perpendicular to the far side.
+    fn step_over(&mut self, from: u32, o: usize, target: &Target, hist: u32) -> Option<u32> {
+        let p = self.p;
+        let obs = self.world.obstacles()[o];
+        if self.world.obstacle_type(o) != ObstacleType::StepOver || obs.height >= p.enhanced_swing_height {
+            return None;
+        }
+        let stance = self.nodes[from as usize].stance;
+        self.legs += 1;
+        self.scratch.clear();
+        let mut st = stance;
+        let (pivot, heading) = steps::choose_turn(&st, &target.point, &p, self.opts.goal_tolerance).ok()?;
+        if let Some(pv) = pivot {
+            steps::pivot_turn(&mut self.scratch, &mut st, pv, heading, &p);
+        }
+        let turned = self.scratch.len();
+        let after_turn = st;
+        let line = Line { target: target.point, heading };
+        let e = line.dir();
+        // Far side: the hull edge facing most along the line of motion.
+        let (hull, n) = self.hull(o);
+        let mut far_normal = e;
+        let mut best = f64::NEG_INFINITY;
+        let mut far_point = hull[0];
+        for i in 0..n {
+            let a = hull[i];
+            let b = hull[(i + 1) % n];
+            let d = b - a;
+            let out = Vector2::new(d.y, -d.x).normalize();
+            if out.dot(&e) > best {
+                best = out.dot(&e);
+                far_normal = out;
+                far_point = a;
+            }
+        }
+        let tilt = wrap_angle(far_normal.y.atan2(far_normal.x) - heading);
+        let cross_heading = if tilt.abs() <= p.max_twist { wrap_angle(heading + tilt) } else { heading };
+        let cross_dir = Vector2::new(cross_heading.cos(), cross_heading.sin());
+        let (wlo, whi) = obs.extent_along(&cross_dir);
+        if whi - wlo > p.step_over_width {
+            return None;
+        }
+        let extents = [self.strip_extent(o, &line, Foot::Left), self.strip_extent(o, &line, Foot::Right)];
+        let any = extents.iter().flatten().copied().reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))?;
+        let ext = |f: Foot| extents[if f == Foot::Left { 0 } else { 1 }].unwrap_or(any);
+        // The chapter leads with the foot on the side where the obstacle is farther.
+        let first = if ext(Foot::Left).0 >= ext(Foot::Right).0 { Foot::Left } else { Foot::Right };
+        let r = p.turning_radius();
+        let half = p.foot_length / 2.0;
+        let c = self.opts.clearance;
+        for lead in [first, first.other()] {
+            self.scratch.truncate(turned);
+            st = after_turn;
+            let crossing = lead.other();
+            let u0 = line.u(&st.left).max(line.u(&st.right));
+            let u_lead = ext(lead).0 - c - half;
+            if u_lead < u0 - 1e-9 {
+                continue;
+            }
+            let u_stop = (u_lead - p.max_step_length).max(u0);
+            steps::walk(&mut self.scratch, &mut st, &line, u_stop, lead, &p);
+            let lead_pose = line.foot_at(lead, u_lead, r);
+            steps::push(&mut self.scratch, &mut st, lead, lead_pose, StepKind::Straight, p.normal_swing_height);
+            // Crossing foot: on its own line, its back edge parallel to and clear of the far side.
+            let base = line.foot_at(crossing, 0.0, r).position();
+            let cross_pose = if cross_heading != heading {
+                let denom = e.dot(&cross_dir);
+                if denom <= 1e-6 {
+                    continue;
+                }
+                let u = (half + c - (base - far_point).dot(&cross_dir)) / denom;
+                let q = base + e * u;
+                Pose2::new(q.x, q.y, cross_heading)
+            } else {
+                line.foot_at(crossing, ext(crossing).1 + c + half, r)
+            };
+            if !self.model.is_usable_step(true, lead, &lead_pose.relative(&cross_pose)) {
+                continue;
+            }
+            steps::push(&mut self.scratch, &mut st, crossing, cross_pose, StepKind::Enhanced, p.enhanced_swing_height);
+            let follow_rel = Pose2::new(0.0, lead.side() * p.stance_width, 0.0);
+            if !self.model.is_usable_step(true, crossing, &follow_rel) {
+                continue;
+            }
+            let follow = cross_pose.compose(&follow_rel);
+            steps::push(&mut self.scratch, &mut st, lead, follow, StepKind::Enhanced, p.enhanced_swing_height);
+            self.generated += self.scratch.len();
+            if self.verify(&stance, 0, self.scratch.len(), Some(o), |_| true) != Verdict::Clear {
+                continue;
+            }
+            return Some(self.add_node(from, hist));
+        }
+        None
+    }
+
+    fn finish(self, scene: &Scene, start: Stance, started: Instant) -> Plan {
+        let p = self.p;
+        let mut plan = Plan::empty("humanlike", &p, PlanStatus::NoPath);
+        plan.stats = PlanStats {
+            nodes: self.steps.len(),
+            expanded: self.legs,
+            paths: self.complete.len(),
+            mesh_lines: self.opts.mesh_lines,
+            planning_time_ms: 0.0,
+        };
+        let chain = |mut id: u32| {
+            let mut ids = Vec::new();
+            while id != NONE {
+                ids.push(id);
+                id = self.nodes[id as usize].parent;
+            }
+            ids.reverse();
+            ids
+        };
+        for &c in self.complete.iter().take(MAX_REPORTED_PATHS) {
+            let mut waypoints = vec![[scene.start.x, scene.start.y]];
+            for id in chain(c).into_iter().skip(1) {
+                let b = self.nodes[id as usize].stance.body();
+                waypoints.push([b.x, b.y]);
+            }
+            plan.paths.push(AlternativePath { cost: self.nodes[c as usize].cost, best: Some(c) == self.best, waypoints });
+        }
+        if let Some(b) = self.best {
+            plan.found = true;
+            plan.cost = self.nodes[b as usize].cost;
+            plan.footsteps.push(Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0));
+            plan.footsteps.push(Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0));
+            for id in chain(b) {
+                let n = self.nodes[id as usize];
+                plan.footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+            }
+        }
+        plan.status = match (self.budget_hit, plan.found) {
+            (true, _) => PlanStatus::BudgetExhausted,
+            (false, true) => PlanStatus::Found,
+            (false, false) => PlanStatus::NoPath,
+        };
+        plan.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
+        plan
+    }
+}

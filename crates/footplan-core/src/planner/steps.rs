@@ -1,0 +1,308 @@
+//! Step generation (section 4.2): turning about a foot along the tangent to the goal circle,
+//! split turns, extended (on-walk) turning, straight walking with a shortened last step, and
+//! the in-place turn that ends a plan facing the goal heading.
+//!
+//! Everything here writes into a caller-owned `Vec<Footstep>` so the search never allocates
+//! per node.
+
+use nalgebra::{Point2, Vector2};
+
+use crate::geometry::{wrap_angle, Foot, Pose2};
+use crate::planner::{Footstep, StepKind};
+use crate::robot::WalkingParams;
+
+/// Double-support stance: both sole poses.
+///
+/// ```
+/// use footplan_core::planner::Stance;
+/// use footplan_core::geometry::Pose2;
+/// let s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.16);
+/// assert!((s.left.y - 0.08).abs() < 1e-12 && (s.body().y).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stance {
+    /// Left sole pose.
+    pub left: Pose2,
+    /// Right sole pose.
+    pub right: Pose2,
+}
+
+impl Stance {
+    /// The parallel normal stance around a body pose.
+    ///
+    /// ```
+    /// # use footplan_core::{planner::Stance, geometry::Pose2};
+    /// let s = Stance::from_body(&Pose2::new(1.0, 2.0, 0.0), 0.2);
+    /// assert!((s.right.y - 1.9).abs() < 1e-12);
+    /// ```
+    pub fn from_body(body: &Pose2, stance_width: f64) -> Stance {
+        let off = body.left() * (stance_width / 2.0);
+        Stance {
+            left: Pose2::new(body.x + off.x, body.y + off.y, body.theta),
+            right: Pose2::new(body.x - off.x, body.y - off.y, body.theta),
+        }
+    }
+
+    /// Body pose: midpoint of the soles, mean heading.
+    ///
+    /// ```
+    /// # use footplan_core::{planner::Stance, geometry::Pose2};
+    /// let s = Stance::from_body(&Pose2::new(1.0, 2.0, 0.5), 0.2);
+    /// assert!((s.body().theta - 0.5).abs() < 1e-12);
+    /// ```
+    pub fn body(&self) -> Pose2 {
+        crate::collision::stance_body(&self.left, &self.right)
+    }
+
+    /// The pose of one foot.
+    ///
+    /// ```
+    /// # use footplan_core::{planner::Stance, geometry::{Pose2, Foot}};
+    /// let s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.2);
+    /// assert!(s.foot(Foot::Right).y < 0.0);
+    /// ```
+    pub fn foot(&self, f: Foot) -> Pose2 {
+        match f {
+            Foot::Left => self.left,
+            Foot::Right => self.right,
+        }
+    }
+
+    /// Replaces one foot's pose.
+    ///
+    /// ```
+    /// # use footplan_core::{planner::Stance, geometry::{Pose2, Foot}};
+    /// let mut s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.2);
+    /// s.set(Foot::Left, Pose2::new(0.1, 0.1, 0.0));
+    /// assert_eq!(s.left.x, 0.1);
+    /// ```
+    pub fn set(&mut self, f: Foot, p: Pose2) {
+        match f {
+            Foot::Left => self.left = p,
+            Foot::Right => self.right = p,
+        }
+    }
+}
+
+/// Why a leg cannot be generated at all (not an obstacle: geometry or the robot's limits).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LegFail {
+    /// The target is inside the turning circle of both feet.
+    TargetTooClose,
+    /// The final in-place turn would drift off the goal.
+    GoalDrift,
+}
+
+/// A planned line of motion: after turning, both feet walk parallel to `heading`, the body
+/// centre on the line through `target`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Line {
+    pub target: Point2<f64>,
+    pub heading: f64,
+}
+
+impl Line {
+    pub fn dir(&self) -> Vector2<f64> {
+        Vector2::new(self.heading.cos(), self.heading.sin())
+    }
+    pub fn left(&self) -> Vector2<f64> {
+        Vector2::new(-self.heading.sin(), self.heading.cos())
+    }
+    /// Coordinate of `p` along the line, 0 at the target.
+    pub fn u(&self, p: &Pose2) -> f64 {
+        (p.position() - self.target).dot(&self.dir())
+    }
+    /// Sole pose of `foot` at coordinate `u`.
+    pub fn foot_at(&self, foot: Foot, u: f64, r: f64) -> Pose2 {
+        let p = self.target + self.dir() * u + self.left() * (foot.side() * r);
+        Pose2::new(p.x, p.y, self.heading)
+    }
+    /// Body pose at coordinate `u`.
+    pub fn body_at(&self, u: f64) -> Pose2 {
+        let p = self.target + self.dir() * u;
+        Pose2::new(p.x, p.y, self.heading)
+    }
+}
+
+/// Numerical slack for "already there" decisions, metres.
+pub(crate) const EPS: f64 = 1e-9;
+
+pub(crate) fn push(steps: &mut Vec<Footstep>, st: &mut Stance, foot: Foot, pose: Pose2, kind: StepKind, lift: f64) {
+    st.set(foot, pose);
+    steps.push(Footstep::new(foot, pose, kind, lift));
+}
+
+/// Heading that puts the body line through `target` when turning about `pivot`'s sole
+/// centre (Fig. 3): the tangent from the foot to the circle of radius r around the target.
+pub(crate) fn tangent_heading(foot_pos: &Point2<f64>, pivot: Foot, target: &Point2<f64>, r: f64) -> Option<f64> {
+    let d = target - foot_pos;
+    let dist = d.norm();
+    if dist <= r * (1.0 + 1e-9) {
+        return None;
+    }
+    let bearing = d.y.atan2(d.x);
+    // The body lies on the far side of the pivot foot from its own side: for the left foot
+    // the target must end up to the right of the foot's line.
+    Some(wrap_angle(bearing + pivot.side() * (r / dist).asin()))
+}
+
+/// Decides how to face `target` from a parallel stance: which foot to pivot on and the new
+/// heading. `None` pivot means no turn is needed.
+pub(crate) fn choose_turn(st: &Stance, target: &Point2<f64>, p: &WalkingParams, goal_tol: f64) -> Result<(Option<Foot>, f64), LegFail> {
+    let body = st.body();
+    let to = target - body.position();
+    let dist = to.norm();
+    if dist <= goal_tol {
+        return Ok((None, body.theta));
+    }
+    let bearing = to.y.atan2(to.x);
+    let delta0 = wrap_angle(bearing - body.theta);
+    // Already on a line through the target (within a fraction of the tolerance).
+    if delta0.abs() < std::f64::consts::FRAC_PI_2 && dist * delta0.sin().abs() < goal_tol * 0.25 {
+        return Ok((None, body.theta));
+    }
+    let r = p.turning_radius();
+    let first = if delta0 >= 0.0 { Foot::Left } else { Foot::Right };
+    for pivot in [first, first.other()] {
+        if let Some(h) = tangent_heading(&st.foot(pivot).position(), pivot, target, r) {
+            return Ok((Some(pivot), h));
+        }
+    }
+    Err(LegFail::TargetTooClose)
+}
+
+/// Pivot turn about `pivot` to `heading`, split into chunks no larger than the leg's twist:
+/// each chunk turns the pivot foot in place, then brings the other foot parallel beside it.
+pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot, heading: f64, p: &WalkingParams) {
+    let start = st.foot(pivot).theta;
+    let delta = wrap_angle(heading - start);
+    if delta.abs() < 1e-12 {
+        return;
+    }
+    let chunks = (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize;
+    let other = pivot.other();
+    for k in 1..=chunks {
+        let th = wrap_angle(start + delta * k as f64 / chunks as f64);
+        let f = st.foot(pivot);
+        push(steps, st, pivot, Pose2::new(f.x, f.y, th), StepKind::Turning, p.normal_swing_height);
+        let beside = Pose2::new(f.x, f.y, th).compose(&Pose2::new(0.0, other.side() * p.stance_width, 0.0));
+        push(steps, st, other, beside, StepKind::Turning, p.normal_swing_height);
+    }
+}
+
+/// Walks both feet along `line` until both stand parallel at coordinate `u_end`; each step
+/// moves the trailing foot at most one maximum step ahead of the other, the last one
+/// shortened to land exactly. `prefer` moves first when the feet are level.
+pub(crate) fn walk(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams) {
+    let r = p.turning_radius();
+    let s = p.max_step_length;
+    let mut last: Option<Foot> = None;
+    // Bounded: every iteration advances a foot by a full step or lands it at u_end.
+    let max_iter = 4 + 2 * ((u_end - line.u(&st.left).min(line.u(&st.right))).abs() / s).ceil() as usize;
+    for _ in 0..max_iter {
+        let ul = line.u(&st.left);
+        let ur = line.u(&st.right);
+        let on_line = |f: Foot| {
+            let q = st.foot(f);
+            let want = line.foot_at(f, line.u(&q), r);
+            (q.position() - want.position()).norm() < 1e-9 && wrap_angle(q.theta - line.heading).abs() < 1e-9
+        };
+        let done = |u: f64| u >= u_end - 1e-9;
+        if done(ul) && done(ur) && on_line(Foot::Left) && on_line(Foot::Right) {
+            return;
+        }
+        let mover = if (ul - ur).abs() >= 1e-9 {
+            if ul < ur { Foot::Left } else { Foot::Right }
+        } else if !on_line(Foot::Left) {
+            Foot::Left
+        } else if !on_line(Foot::Right) {
+            Foot::Right
+        } else {
+            last.map_or(prefer, Foot::other)
+        };
+        let u_other = line.u(&st.foot(mover.other()));
+        let u_new = (u_other + s).min(u_end);
+        push(steps, st, mover, line.foot_at(mover, u_new, r), StepKind::Straight, p.normal_swing_height);
+        last = Some(mover);
+    }
+}
+
+/// Turns in place to `heading` keeping the body centre put: each chunk is two half-turns,
+/// about one foot then the other, whose displacements cancel to second order; successive
+/// chunks alternate the order so the residuals cancel too.
+pub(crate) fn turn_in_place(steps: &mut Vec<Footstep>, st: &mut Stance, heading: f64, p: &WalkingParams) {
+    let body = st.body();
+    let delta = wrap_angle(heading - body.theta);
+    if delta.abs() < 1e-9 {
+        return;
+    }
+    let chunks = (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize;
+    let inner = if delta > 0.0 { Foot::Left } else { Foot::Right };
+    let half = delta / chunks as f64 / 2.0;
+    for k in 0..chunks {
+        let order = if k % 2 == 0 { [inner, inner.other()] } else { [inner.other(), inner] };
+        for pivot in order {
+            let target = wrap_angle(st.foot(pivot).theta + half);
+            pivot_turn(steps, st, pivot, target, p);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p() -> WalkingParams {
+        WalkingParams::example()
+    }
+
+    #[test]
+    fn tangent_puts_body_line_through_target() {
+        let params = p();
+        let st = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+        let target = Point2::new(1.0, 1.0);
+        let (pivot, h) = choose_turn(&st, &target, &params, 0.02).expect("turn");
+        assert_eq!(pivot, Some(Foot::Left));
+        let mut steps = vec![];
+        let mut s2 = st;
+        pivot_turn(&mut steps, &mut s2, Foot::Left, h, &params);
+        let b = s2.body();
+        // Distance from the target to the body line.
+        let d = (target - b.position()).dot(&b.left());
+        assert!(d.abs() < 1e-9, "target off the line by {d}");
+        assert!(steps.len() >= 2 && steps.iter().all(|s| s.kind == StepKind::Turning));
+    }
+
+    #[test]
+    fn walk_reaches_target_with_bounded_steps() {
+        let params = p();
+        let mut st = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+        let line = Line { target: Point2::new(1.0, 0.0), heading: 0.0 };
+        let mut steps = vec![];
+        walk(&mut steps, &mut st, &line, 0.0, Foot::Left, &params);
+        assert!((st.body().x - 1.0).abs() < 1e-9);
+        let mut prev = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+        for s in &steps {
+            let stance = prev.foot(s.foot.other());
+            let rel = stance.relative(&s.pose);
+            assert!(rel.x >= -1e-9 && rel.x <= params.max_step_length + 1e-9, "{rel:?}");
+            assert!((rel.y.abs() - params.stance_width).abs() < 1e-9);
+            prev.set(s.foot, s.pose);
+        }
+        // ceil(1.0 / s) leading steps plus the closing one.
+        assert_eq!(steps.len(), (1.0 / params.max_step_length).ceil() as usize + 1);
+    }
+
+    #[test]
+    fn turn_in_place_keeps_centre() {
+        let params = p();
+        for delta in [0.3, -1.0, 2.5, std::f64::consts::PI] {
+            let mut st = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+            let mut steps = vec![];
+            turn_in_place(&mut steps, &mut st, delta, &params);
+            let b = st.body();
+            assert!(b.position().coords.norm() < 0.01, "drift {} for {delta}", b.position().coords.norm());
+            assert!(wrap_angle(b.theta - delta).abs() < 1e-9);
+        }
+    }
+}
