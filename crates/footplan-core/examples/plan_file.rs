@@ -1,16 +1,20 @@
-//! Plans one scene file with the parametric example robot and prints the plan JSON.
+//! Plans one scene file for the bundled Saika-3-like robot and prints the plan JSON.
+//! Usage: `cargo run --example plan_file -- SCENE.json [bnb|exhaustive] [MESH_LINES]`
 fn main() {
-    let path = std::env::args().nth(1).unwrap_or_default();
-    let search = std::env::args().nth(2).unwrap_or_else(|| "bnb".into());
-    let scene = match footplan_core::scene::Scene::load(&path) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("{e}");
-            std::process::exit(2);
+    let args: Vec<String> = std::env::args().collect();
+    let run = || -> footplan_core::Result<footplan_core::planner::Plan> {
+        let scene = footplan_core::scene::Scene::load(args.get(1).map(String::as_str).unwrap_or(""))?;
+        let mut opts = footplan_core::planner::PlanOptions::default();
+        if let Some(s) = args.get(2) {
+            opts.search = s.parse()?;
         }
+        if let Some(n) = args.get(3) {
+            opts.mesh_lines = n.parse().unwrap_or(0);
+        }
+        let robot = footplan_core::robot::Robot::saika3()?;
+        footplan_core::planner::plan(&scene, &robot, &opts)
     };
-    let opts = footplan_core::planner::PlanOptions { search: search.parse().unwrap_or_default(), ..Default::default() };
-    match footplan_core::planner::plan(&scene, &footplan_core::robot::WalkingParams::example(), &opts) {
+    match run() {
         Ok(p) => println!("{}", p.to_json()),
         Err(e) => {
             eprintln!("{e}");

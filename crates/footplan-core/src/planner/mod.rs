@@ -5,10 +5,12 @@
 mod humanlike;
 mod steps;
 mod types;
+mod verify;
 
 use std::str::FromStr;
 
 pub use steps::Stance;
+pub use verify::check_plan;
 pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
 
 use crate::geometry::Foot;
@@ -208,22 +210,22 @@ impl StepModel for WalkingParams {
     }
 }
 
-/// Plans footsteps through `scene` for the robot described by `model`.
+/// Plans footsteps through `scene` for the robot described by any [`StepModel`].
 ///
 /// Validates the options and the scene against the robot (start and goal stances clear of
 /// obstacles) first; a plan that is not found is still `Ok` with `found == false`.
 ///
 /// ```
-/// use footplan_core::planner::{plan, PlanOptions};
+/// use footplan_core::planner::{plan_with_model, PlanOptions};
 /// use footplan_core::scene::Scene;
 /// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":2,"y":0},
 ///   "obstacles":[{"id":1,"corners":[[1,-0.2],[1.3,-0.2],[1.3,0.2],[1,0.2]],"height":0.3}]}"#).unwrap();
 /// let params = footplan_core::robot::WalkingParams::example();
-/// let p = plan(&scene, &params, &PlanOptions::default()).unwrap();
+/// let p = plan_with_model(&scene, &params, &PlanOptions::default()).unwrap();
 /// assert!(p.found);
 /// assert_eq!(p.cost, p.footsteps.iter().map(|f| f.cost).sum::<u32>());
 /// ```
-pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
+pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
     opts.validate()?;
     model.params().validate().map_err(PlanError::Config)?;
     scene.validate_for(model.params())?;
@@ -234,4 +236,36 @@ pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::
         }
     };
     Ok(plan)
+}
+
+/// A robot together with its (successfully) derived walking parameters.
+struct RobotModel<'a> {
+    robot: &'a crate::robot::Robot,
+    params: WalkingParams,
+}
+
+impl StepModel for RobotModel<'_> {
+    fn params(&self) -> &WalkingParams {
+        &self.params
+    }
+
+    fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool {
+        let posture = if enhanced { crate::robot::Posture::Enhanced } else { crate::robot::Posture::Normal };
+        self.robot.is_usable_step(posture, support, *swing)
+    }
+}
+
+/// Plans footsteps through `scene` for `robot`, whose stepping areas decide every placement.
+///
+/// ```
+/// use footplan_core::planner::{plan, PlanOptions};
+/// use footplan_core::robot::Robot;
+/// use footplan_core::scene::Scene;
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":2,"y":0.5},"obstacles":[]}"#).unwrap();
+/// let p = plan(&scene, &Robot::saika3().unwrap(), &PlanOptions::default()).unwrap();
+/// assert!(p.found);
+/// ```
+pub fn plan(scene: &Scene, robot: &crate::robot::Robot, opts: &PlanOptions) -> crate::Result<Plan> {
+    let model = RobotModel { robot, params: robot.walking_params()? };
+    plan_with_model(scene, &model, opts)
 }

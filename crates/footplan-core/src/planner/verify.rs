@@ -1,0 +1,121 @@
+//! An independent checker of a plan's physical invariants, used by the tests of every planner
+//! and available to users who build or edit plans themselves.
+
+use crate::collision::CollisionWorld;
+use crate::geometry::{convex_overlap, sole_corners, wrap_angle, Foot};
+use crate::planner::{Plan, StepKind, StepModel, Stance};
+use crate::scene::{ObstacleType, Scene};
+
+/// Checks every invariant a returned plan must satisfy; the error names the first violation.
+///
+/// For a found plan: the first two footsteps are the start stance's feet; no sole overlaps an
+/// obstacle; a swing foot passes over an obstacle only in an enhanced step, and only over a
+/// type-1 obstacle lower than its swing height; the soles never overlap each other; every
+/// placement lies in the model's usable stepping area (enhanced for enhanced steps) relative to
+/// the stance foot; the arms clear every type-3 obstacle at every stance; the final stance is
+/// within `goal_tolerance` of the goal (and faces its heading if given); the cost is the sum
+/// of the step costs; no listed alternative is cheaper than the chosen path.
+///
+/// ```
+/// use footplan_core::planner::{check_plan, plan_with_model, PlanOptions};
+/// use footplan_core::scene::Scene;
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.5,"y":0.3},"obstacles":[]}"#).unwrap();
+/// let model = footplan_core::robot::WalkingParams::example();
+/// let mut p = plan_with_model(&scene, &model, &PlanOptions::default()).unwrap();
+/// assert!(check_plan(&p, &scene, &model, 0.02).is_ok());
+/// p.cost += 1;
+/// assert!(check_plan(&p, &scene, &model, 0.02).unwrap_err().contains("cost"));
+/// ```
+pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolerance: f64) -> Result<(), String> {
+    if !plan.found {
+        return if plan.footsteps.is_empty() { Ok(()) } else { Err("a plan that was not found lists footsteps".into()) };
+    }
+    let p = model.params();
+    let world = CollisionWorld::new(scene, p);
+    let steps = &plan.footsteps;
+    if steps.len() < 2 || steps[0].kind != StepKind::Initial || steps[1].kind != StepKind::Initial {
+        return Err("the first two footsteps must be the initial feet".into());
+    }
+    let start = Stance::from_body(&scene.start, p.stance_width);
+    let mut st = start;
+    for s in &steps[..2] {
+        let expect = start.foot(s.foot);
+        if (s.pose.position() - expect.position()).norm() > 1e-9 || wrap_angle(s.pose.theta - expect.theta).abs() > 1e-9 {
+            return Err(format!("initial {} foot is not at the start stance", s.foot.name()));
+        }
+    }
+    if steps[0].foot == steps[1].foot {
+        return Err("the initial feet must be one left and one right".into());
+    }
+    let mut cost = 0u32;
+    for (k, s) in steps.iter().enumerate().skip(2) {
+        let at = |msg: String| format!("footstep {k} ({} {}): {msg}", s.foot.name(), s.kind.name());
+        if s.kind == StepKind::Initial {
+            return Err(at("initial steps may only open the plan".into()));
+        }
+        if s.cost != s.kind.cost() {
+            return Err(at(format!("cost {} does not match its kind", s.cost)));
+        }
+        cost += s.cost;
+        if !s.pose.is_finite() {
+            return Err(at("non-finite pose".into()));
+        }
+        if let Some(i) = world.sole_overlap(&s.pose) {
+            return Err(at(format!("sole overlaps obstacle {}", world.obstacles()[i].id)));
+        }
+        let old = st.foot(s.foot);
+        let support = st.foot(s.foot.other());
+        let hull = world.swing_hull(&old, &s.pose);
+        let mut bad = None;
+        world.for_each_overlap(&hull, |i| {
+            let ok = s.kind == StepKind::Enhanced
+                && world.obstacle_type(i) == ObstacleType::StepOver
+                && world.obstacles()[i].height < s.swing_height;
+            if !ok && bad.is_none_or(|b| i < b) {
+                bad = Some(i);
+            }
+        });
+        if let Some(i) = bad {
+            return Err(at(format!("swing foot passes over obstacle {}", world.obstacles()[i].id)));
+        }
+        let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
+        let b = sole_corners(&support, p.foot_length, p.foot_width);
+        if convex_overlap(&a, &b, 0.0) {
+            return Err(at("soles overlap".into()));
+        }
+        let rel = support.relative(&s.pose);
+        if !model.is_usable_step(s.kind == StepKind::Enhanced, s.foot.other(), &rel) {
+            return Err(at(format!("placement ({:.4}, {:.4}, {:.4}) outside the usable stepping area", rel.x, rel.y, rel.theta)));
+        }
+        let lift = if s.kind == StepKind::Enhanced { p.enhanced_swing_height } else { p.normal_swing_height };
+        if (s.swing_height - lift).abs() > 1e-12 {
+            return Err(at(format!("swing height {} should be {lift}", s.swing_height)));
+        }
+        st.set(s.foot, s.pose);
+        if let Some(i) = world.arms_overlap(&st.left, &st.right) {
+            return Err(at(format!("arms hit type-3 obstacle {}", world.obstacles()[i].id)));
+        }
+    }
+    if cost != plan.cost {
+        return Err(format!("cost {} is not the sum of the step costs {cost}", plan.cost));
+    }
+    let body = st.body();
+    let miss = (body.position() - scene.goal.position()).norm();
+    if miss > goal_tolerance {
+        return Err(format!("final stance is {miss:.4} m from the goal"));
+    }
+    let left = st.foot(Foot::Left);
+    let right = st.foot(Foot::Right);
+    if wrap_angle(left.theta - right.theta).abs() > 1e-6 || (left.position() - right.position()).norm() > p.stance_width + 1e-6 {
+        return Err("final stance is not the parallel normal stance".into());
+    }
+    if let Some(theta) = scene.goal.theta
+        && wrap_angle(body.theta - theta).abs() > 1e-6
+    {
+        return Err(format!("final heading {:.4} differs from the goal's {theta:.4}", body.theta));
+    }
+    if let Some(alt) = plan.paths.iter().find(|a| a.cost < plan.cost) {
+        return Err(format!("alternative of cost {} is cheaper than the chosen {}", alt.cost, plan.cost));
+    }
+    Ok(())
+}

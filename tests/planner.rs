@@ -1,0 +1,157 @@
+//! Integration and property tests of the human-like planner against the bundled robot.
+
+use footplan::geometry::Pose2;
+use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, SearchMode, StepKind};
+use footplan::robot::Robot;
+use footplan::scene::{Goal, Obstacle, Scene};
+use proptest::prelude::*;
+use std::sync::OnceLock;
+
+fn robot() -> &'static Robot {
+    static R: OnceLock<Robot> = OnceLock::new();
+    R.get_or_init(|| Robot::saika3().expect("bundled robot loads"))
+}
+
+fn rect(id: u32, cx: f64, cy: f64, len: f64, wid: f64, rot: f64, h: f64) -> Obstacle {
+    let (c, s) = (rot.cos(), rot.sin());
+    let pts = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+        .map(|(a, b): (f64, f64)| [cx + c * a * len - s * b * wid, cy + s * a * len + c * b * wid]);
+    Obstacle::new(id, pts, h).expect("valid rectangle")
+}
+
+fn scene(goal: (f64, f64), obstacles: Vec<Obstacle>) -> Scene {
+    Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(goal.0, goal.1, None), obstacles).expect("valid scene")
+}
+
+fn opts(search: SearchMode) -> PlanOptions {
+    PlanOptions { search, ..Default::default() }
+}
+
+#[test]
+fn open_floor_goes_straight() {
+    let s = scene((2.0, 0.0), vec![]);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    assert!(p.footsteps[2..].iter().all(|f| f.kind == StepKind::Straight));
+    let step = robot().walking_params().expect("params").max_step_length;
+    // ceil(2 / step) steps to bring the lead foot to the goal, one to close the stance.
+    assert_eq!(p.footsteps.len() - 2, (2.0 / step).ceil() as usize + 1);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+}
+
+fn robot_model() -> &'static dyn footplan::planner::StepModel {
+    struct M(&'static Robot, footplan::robot::WalkingParams);
+    impl footplan::planner::StepModel for M {
+        fn params(&self) -> &footplan::robot::WalkingParams {
+            &self.1
+        }
+        fn is_usable_step(&self, enhanced: bool, support: footplan::geometry::Foot, swing: &Pose2) -> bool {
+            let posture = if enhanced { footplan::robot::Posture::Enhanced } else { footplan::robot::Posture::Normal };
+            self.0.is_usable_step(posture, support, *swing)
+        }
+    }
+    static M_: OnceLock<M> = OnceLock::new();
+    M_.get_or_init(|| M(robot(), robot().walking_params().expect("params")))
+}
+
+#[test]
+fn wall_is_dodged_and_bar_is_stepped_over() {
+    // A low thin bar across a corridor of tall walls: only stepping over reaches the goal.
+    let obstacles = vec![
+        rect(1, 1.0, 0.0, 0.05, 1.0, 0.0, 0.05),
+        rect(2, 1.0, 0.8, 2.0, 0.6, 0.0, 1.0),
+        rect(3, 1.0, -0.8, 2.0, 0.6, 0.0, 1.0),
+    ];
+    let s = scene((2.0, 0.0), obstacles);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found, "{:?}", p.status);
+    assert_eq!(p.footsteps.iter().filter(|f| f.kind == StepKind::Enhanced).count(), 2);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+}
+
+#[test]
+fn boxed_in_goal_has_no_plan() {
+    let obstacles = vec![
+        rect(1, 2.0, 0.0, 0.1, 1.4, 0.0, 1.0),
+        rect(2, 3.0, 0.0, 0.1, 1.4, 0.0, 1.0),
+        rect(3, 2.5, 0.65, 1.1, 0.1, 0.0, 1.0),
+        rect(4, 2.5, -0.65, 1.1, 0.1, 0.0, 1.0),
+    ];
+    let s = scene((2.5, 0.0), obstacles);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(!p.found);
+    assert_eq!(p.status, PlanStatus::NoPath);
+    assert!(p.footsteps.is_empty());
+}
+
+#[test]
+fn tall_obstacles_get_a_wider_berth() {
+    let low = scene((3.0, 0.0), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 0.3)]);
+    let tall = scene((3.0, 0.0), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 1.2)]);
+    let clearance = |s: &Scene| {
+        let p = plan(s, robot(), &PlanOptions::default()).expect("plans");
+        assert!(p.found);
+        check_plan(&p, s, robot_model(), 0.02).expect("invariants");
+        p.footsteps.iter().map(|f| f.pose.y.abs()).fold(0.0, f64::max)
+    };
+    assert!(clearance(&tall) > clearance(&low) + 0.05);
+}
+
+#[test]
+fn budget_exhaustion_is_reported() {
+    let s = scene((3.0, 0.0), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 0.3)]);
+    let o = PlanOptions { max_nodes: Some(5), ..Default::default() };
+    let p = plan(&s, robot(), &o).expect("plans");
+    assert_eq!(p.status, PlanStatus::BudgetExhausted);
+}
+
+#[test]
+fn goal_heading_is_reached() {
+    let s = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(1.0, 0.5, Some(2.5)), vec![]).expect("scene");
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+}
+
+#[test]
+fn same_input_same_plan() {
+    let s = scene((3.0, 0.4), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.3, 0.3), rect(2, 2.2, 0.5, 0.05, 0.5, 0.2, 0.06)]);
+    let a = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    let b = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert_eq!(a.footsteps, b.footsteps);
+    assert_eq!(a.paths, b.paths);
+}
+
+fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
+    (0.4f64..3.6, -1.5f64..1.5, 0.03f64..0.8, 0.03f64..0.8, 0.0f64..3.14, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_scenes_satisfy_invariants_and_searches_agree(
+        obs in prop::collection::vec(arb_obstacle(), 0..9),
+        gx in 2.0f64..4.0, gy in -1.5f64..1.5, theta in -3.1f64..3.1,
+    ) {
+        let obstacles: Vec<Obstacle> = obs.iter().enumerate()
+            .map(|(i, &(x, y, l, w, r, h))| rect(i as u32 + 1, x, y, l, w, r, h)).collect();
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, None), obstacles).expect("scene");
+        prop_assume!(s.validate_for(&robot().walking_params().expect("params")).is_ok());
+        let bnb = plan(&s, robot(), &opts(SearchMode::BranchAndBound)).expect("plans");
+        check_plan(&bnb, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
+        let ex = plan(&s, robot(), &PlanOptions { max_nodes: Some(2_000_000), ..opts(SearchMode::Exhaustive) }).expect("plans");
+        check_plan(&ex, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
+        prop_assume!(ex.status != PlanStatus::BudgetExhausted);
+        prop_assert_eq!(bnb.found, ex.found);
+        prop_assert_eq!(bnb.cost, ex.cost);
+        // Brute force over the exhaustive tree's complete paths gives the chosen cost.
+        if ex.found {
+            let min = ex.paths.iter().map(|p| p.cost).min().expect("paths");
+            prop_assert_eq!(min, ex.cost);
+            prop_assert_eq!(ex.paths.iter().filter(|p| p.best).count(), 1);
+            prop_assert_eq!(&bnb.footsteps, &ex.footsteps);
+        }
+        prop_assert!(bnb.stats.nodes <= ex.stats.nodes);
+    }
+}
