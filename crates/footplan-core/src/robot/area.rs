@@ -140,8 +140,9 @@ pub(crate) fn stepping_area(robot: &Robot, o: &SteppingAreaOptions) -> Result<St
     }
     let n = n_f as usize;
     let home = robot.swing_home(o.support);
-    let half = (n - 1) as f64 * o.resolution / 2.0;
-    let axis = |c: f64| (0..n).map(|i| c - half + i as f64 * o.resolution).collect::<Vec<f64>>();
+    // Offsets symmetric about the centre, so mirrored rasters have exactly mirrored cells.
+    let mid = (n - 1) as f64 / 2.0;
+    let axis = |c: f64| (0..n).map(|i| c + (i as f64 - mid) * o.resolution).collect::<Vec<f64>>();
     let (xs, ys) = (axis(home.x), axis(home.y));
     let cells: Vec<(CellClass, bool)> = (0..n * n)
         .into_par_iter()
