@@ -44,3 +44,16 @@ def simple_scene() -> footplan.Scene:
 
 def bundled_scenes():
     return sorted(SCENES.glob("*.json"))
+
+
+#: Four tall walls boxing the start in: no plan exists.
+BOX_WALLS = [
+    {"id": 1, "corners": [[-1.0, -1.0], [1.0, -1.0], [1.0, -0.8], [-1.0, -0.8]], "height": 2.0},
+    {"id": 2, "corners": [[-1.0, 0.8], [1.0, 0.8], [1.0, 1.0], [-1.0, 1.0]], "height": 2.0},
+    {"id": 3, "corners": [[-1.0, -0.8], [-0.8, -0.8], [-0.8, 0.8], [-1.0, 0.8]], "height": 2.0},
+    {"id": 4, "corners": [[0.8, -0.8], [1.0, -0.8], [1.0, 0.8], [0.8, 0.8]], "height": 2.0},
+]
+
+
+def boxed_in_scene() -> footplan.Scene:
+    return footplan.Scene(start=(0.0, 0.0, 0.0), goal=(3.0, 0.0, 0.0), obstacles=BOX_WALLS)

@@ -8,10 +8,7 @@ import sys
 
 import pytest
 
-from conftest import SCENES, corridor_scene
-
-WALL = {"start": {"x": 0, "y": 0}, "goal": {"x": 2, "y": 0},
-        "obstacles": [{"id": 1, "corners": [[0.5, -5], [0.8, -5], [0.8, 5], [0.5, 5]], "height": 2.0}]}
+from conftest import SCENES, boxed_in_scene, corridor_scene
 
 
 def run(*args, cwd=None):
@@ -75,7 +72,7 @@ def test_bundled_room(tmp_path):
 
 def test_no_plan_exits_1(tmp_path):
     f = tmp_path / "wall.json"
-    f.write_text(json.dumps(WALL))
+    f.write_text(boxed_in_scene().to_json())
     r = run("plan", f, "--mesh-lines", 3, "--max-nodes", 20000)
     assert r.returncode == 1, (r.stdout, r.stderr)
     assert "found: no" in r.stdout

@@ -11,7 +11,7 @@ import pytest
 
 import footplan
 
-from conftest import SCENES, corridor_scene
+from conftest import SCENES, boxed_in_scene, corridor_scene
 
 STATS_KEYS = {"nodes", "expanded", "paths", "mesh_lines", "planning_time_ms"}
 ROBOT_KEYS = {"foot_length", "foot_width", "stance_width", "arm_span", "arm_height", "max_step_length",
@@ -105,8 +105,7 @@ def test_step_over_uses_enhanced_steps(params):
 
 
 def test_no_path_when_walled_in(params):
-    wall = [[0.5, -5.0], [0.8, -5.0], [0.8, 5.0], [0.5, 5.0]]
-    scene = footplan.Scene(start=(0, 0, 0), goal=(2.0, 0.0), obstacles=[(wall, 2.0)])
+    scene = boxed_in_scene()
     p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
     assert not p.found and p.status in {"no_path", "budget_exhausted"}
     check_plan(p, scene, params)

@@ -12,7 +12,7 @@ import pytest  # noqa: E402
 import footplan  # noqa: E402
 from footplan import plot  # noqa: E402
 
-from conftest import SCENES  # noqa: E402
+from conftest import SCENES, boxed_in_scene  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -55,8 +55,7 @@ def test_plan_plot(tmp_path):
 
 
 def test_plan_plot_without_alternatives_and_no_plan():
-    wall = [[0.5, -5.0], [0.8, -5.0], [0.8, 5.0], [0.5, 5.0]]
-    scene = footplan.Scene(start=(0, 0, 0), goal=(2.0, 0.0, 0.0), obstacles=[(wall, 2.0)])
+    scene = boxed_in_scene()
     p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
     ax = plot.plan(p, scene, alternatives=False)
     assert "no plan" in ax.get_title()

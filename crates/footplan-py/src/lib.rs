@@ -15,7 +15,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
 use footplan_core::geometry::Foot;
-use footplan_core::planner::{Footstep, Plan};
+use footplan_core::planner::{Footstep, Plan, PlanOptions, PlannerKind, SearchMode};
 use footplan_core::robot::{CellClass, Posture, Robot, SteppingArea, SteppingAreaOptions};
 use footplan_core::scene::Scene;
 
@@ -759,6 +759,41 @@ impl PyPlan {
     }
 }
 
+/// Plans footsteps for `scene` with `robot` (default: the bundled Saika-3). `max_nodes` and
+/// `timeout_ms` left at None keep the core's default budgets. The GIL is released while
+/// planning.
+#[pyfunction]
+#[pyo3(signature = (scene, robot = None, mesh_lines = 27, planner = "humanlike", search = "bnb", max_nodes = None, timeout_ms = None))]
+#[allow(clippy::too_many_arguments)]
+fn plan(
+    py: Python<'_>,
+    scene: &Bound<'_, PyScene>,
+    robot: Option<&Bound<'_, PyRobot>>,
+    mesh_lines: usize,
+    planner: &str,
+    search: &str,
+    max_nodes: Option<usize>,
+    timeout_ms: Option<f64>,
+) -> PyResult<PyPlan> {
+    let robot = robot_or_default(robot)?;
+    // Unset budgets keep the core's defaults.
+    let mut opts = PlanOptions {
+        planner: planner.parse::<PlannerKind>().py()?,
+        mesh_lines,
+        search: search.parse::<SearchMode>().py()?,
+        ..PlanOptions::default()
+    };
+    if max_nodes.is_some() {
+        opts.max_nodes = max_nodes;
+    }
+    if timeout_ms.is_some() {
+        opts.timeout_ms = timeout_ms;
+    }
+    let scene: &Scene = &scene.get().inner;
+    let result = py.detach(|| footplan_core::planner::plan(scene, &robot, &opts)).py()?;
+    Ok(PyPlan { inner: result })
+}
+
 /// The compiled core of the `footplan` Python package.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -778,5 +813,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyScene>()?;
     m.add_class::<PyFootstep>()?;
     m.add_class::<PyPlan>()?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
     Ok(())
 }
