@@ -1,1 +1,753 @@
-//! The Kuffner/Chestnutt-style A* footstep planner used as a baseline.
+//! The section-2 baseline: a Kuffner/Chestnutt-style footstep planner. A fixed set of
+//! statically stable swing-foot placements relative to the stance foot is expanded by A*
+//! (or greedy best-first) search over a lattice of stance-foot states, every step lifted to
+//! the fixed swing height of its posture, checked against the same scene, robot and rules
+//! as the human-like planner ([`crate::collision::CollisionWorld`], [`StepModel`]).
+//!
+//! Search layout: nodes live in a `Vec` arena with parent indices; the open list is a
+//! `BinaryHeap` of `(f, g, index)` entries; a hashed table maps each discretised state
+//! (stance-foot x, y at [`POSITION_RESOLUTION`], heading in [`HEADING_BINS`] bins, which
+//! foot) to its best node. Poses are kept exact (never snapped), so every returned footstep
+//! is the pose that was checked. Expanding a node allocates nothing.
+//!
+//! ```
+//! use footplan_core::baseline;
+//! use footplan_core::planner::{check_plan, PlanOptions};
+//! use footplan_core::scene::Scene;
+//! let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.0,"y":0.2},"obstacles":[]}"#).unwrap();
+//! let model = footplan_core::robot::WalkingParams::example();
+//! let plan = baseline::plan(&scene, &model, &PlanOptions::default(), false);
+//! assert!(plan.found && plan.planner == "astar");
+//! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
+//! ```
+
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
+use std::time::Instant;
+
+use nalgebra::Point2;
+
+use crate::collision::CollisionWorld;
+use crate::geometry::{convex_overlap, sole_corners, wrap_angle, Foot, Pose2};
+use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, PlanStatus, Stance, StepKind, StepModel};
+use crate::robot::WalkingParams;
+use crate::scene::{ObstacleType, Scene};
+
+/// Edge of a lattice cell for the stance foot's position, metres.
+///
+/// ```
+/// assert_eq!(footplan_core::baseline::POSITION_RESOLUTION, 0.01);
+/// ```
+pub const POSITION_RESOLUTION: f64 = 0.01;
+
+/// Number of heading bins of the lattice (over a full turn).
+///
+/// ```
+/// assert_eq!(footplan_core::baseline::HEADING_BINS, 64);
+/// ```
+pub const HEADING_BINS: u32 = 64;
+
+/// Size of the default footstep set.
+///
+/// ```
+/// assert_eq!(footplan_core::baseline::DEFAULT_SET_SIZE, 15);
+/// ```
+pub const DEFAULT_SET_SIZE: usize = 15;
+
+/// Tolerance for "no twist" / "already there" decisions.
+const EPS: f64 = 1e-9;
+const NONE: u32 = u32::MAX;
+/// Check the clock every this many expansions.
+const CLOCK_EVERY: usize = 256;
+
+/// A fixed set of swing-foot placements, each expressed in the frame of a **left** stance
+/// foot (the right foot swings, so `y <= -stance_width`); the placements for a right stance
+/// foot are the mirror images `(x, -y, -theta)`.
+///
+/// ```
+/// use footplan_core::baseline::FootstepSet;
+/// use footplan_core::geometry::{Foot, Pose2};
+/// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.16, 0.2)]);
+/// assert_eq!(set.len(), 1);
+/// let r = set.placement(Foot::Right, 0);
+/// assert!((r.y - 0.16).abs() < 1e-12 && (r.theta + 0.2).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct FootstepSet {
+    placements: Vec<Pose2>,
+}
+
+impl FootstepSet {
+    /// A set from placements relative to a left stance foot. Placements the model does not
+    /// accept are skipped when planning (see [`plan_with_set`]).
+    ///
+    /// ```
+    /// use footplan_core::baseline::FootstepSet;
+    /// assert!(FootstepSet::new(vec![]).is_empty());
+    /// ```
+    pub fn new(placements: Vec<Pose2>) -> Self {
+        Self { placements }
+    }
+
+    /// The placements relative to a left stance foot.
+    ///
+    /// ```
+    /// use footplan_core::baseline::default_set;
+    /// let p = footplan_core::robot::WalkingParams::example();
+    /// assert!(default_set(&p).placements().iter().all(|q| q.y <= -p.stance_width + 1e-9));
+    /// ```
+    pub fn placements(&self) -> &[Pose2] {
+        &self.placements
+    }
+
+    /// Number of placements.
+    ///
+    /// ```
+    /// let p = footplan_core::robot::WalkingParams::example();
+    /// assert_eq!(footplan_core::baseline::default_set(&p).len(), 15);
+    /// ```
+    pub fn len(&self) -> usize {
+        self.placements.len()
+    }
+
+    /// True when the set has no placement.
+    ///
+    /// ```
+    /// assert!(!footplan_core::baseline::default_set(&footplan_core::robot::WalkingParams::example()).is_empty());
+    /// ```
+    pub fn is_empty(&self) -> bool {
+        self.placements.is_empty()
+    }
+
+    /// Placement `i` for the given stance (support) foot, in that foot's frame. Out-of-range
+    /// indices give the side-by-side placement.
+    ///
+    /// ```
+    /// use footplan_core::baseline::FootstepSet;
+    /// use footplan_core::geometry::{Foot, Pose2};
+    /// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.2, -0.3)]);
+    /// assert_eq!(set.placement(Foot::Left, 0), Pose2::new(0.1, -0.2, -0.3));
+    /// assert_eq!(set.placement(Foot::Right, 0), Pose2::new(0.1, 0.2, 0.3));
+    /// ```
+    pub fn placement(&self, support: Foot, i: usize) -> Pose2 {
+        let p = self.placements.get(i).copied().unwrap_or_default();
+        mirror(&p, support)
+    }
+}
+
+/// A left-support placement as seen from `support`.
+fn mirror(p: &Pose2, support: Foot) -> Pose2 {
+    match support {
+        Foot::Left => *p,
+        Foot::Right => Pose2::new(p.x, -p.y, -p.theta),
+    }
+}
+
+/// The default 15 placements, drawn from the robot's normal usable stepping area (left stance
+/// foot, right foot swinging; `L = max_step_length`, `s = lateral_range`,
+/// `m = max_twist`, `w = stance_width`; negative twist turns the right foot outward):
+///
+/// 1–4. forward `L/4, L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
+/// 5. the short back step `(-L/4, -w, 0)` if the model accepts it, otherwise (the usable
+///    area of the chapter excludes backward steps) the closing step beside the stance foot
+///    `(0, -w, 0)`;
+/// 6–7. outward side steps `(0, -w - s/2, 0)`, `(0, -w - s, 0)`;
+/// 8. forward-outward diagonal `(L/2, -w - s/2, 0)`;
+/// 9–12. turns in place `(0, -w, ∓m/2)`, `(0, -w, ∓m)` (outward, then inward);
+/// 13–15. turns while stepping `(L/2, -w, -m/2)`, `(L/2, -w, +m/2)`, `(L/2, -w, -m)`.
+///
+/// A candidate rejected by `model.is_usable_step(false, ..)` for either stance foot (or whose
+/// sole would overlap the stance sole) is shrunk towards the side-by-side placement (factors
+/// 0.75, 0.5, 0.25 on the forward, outward and twist parts) until accepted; a candidate no
+/// shrinking rescues, or that duplicates an earlier one, is left out, so the set may have
+/// fewer than 15 placements for a very restricted robot.
+///
+/// ```
+/// use footplan_core::baseline::default_set;
+/// use footplan_core::geometry::Foot;
+/// use footplan_core::planner::StepModel;
+/// let p = footplan_core::robot::WalkingParams::example();
+/// let set = default_set(&p);
+/// for i in 0..set.len() {
+///     for f in [Foot::Left, Foot::Right] {
+///         assert!(p.is_usable_step(false, f, &set.placement(f, i)));
+///     }
+/// }
+/// ```
+pub fn default_set(model: &dyn StepModel) -> FootstepSet {
+    let p = model.params();
+    let (l, s, m, w) = (p.max_step_length, p.lateral_range, p.max_twist, p.stance_width);
+    let back = Pose2::new(-l / 4.0, -w, 0.0);
+    let back_slot = if accepts(model, &back) { back } else { Pose2::new(0.0, -w, 0.0) };
+    let candidates = [
+        Pose2::new(l / 4.0, -w, 0.0),
+        Pose2::new(l / 2.0, -w, 0.0),
+        Pose2::new(3.0 * l / 4.0, -w, 0.0),
+        Pose2::new(l, -w, 0.0),
+        back_slot,
+        Pose2::new(0.0, -w - s / 2.0, 0.0),
+        Pose2::new(0.0, -w - s, 0.0),
+        Pose2::new(l / 2.0, -w - s / 2.0, 0.0),
+        Pose2::new(0.0, -w, -m / 2.0),
+        Pose2::new(0.0, -w, -m),
+        Pose2::new(0.0, -w, m / 2.0),
+        Pose2::new(0.0, -w, m),
+        Pose2::new(l / 2.0, -w, -m / 2.0),
+        Pose2::new(l / 2.0, -w, m / 2.0),
+        Pose2::new(l / 2.0, -w, -m),
+    ];
+    let mut out: Vec<Pose2> = Vec::with_capacity(candidates.len());
+    for c in candidates {
+        for k in [1.0, 0.75, 0.5, 0.25] {
+            let q = Pose2::new(c.x * k, -w + (c.y + w) * k, c.theta * k);
+            if accepts(model, &q) {
+                if !out.iter().any(|o| (o.x - q.x).abs() < EPS && (o.y - q.y).abs() < EPS && (o.theta - q.theta).abs() < EPS) {
+                    out.push(q);
+                }
+                break;
+            }
+        }
+    }
+    FootstepSet::new(out)
+}
+
+/// A left-support placement usable from both stance feet (mirrored) and clear of the stance
+/// sole.
+fn accepts(model: &dyn StepModel, q: &Pose2) -> bool {
+    let p = model.params();
+    let origin = sole_corners(&Pose2::default(), p.foot_length, p.foot_width);
+    q.is_finite()
+        && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0)
+        && [Foot::Left, Foot::Right].iter().all(|&f| model.is_usable_step(false, f, &mirror(q, f)))
+}
+
+/// Runs the baseline with the [`default_set`]: A* when `greedy` is false (planner name
+/// `"astar"`), greedy best-first otherwise (`"greedy"`). `opts` is assumed validated
+/// ([`PlanOptions::validate`]); `opts.max_nodes` bounds the states generated and
+/// `opts.timeout_ms` the wall-clock time. A* returns a plan only when it reached the goal.
+///
+/// ```
+/// use footplan_core::{baseline, planner::{PlanOptions, PlanStatus}, scene::Scene};
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.5,"y":0},"obstacles":[]}"#).unwrap();
+/// let model = footplan_core::robot::WalkingParams::example();
+/// let a = baseline::plan(&scene, &model, &PlanOptions::default(), false);
+/// let g = baseline::plan(&scene, &model, &PlanOptions::default(), true);
+/// assert_eq!(a.status, PlanStatus::Found);
+/// assert!(g.found && a.cost <= g.cost);
+/// ```
+pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, greedy: bool) -> Plan {
+    plan_with_set(scene, model, opts, greedy, &default_set(model))
+}
+
+/// Runs the baseline with a caller-chosen footstep set. Placements the model rejects for a
+/// stance foot, or whose sole overlaps the stance sole, are skipped for that foot.
+///
+/// ```
+/// use footplan_core::baseline::{plan_with_set, FootstepSet};
+/// use footplan_core::geometry::Pose2;
+/// use footplan_core::planner::PlanOptions;
+/// use footplan_core::scene::Scene;
+/// let p = footplan_core::robot::WalkingParams::example();
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.0,"y":0},"obstacles":[]}"#).unwrap();
+/// let set = FootstepSet::new(vec![Pose2::new(p.max_step_length, -p.stance_width, 0.0)]);
+/// let plan = plan_with_set(&scene, &p, &PlanOptions::default(), false, &set);
+/// assert!(plan.found);
+/// ```
+pub fn plan_with_set(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, greedy: bool, set: &FootstepSet) -> Plan {
+    let started = Instant::now();
+    let p = *model.params();
+    let world = CollisionWorld::new(scene, &p);
+    let mut search = Search::new(scene, model, opts, greedy, set, &world, started);
+    search.run();
+    search.finish(scene, started)
+}
+
+/// Order of the open list: smallest f first, then the deeper node (larger g), then the older
+/// node, so equal-f plateaus are left quickly and runs are deterministic.
+#[derive(Debug, Clone, Copy)]
+struct Open {
+    f: f64,
+    g: u32,
+    idx: u32,
+}
+
+impl PartialEq for Open {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Open {}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Open {
+    // BinaryHeap is a max-heap: "greater" means "pop first".
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f).then(self.g.cmp(&o.g)).then(o.idx.cmp(&self.idx))
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum State {
+    Open,
+    Closed,
+    /// Superseded by a cheaper node in the same cell.
+    Stale,
+    /// A complete plan: the goal stance was reached by its closing steps.
+    Terminal,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    stance: Stance,
+    /// The foot placed last, which stands while the other swings.
+    support: Foot,
+    g: u32,
+    parent: u32,
+    state: State,
+    /// The placements that created this node (one for a step, up to two closing steps).
+    steps: [Footstep; 2],
+    n_steps: u8,
+}
+
+/// FxHash-style multiplicative hasher: the keys are already well-mixed lattice indices.
+#[derive(Default, Clone, Copy)]
+struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+type Table = HashMap<u64, u32, BuildHasherDefault<FxHasher>>;
+
+struct Search<'a> {
+    world: &'a CollisionWorld,
+    model: &'a dyn StepModel,
+    p: WalkingParams,
+    opts: &'a PlanOptions,
+    greedy: bool,
+    goal: Point2<f64>,
+    goal_theta: Option<f64>,
+    start: Pose2,
+    /// Usable placements per stance foot (index 0 = left stance, 1 = right stance).
+    moves: [Vec<Pose2>; 2],
+    /// Largest body-centre displacement of one step (see `heuristic`).
+    max_disp: f64,
+    /// Lattice region: stance-foot positions outside it are never generated.
+    lo: Point2<f64>,
+    hi: Point2<f64>,
+    has_tall: bool,
+    nodes: Vec<Node>,
+    open: BinaryHeap<Open>,
+    table: Table,
+    expanded: usize,
+    budget_hit: bool,
+    solution: Option<u32>,
+    started: Instant,
+}
+
+impl<'a> Search<'a> {
+    fn new(
+        scene: &Scene,
+        model: &'a dyn StepModel,
+        opts: &'a PlanOptions,
+        greedy: bool,
+        set: &FootstepSet,
+        world: &'a CollisionWorld,
+        started: Instant,
+    ) -> Self {
+        let p = *model.params();
+        let origin = sole_corners(&Pose2::default(), p.foot_length, p.foot_width);
+        let prep = |support: Foot| -> Vec<Pose2> {
+            set.placements
+                .iter()
+                .map(|q| mirror(q, support))
+                .filter(|q| {
+                    q.is_finite()
+                        && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0)
+                        && model.is_usable_step(false, support, q)
+                })
+                .collect()
+        };
+        let moves = [prep(Foot::Left), prep(Foot::Right)];
+        let max_disp = max_displacement(&moves, p.stance_width);
+        // Region: everything of interest plus a margin wide enough to walk round any obstacle
+        // (arms, a sole and two steps). Without it an unreachable goal would let the search
+        // roam the unbounded floor.
+        let margin = p.arm_span + p.foot_length + 2.0 * p.max_step_length.max(p.enhanced_reach) + p.stance_width;
+        let mut lo = Point2::new(scene.start.x.min(scene.goal.x), scene.start.y.min(scene.goal.y));
+        let mut hi = Point2::new(scene.start.x.max(scene.goal.x), scene.start.y.max(scene.goal.y));
+        for o in &scene.obstacles {
+            for c in &o.corners {
+                lo = Point2::new(lo.x.min(c.x), lo.y.min(c.y));
+                hi = Point2::new(hi.x.max(c.x), hi.y.max(c.y));
+            }
+        }
+        lo -= nalgebra::Vector2::new(margin, margin);
+        hi += nalgebra::Vector2::new(margin, margin);
+        let has_tall = (0..world.obstacles().len()).any(|i| world.obstacle_type(i) == ObstacleType::Tall);
+        Self {
+            world,
+            model,
+            p,
+            opts,
+            greedy,
+            goal: scene.goal.position(),
+            goal_theta: scene.goal.theta,
+            start: scene.start,
+            moves,
+            max_disp,
+            lo,
+            hi,
+            has_tall,
+            nodes: Vec::with_capacity(4096),
+            open: BinaryHeap::with_capacity(4096),
+            table: Table::with_capacity_and_hasher(4096, Default::default()),
+            expanded: 0,
+            budget_hit: false,
+            solution: None,
+            started,
+        }
+    }
+
+    /// Admissible (and consistent) cost-to-go.
+    ///
+    /// Why it never overestimates: after a step placed from stance foot P with the swing foot
+    /// coming from Q, the body centre (midpoint of the soles) moves by |Q' − Q| / 2, where
+    /// Q' − P is a placement `a` of the set and Q − P is the inverse of the placement `b` that
+    /// put P down (or the side-by-side offset at the start). `max_disp` is the maximum of
+    /// that over all pairs (a, b), so no set step moves the body more than `max_disp`, and
+    /// every step costs at least 1 (Table 1). A closing sequence is accepted only when it
+    /// moves the body at most `max_disp` per unit of its cost (see `closing`). Hence any
+    /// completion from a stance whose body is d from the goal costs at least
+    /// (d − tolerance) / max_disp ≥ h. The same argument bounds h(n) − h(n') by the edge
+    /// cost, so h is also consistent and the closed set never discards a better path to a
+    /// (continuous) state.
+    fn heuristic(&self, st: &Stance) -> f64 {
+        let d = (st.body().position() - self.goal).norm();
+        (d - self.opts.goal_tolerance).max(0.0) / self.max_disp
+    }
+
+    fn key(&self, pose: &Pose2, foot: Foot) -> Option<u64> {
+        if !(pose.x >= self.lo.x && pose.x <= self.hi.x && pose.y >= self.lo.y && pose.y <= self.hi.y) {
+            return None;
+        }
+        // Inside the region (< 1e6 m + margin from the origin) the indices fit in 28 bits.
+        let ix = ((pose.x - self.lo.x) / POSITION_RESOLUTION).round() as u64 & 0x0fff_ffff;
+        let iy = ((pose.y - self.lo.y) / POSITION_RESOLUTION).round() as u64 & 0x0fff_ffff;
+        let bins = f64::from(HEADING_BINS);
+        let ih = ((wrap_angle(pose.theta) / std::f64::consts::TAU * bins).round().rem_euclid(bins)) as u64;
+        Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
+    }
+
+    fn out_of_budget(&mut self) -> bool {
+        if self.budget_hit {
+            return true;
+        }
+        if self.opts.max_nodes.is_some_and(|m| self.nodes.len() >= m) {
+            self.budget_hit = true;
+        } else if let Some(t) = self.opts.timeout_ms
+            && self.expanded % CLOCK_EVERY == 0
+            && self.started.elapsed().as_secs_f64() * 1e3 > t
+        {
+            self.budget_hit = true;
+        }
+        self.budget_hit
+    }
+
+    fn run(&mut self) {
+        let start = Stance::from_body(&self.start, self.p.stance_width);
+        // Already there: a plan of the two initial feet.
+        if self.is_goal_stance(&start) {
+            self.nodes.push(self.node(start, Foot::Left, 0, NONE, State::Terminal, &[]));
+            self.solution = Some(0);
+            return;
+        }
+        // Either foot may swing first: one root per stance foot.
+        for support in [Foot::Left, Foot::Right] {
+            let idx = self.nodes.len() as u32;
+            self.nodes.push(self.node(start, support, 0, NONE, State::Open, &[]));
+            if let Some(k) = self.key(&start.foot(support), support) {
+                self.table.insert(k, idx);
+            }
+            let f = self.heuristic(&start);
+            self.open.push(Open { f, g: 0, idx });
+        }
+        while let Some(Open { idx, .. }) = self.open.pop() {
+            let n = self.nodes[idx as usize];
+            match n.state {
+                State::Terminal => {
+                    self.solution = Some(idx);
+                    return;
+                }
+                State::Open => {}
+                State::Closed | State::Stale => continue,
+            }
+            self.nodes[idx as usize].state = State::Closed;
+            self.expanded += 1;
+            if self.out_of_budget() {
+                return;
+            }
+            self.try_closing(idx, &n);
+            self.expand(idx, &n);
+            if self.budget_hit {
+                return;
+            }
+        }
+    }
+
+
+    fn node(&self, stance: Stance, support: Foot, g: u32, parent: u32, state: State, steps: &[Footstep]) -> Node {
+        let blank = Footstep::new(Foot::Left, Pose2::default(), StepKind::Initial, 0.0);
+        let mut arr = [blank; 2];
+        for (a, s) in arr.iter_mut().zip(steps) {
+            *a = *s;
+        }
+        Node { stance, support, g, parent, state, steps: arr, n_steps: steps.len().min(2) as u8 }
+    }
+
+    /// The end condition of `check_plan`, slightly tightened: right foot exactly beside the
+    /// left, body within the goal tolerance, heading exact when the goal has one.
+    fn is_goal_stance(&self, st: &Stance) -> bool {
+        let beside = st.left.compose(&Pose2::new(0.0, -self.p.stance_width, 0.0));
+        (st.body().position() - self.goal).norm() <= self.opts.goal_tolerance
+            && (beside.position() - st.right.position()).norm() <= 1e-7
+            && wrap_angle(st.left.theta - st.right.theta).abs() <= 1e-9
+            && self.goal_theta.is_none_or(|t| wrap_angle(st.body().theta - t).abs() <= 1e-7)
+    }
+
+    /// Checks one step of `foot` from `stance` to `new` (`rel`: `new` in the stance sole's
+    /// frame), cheapest test first; returns its kind and swing height. `general` steps (not
+    /// from the pre-filtered set) are also checked against the stance sole and the usable
+    /// area of the normal posture.
+    fn check_step(&self, stance: &Stance, foot: Foot, new: Pose2, rel: Pose2, general: bool) -> Option<(StepKind, f64)> {
+        let p = &self.p;
+        if general {
+            let support = stance.foot(foot.other());
+            if !new.is_finite()
+                || convex_overlap(
+                    &sole_corners(&new, p.foot_length, p.foot_width),
+                    &sole_corners(&support, p.foot_length, p.foot_width),
+                    0.0,
+                )
+            {
+                return None;
+            }
+        }
+        // The landing sole on the floor, `clearance` away from every obstacle.
+        let c = self.opts.clearance;
+        let sole = sole_corners(&new, p.foot_length + 2.0 * c, p.foot_width + 2.0 * c);
+        if self.world.first_overlap(&sole, |_| true).is_some() {
+            return None;
+        }
+        let mut st = *stance;
+        st.set(foot, new);
+        if self.has_tall && self.world.arms_overlap(&st.left, &st.right).is_some() {
+            return None;
+        }
+        // The swing sweep: clear, or only over type-1 obstacles lower than the enhanced lift.
+        let old = stance.foot(foot);
+        let hull = self.world.swing_hull(&old, &new);
+        let (mut crosses, mut blocked) = (false, false);
+        self.world.for_each_overlap(&hull, |i| {
+            if self.world.obstacle_type(i) == ObstacleType::StepOver && self.world.obstacles()[i].height < p.enhanced_swing_height {
+                crosses = true;
+            } else {
+                blocked = true;
+            }
+        });
+        if blocked {
+            return None;
+        }
+        if crosses {
+            return self.model.is_usable_step(true, foot.other(), &rel).then_some((StepKind::Enhanced, p.enhanced_swing_height));
+        }
+        if general && !self.model.is_usable_step(false, foot.other(), &rel) {
+            return None;
+        }
+        // Any rotation of the foot, relative to the stance foot or to its own last pose, is a
+        // turning step (as the human-like planner counts both steps of a pivot).
+        let turned = rel.theta.abs() > EPS || wrap_angle(new.theta - old.theta).abs() > EPS;
+        Some((if turned { StepKind::Turning } else { StepKind::Straight }, p.normal_swing_height))
+    }
+
+    fn f_of(&self, g: u32, h: f64) -> f64 {
+        if self.greedy { h } else { f64::from(g) + h }
+    }
+
+    fn expand(&mut self, idx: u32, n: &Node) {
+        let support = n.support;
+        let swing = support.other();
+        let here = n.stance.foot(support);
+        let side = support as usize;
+        for i in 0..self.moves[side].len() {
+            let rel = self.moves[side][i];
+            let new = here.compose(&rel);
+            let Some(key) = self.key(&new, swing) else { continue };
+            // The state table first: a closed cell, or an open one at least as cheap as the
+            // cheapest possible step, needs no collision query.
+            let existing = self.table.get(&key).copied();
+            if let Some(e) = existing {
+                let en = &self.nodes[e as usize];
+                if en.state == State::Closed || en.g <= n.g + 1 {
+                    continue;
+                }
+            }
+            let Some((kind, lift)) = self.check_step(&n.stance, swing, new, rel, false) else { continue };
+            let g = n.g + kind.cost();
+            if let Some(e) = existing {
+                if self.nodes[e as usize].g <= g {
+                    continue;
+                }
+                self.nodes[e as usize].state = State::Stale;
+            }
+            let mut st = n.stance;
+            st.set(swing, new);
+            let child = self.nodes.len() as u32;
+            let step = Footstep::new(swing, new, kind, lift);
+            self.nodes.push(self.node(st, swing, g, idx, State::Open, &[step]));
+            self.table.insert(key, child);
+            let f = self.f_of(g, self.heuristic(&st));
+            self.open.push(Open { f, g, idx: child });
+            if self.out_of_budget() {
+                return;
+            }
+        }
+    }
+
+    /// From the stance of node `n`, the exact two-step end: the swing foot to its place in
+    /// the goal stance, then the stance foot beside it. Pushed as a terminal node if every
+    /// check passes and it moves the body at most `max_disp` per unit of cost (keeping the
+    /// heuristic admissible).
+    fn try_closing(&mut self, idx: u32, n: &Node) {
+        let p = self.p;
+        let support = n.support;
+        let swing = support.other();
+        let here = n.stance.foot(support);
+        let dist = (n.stance.body().position() - self.goal).norm();
+        // Two steps cost at most 8.
+        if dist > 8.0 * self.max_disp {
+            return;
+        }
+        let heading = self.goal_theta.unwrap_or(here.theta);
+        let target = Stance::from_body(&Pose2::new(self.goal.x, self.goal.y, heading), p.stance_width);
+        let a = target.foot(swing);
+        let rel_a = here.relative(&a);
+        // Necessary conditions of any usable placement, before the model is asked.
+        let reach = p.max_step_length.max(p.enhanced_reach) + p.stance_width + p.lateral_range;
+        if rel_a.x < -1e-6
+            || -support.side() * rel_a.y < p.stance_width - 1e-6
+            || rel_a.theta.abs() > p.max_twist + 1e-6
+            || rel_a.x.hypot(rel_a.y) > reach
+        {
+            return;
+        }
+        let same = |u: &Pose2, v: &Pose2| (u.position() - v.position()).norm() < EPS && wrap_angle(u.theta - v.theta).abs() < EPS;
+        let blank = Footstep::new(Foot::Left, Pose2::default(), StepKind::Initial, 0.0);
+        let (mut steps, mut k, mut cost) = ([blank; 2], 0, 0u32);
+        let mut st = n.stance;
+        if !same(&st.foot(swing), &a) {
+            let Some((kind, lift)) = self.check_step(&st, swing, a, rel_a, true) else { return };
+            st.set(swing, a);
+            steps[k] = Footstep::new(swing, a, kind, lift);
+            k += 1;
+            cost += kind.cost();
+        }
+        let b = target.foot(support);
+        if !same(&st.foot(support), &b) {
+            let rel_b = a.relative(&b);
+            let Some((kind, lift)) = self.check_step(&st, support, b, rel_b, true) else { return };
+            st.set(support, b);
+            steps[k] = Footstep::new(support, b, kind, lift);
+            k += 1;
+            cost += kind.cost();
+        }
+        if dist > self.max_disp * f64::from(cost) + 1e-12 || !self.is_goal_stance(&st) {
+            return;
+        }
+        let g = n.g + cost;
+        let child = self.nodes.len() as u32;
+        self.nodes.push(self.node(st, support, g, idx, State::Terminal, &steps[..k]));
+        let f = self.f_of(g, 0.0);
+        self.open.push(Open { f, g, idx: child });
+    }
+
+    fn finish(self, scene: &Scene, started: Instant) -> Plan {
+        let name = if self.greedy { "greedy" } else { "astar" };
+        let mut plan = Plan::empty(name, &self.p, PlanStatus::NoPath);
+        if let Some(sol) = self.solution {
+            let start = Stance::from_body(&scene.start, self.p.stance_width);
+            let mut chain = Vec::new();
+            let mut id = sol;
+            while id != NONE {
+                chain.push(id);
+                id = self.nodes[id as usize].parent;
+            }
+            chain.reverse();
+            plan.footsteps.push(Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0));
+            plan.footsteps.push(Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0));
+            let mut waypoints = vec![[scene.start.x, scene.start.y]];
+            for &id in &chain {
+                let n = &self.nodes[id as usize];
+                plan.footsteps.extend_from_slice(&n.steps[..n.n_steps as usize]);
+                if n.n_steps > 0 {
+                    let b = n.stance.body();
+                    waypoints.push([b.x, b.y]);
+                }
+            }
+            plan.found = true;
+            plan.cost = self.nodes[sol as usize].g;
+            plan.paths.push(crate::planner::AlternativePath { cost: plan.cost, best: true, waypoints });
+        }
+        plan.status = match (plan.found, self.budget_hit) {
+            (true, _) => PlanStatus::Found,
+            (false, true) => PlanStatus::BudgetExhausted,
+            (false, false) => PlanStatus::NoPath,
+        };
+        plan.stats = PlanStats {
+            nodes: self.nodes.len(),
+            expanded: self.expanded,
+            paths: usize::from(plan.found),
+            mesh_lines: 0,
+            planning_time_ms: started.elapsed().as_secs_f64() * 1e3,
+        };
+        plan
+    }
+}
+
+/// Largest body-centre displacement of one set step: |a − b⁻¹| / 2 over every placement `a`
+/// from a stance foot and every way `b` that foot was put down (a set placement from the other
+/// foot, or the side-by-side start).
+fn max_displacement(moves: &[Vec<Pose2>; 2], w: f64) -> f64 {
+    let beside = |f: Foot| Pose2::new(0.0, -f.side() * w, 0.0);
+    let mut best: f64 = 0.0;
+    for support in [Foot::Left, Foot::Right] {
+        let other = support.other();
+        let a_set = moves[support as usize].iter().copied().chain(std::iter::once(beside(support)));
+        for a in a_set {
+            let b_set = moves[other as usize].iter().copied().chain(std::iter::once(beside(other)));
+            for b in b_set {
+                let bi = b.inverse();
+                best = best.max(((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0);
+            }
+        }
+    }
+    // The closing guard divides by it; a degenerate set still needs a positive bound.
+    best.max(1e-3)
+}
+
+#[cfg(test)]
+mod tests;

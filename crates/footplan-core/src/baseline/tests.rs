@@ -1,0 +1,57 @@
+use super::*;
+use crate::planner::check_plan;
+use crate::scene::{Goal, Obstacle};
+
+fn params() -> WalkingParams {
+    WalkingParams::example()
+}
+
+fn scene(goal: Goal, obstacles: Vec<Obstacle>) -> Scene {
+    Scene::new(None, Pose2::new(0.0, 0.0, 0.0), goal, obstacles).expect("valid scene")
+}
+
+#[test]
+fn default_set_is_usable_from_both_feet() {
+    let p = params();
+    let set = default_set(&p);
+    assert_eq!(set.len(), DEFAULT_SET_SIZE);
+    for i in 0..set.len() {
+        for f in [Foot::Left, Foot::Right] {
+            assert!(p.is_usable_step(false, f, &set.placement(f, i)), "placement {i} from {f:?}");
+        }
+    }
+}
+
+#[test]
+fn body_displacement_bound_covers_straight_walking() {
+    let p = params();
+    let set = default_set(&p);
+    let moves = [0, 1].map(|k| (0..set.len()).map(|i| set.placement(if k == 0 { Foot::Left } else { Foot::Right }, i)).collect());
+    let d = max_displacement(&moves, p.stance_width);
+    // Alternating full steps move the body one step length per step.
+    assert!(d >= p.max_step_length - 1e-12, "{d}");
+    assert!(d < p.max_step_length + p.lateral_range + 0.05, "{d}");
+}
+
+#[test]
+fn open_floor_plan_passes_the_checker() {
+    let p = params();
+    let s = scene(Goal::new(1.2, 0.0, None), vec![]);
+    let plan = plan(&s, &p, &PlanOptions::default(), false);
+    assert_eq!(plan.status, PlanStatus::Found);
+    check_plan(&plan, &s, &p, 0.02).expect("invariants");
+    // Straight ahead: ceil(1.2 / L) steps plus the closing one, all straight.
+    assert!(plan.footsteps[2..].iter().all(|f| f.kind == StepKind::Straight));
+    assert_eq!(plan.cost as usize, plan.footsteps.len() - 2);
+}
+
+#[test]
+fn open_list_pops_lowest_f_then_deepest() {
+    let mut h = BinaryHeap::new();
+    h.push(Open { f: 2.0, g: 0, idx: 0 });
+    h.push(Open { f: 1.0, g: 0, idx: 1 });
+    h.push(Open { f: 1.0, g: 3, idx: 2 });
+    assert_eq!(h.pop().map(|o| o.idx), Some(2));
+    assert_eq!(h.pop().map(|o| o.idx), Some(1));
+    assert_eq!(h.pop().map(|o| o.idx), Some(0));
+}
