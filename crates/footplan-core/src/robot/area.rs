@@ -149,7 +149,7 @@ pub(crate) fn stepping_area(robot: &Robot, o: &SteppingAreaOptions) -> Result<St
         .map(|k| {
             let p = Pose2::new(xs[k % n], ys[k / n], o.foot_turn);
             let c = robot.classify_step(o.posture, o.support, p);
-            (c, c == CellClass::StableReachable && robot.is_usable_step(o.posture, o.support, p))
+            (c, robot.usable_given(c, o.support, &p))
         })
         .collect();
     let (classes, usable): (Vec<_>, Vec<_>) = cells.into_iter().unzip();

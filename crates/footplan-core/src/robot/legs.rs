@@ -13,7 +13,7 @@ pub(crate) const IK_TOL: f64 = 1e-9;
 
 /// Geometry of an analytic leg, measured at q = 0 in the root frame.
 #[derive(Debug, Clone)]
-struct Analytic {
+pub(crate) struct Analytic {
     hip: Vector3<f64>,
     l1: f64,
     l2: f64,
@@ -35,7 +35,7 @@ pub(crate) struct Leg {
     pub joint_idx: [usize; 6],
     /// Ankle-roll frame to foot-link frame (fixed joints after the ankle), constant.
     ankle_to_foot: Isometry3<f64>,
-    analytic: Option<Analytic>,
+    pub(crate) analytic: Option<Analytic>,
     /// Hip-to-ankle distance with the leg straight (q = 0) and the segment lengths.
     pub straight_length: f64,
     pub l1: f64,
@@ -187,7 +187,7 @@ impl Leg {
         Ik::Ok(v)
     }
 
-    fn closed_form(&self, a: &Analytic, target: &Isometry3<f64>) -> Option<[f64; 6]> {
+    pub(crate) fn closed_form(&self, a: &Analytic, target: &Isometry3<f64>) -> Option<[f64; 6]> {
         let ankle = target * self.ankle_to_foot.inverse();
         // The foot must be flat: its rotation a pure yaw, which the hip yaw alone supplies.
         let (roll, pitch, yaw) = ankle.rotation.euler_angles();
@@ -217,7 +217,7 @@ impl Leg {
     }
 
     /// Damped least squares on the 6-D pose error with a finite-difference Jacobian.
-    fn dls(&self, model: &KinematicModel, q: &[f64], target: &Isometry3<f64>, seed: &[f64; 6]) -> Option<[f64; 6]> {
+    pub(crate) fn dls(&self, model: &KinematicModel, q: &[f64], target: &Isometry3<f64>, seed: &[f64; 6]) -> Option<[f64; 6]> {
         let mut v = *seed;
         let lambda2 = 1e-6;
         for _ in 0..200 {

@@ -15,6 +15,8 @@
 //! assert!(robot.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(0.1, -w, 0.0)));
 //! ```
 
+#![warn(missing_docs)]
+
 mod area;
 mod error;
 mod legs;
@@ -655,10 +657,17 @@ impl Robot {
     /// assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(-0.05, -r.stance_width(), 0.0)));
     /// ```
     pub fn is_usable_step(&self, posture: Posture, support: Foot, swing: Pose2) -> bool {
-        swing.is_finite()
-            && swing.x >= -USABLE_TOL
-            && -support.side() * swing.y >= self.stance_width - USABLE_TOL
-            && self.classify_step(posture, support, swing) == CellClass::StableReachable
+        self.forward_and_outside(support, &swing) && self.classify_step(posture, support, swing) == CellClass::StableReachable
+    }
+
+    /// Not backwards and not in the inner semicircle (the cheap half of the usable test).
+    fn forward_and_outside(&self, support: Foot, swing: &Pose2) -> bool {
+        swing.is_finite() && swing.x >= -USABLE_TOL && -support.side() * swing.y >= self.stance_width - USABLE_TOL
+    }
+
+    /// [`Self::is_usable_step`] for a placement already classified as `class`.
+    pub(crate) fn usable_given(&self, class: CellClass, support: Foot, swing: &Pose2) -> bool {
+        class == CellClass::StableReachable && self.forward_and_outside(support, swing)
     }
 
     /// Rasterizes the stepping area (Figs. 2 and 4). See [`SteppingAreaOptions`].

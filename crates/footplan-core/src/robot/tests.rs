@@ -56,3 +56,80 @@ fn calibration_sweep() {
         }
     }
 }
+
+#[test]
+fn dls_agrees_with_the_closed_form() {
+    let r = robot();
+    let leg = &r.legs[1];
+    let st = &r.stances[0][0];
+    let mut n = 0;
+    for &(x, y, t) in &[(0.05, -0.16, 0.0), (0.12, -0.2, 0.3), (0.0, -0.22, -0.4), (0.15, -0.17, 0.1)] {
+        let target = r.foot_target(&st.pelvis, Foot::Right, &Pose2::new(x, y, t));
+        let Some(a) = &leg.analytic else { panic!("saika3 legs are closed-form") };
+        let exact = leg.closed_form(a, &target).expect("reachable");
+        let seed = exact.map(|v| v + 0.05);
+        let num = leg.dls(&r.model, &st.q, &target, &seed).expect("dls converges");
+        for k in 0..6 {
+            assert!((num[k] - exact[k]).abs() < 1e-7, "joint {k}: {} vs {}", num[k], exact[k]);
+        }
+        n += 1;
+    }
+    assert_eq!(n, 4);
+}
+
+#[test]
+fn non_intersecting_hip_axes_fall_back_to_damped_least_squares() {
+    // Offset the knees 1 cm forward: the closed form no longer applies.
+    let urdf = include_str!("../../../../assets/saika3.urdf").replace(
+        "<origin xyz=\"0 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
+        "<origin xyz=\"0.01 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
+    );
+    let r = Robot::from_urdf_str(&urdf, Some(include_str!("../../../../assets/saika3.footplan.json"))).expect("loads");
+    assert!(!r.has_closed_form_ik());
+    let w = r.stance_width();
+    for target in [Pose2::new(0.1, -w, 0.0), Pose2::new(0.05, -w - 0.03, 0.2)] {
+        let q = r.leg_ik(Posture::Normal, Foot::Left, target).expect("reachable");
+        let s = r.sole_pose(Foot::Left, &q).expect("sole");
+        let got = s.relative(&r.sole_pose(Foot::Right, &q).expect("sole"));
+        assert!((got.x - target.x).abs() < 1e-6 && (got.y - target.y).abs() < 1e-6 && (got.theta - target.theta).abs() < 1e-6);
+    }
+    assert!(r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(0.8, -w, 0.0)).is_err());
+    let p = r.walking_params().expect("params");
+    assert!(p.max_step_length > 0.1);
+}
+
+#[test]
+fn reach_finds_the_boundary() {
+    let s = area::reach(|x| x <= 0.123456, 0.01, 1.0);
+    assert!((s - 0.123456).abs() < 1e-8);
+    assert_eq!(area::reach(|_| false, 0.01, 1.0), 0.0);
+    assert_eq!(area::reach(|_| true, 0.25, 1.0), 1.0);
+}
+
+#[test]
+fn hull_and_stability_edges() {
+    use nalgebra::Point2;
+    let h = convex_hull(vec![Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0), Point2::new(0.5, 0.5)]);
+    assert_eq!(h.len(), 4);
+    assert!(is_statically_stable(&Point2::new(1.0, 0.5), &h));
+    assert!(!is_statically_stable(&Point2::new(1.0 + 1e-6, 0.5), &h));
+    assert!(!is_statically_stable(&Point2::new(f64::NAN, 0.5), &h));
+    assert!(!is_statically_stable(&Point2::new(0.0, 0.0), &h[..2]));
+}
+
+#[test]
+fn posture_balances_zmp_on_the_support_sole_centre() {
+    let r = robot();
+    for posture in [Posture::Normal, Posture::Enhanced] {
+        for support in [Foot::Left, Foot::Right] {
+            let st = &r.stances[posture.index()][foot_index(support)];
+            let c = st.pelvis * r.model.com_of(&r.model.fk_unchecked(&st.q));
+            assert!(c.x.abs() < 1e-12 && c.y.abs() < 1e-12);
+            // Upper body upright: the pelvis has no rotation.
+            assert!(st.pelvis.rotation.angle() < 1e-15);
+        }
+    }
+    let hn = r.pelvis_pose(Posture::Normal, Foot::Left).translation.vector.z;
+    let he = r.pelvis_pose(Posture::Enhanced, Foot::Left).translation.vector.z;
+    assert!(he < hn - 0.03, "enhanced lowers the hip: {he} vs {hn}");
+}
