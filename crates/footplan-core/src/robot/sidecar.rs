@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 /// let s = footplan_core::robot::Sidecar::from_json(r#"{"swing_height": {"normal": 0.04, "enhanced": 0.1}}"#, "x.json").unwrap();
 /// assert_eq!(s.swing_height.normal, 0.04);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Sidecar {
     /// The two legs; inferred from link names when absent.
@@ -46,12 +46,6 @@ pub struct Sidecar {
     /// Distance between sole centres in the normal stance; by default the distance at q = 0.
     #[serde(default)]
     pub stance_width: Option<f64>,
-}
-
-impl Default for Sidecar {
-    fn default() -> Self {
-        Self { legs: None, sole: None, postures: PosturesSpec::default(), swing_height: SwingHeights::default(), arm_links: None, stance_width: None }
-    }
 }
 
 /// Both legs.
@@ -119,7 +113,10 @@ pub struct PosturesSpec {
 
 impl Default for PosturesSpec {
     fn default() -> Self {
-        Self { normal: PostureSpec { knee: 0.6 }, enhanced: PostureSpec { knee: 1.2 } }
+        Self {
+            normal: PostureSpec { knee: 0.6 },
+            enhanced: PostureSpec { knee: 1.2 },
+        }
     }
 }
 
@@ -153,7 +150,10 @@ pub struct SwingHeights {
 
 impl Default for SwingHeights {
     fn default() -> Self {
-        Self { normal: 0.05, enhanced: 0.12 }
+        Self {
+            normal: 0.05,
+            enhanced: 0.12,
+        }
     }
 }
 
@@ -169,8 +169,16 @@ impl Sidecar {
             source_name: source.to_string(),
             message: super::error::one_line(&e.to_string()),
         })?;
-        let bad = |m: String| Err(super::RobotError::Sidecar { source_name: source.to_string(), message: m });
-        for (name, k) in [("normal", s.postures.normal.knee), ("enhanced", s.postures.enhanced.knee)] {
+        let bad = |m: String| {
+            Err(super::RobotError::Sidecar {
+                source_name: source.to_string(),
+                message: m,
+            })
+        };
+        for (name, k) in [
+            ("normal", s.postures.normal.knee),
+            ("enhanced", s.postures.enhanced.knee),
+        ] {
             if !(k.is_finite() && (0.0..std::f64::consts::PI).contains(&k)) {
                 return bad(format!("posture {name}: knee {k} must be in [0, π)"));
             }
@@ -182,15 +190,19 @@ impl Sidecar {
         if !(h.normal.is_finite() && h.normal > 0.0 && h.enhanced.is_finite() && h.enhanced > 0.0) {
             return bad("swing heights must be finite and > 0".into());
         }
-        if let Some(sole) = s.sole {
-            if !(sole.length.is_finite() && sole.length > 0.0 && sole.width.is_finite() && sole.width > 0.0 && sole.offset.iter().all(|v| v.is_finite())) {
-                return bad("sole length and width must be > 0 and the offset finite".into());
-            }
+        if let Some(sole) = s.sole
+            && !(sole.length.is_finite()
+                && sole.length > 0.0
+                && sole.width.is_finite()
+                && sole.width > 0.0
+                && sole.offset.iter().all(|v| v.is_finite()))
+        {
+            return bad("sole length and width must be > 0 and the offset finite".into());
         }
-        if let Some(w) = s.stance_width {
-            if !(w.is_finite() && w > 0.0) {
-                return bad(format!("stance_width {w} must be > 0"));
-            }
+        if let Some(w) = s.stance_width
+            && !(w.is_finite() && w > 0.0)
+        {
+            return bad(format!("stance_width {w} must be > 0"));
         }
         Ok(s)
     }
