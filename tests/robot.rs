@@ -556,3 +556,55 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn heavy_feet_on_small_soles_make_reachable_steps_unstable() {
+    // Tiny soles from the sidecar and 3 kg feet: the ZMP leaves the support sole before the
+    // leg runs out of reach, so stability (not IK) bounds the area.
+    let mut urdf = SAIKA_URDF.to_string();
+    for foot in ["<link name=\"l_foot\">", "<link name=\"r_foot\">"] {
+        let at = urdf.find(foot).expect("foot link");
+        let (head, tail) = urdf.split_at(at);
+        urdf = format!(
+            "{head}{}",
+            tail.replacen(r#"<mass value="0.6"/>"#, r#"<mass value="3"/>"#, 1)
+        );
+    }
+    let mut side: serde_json::Value = serde_json::from_str(SAIKA_SIDECAR).expect("json");
+    side["sole"] =
+        serde_json::json!({"length": 0.04, "width": 0.04, "offset": [0.0, 0.015, -0.106]});
+    let r = Robot::from_urdf_str(&urdf, Some(&side.to_string())).expect("loads");
+    assert_eq!((r.foot_length(), r.foot_width()), (0.04, 0.04));
+    let w = r.stance_width();
+    let far = Pose2::new(0.15, -w, 0.0);
+    assert!(
+        r.leg_ik(Posture::Normal, Foot::Left, far).is_ok(),
+        "kinematically reachable"
+    );
+    assert_eq!(
+        r.classify_step(Posture::Normal, Foot::Left, far),
+        CellClass::Unstable
+    );
+    let q = r.leg_ik(Posture::Normal, Foot::Left, far).expect("ik");
+    assert!(!r.is_statically_stable(&q, &[Foot::Left]).expect("stable"));
+    // Double support over both soles would still hold it.
+    assert!(
+        r.is_statically_stable(&q, &[Foot::Left, Foot::Right])
+            .expect("stable")
+    );
+    let p = r.walking_params().expect("params");
+    assert!(
+        p.max_step_length < 0.15,
+        "stability-bounded step {}",
+        p.max_step_length
+    );
+    // And the mirrored sole offset keeps the model symmetric.
+    let lf = r.stepping_area(&SteppingAreaOptions::default()).expect("a");
+    let rf = r
+        .stepping_area(&SteppingAreaOptions {
+            support: Foot::Right,
+            ..Default::default()
+        })
+        .expect("a");
+    assert!((lf.usable_area - rf.usable_area).abs() < 1e-12);
+}
