@@ -64,6 +64,89 @@ enum Verdict {
     Infeasible,
 }
 
+/// Ways to face a new target, cheapest first (Table 1): extended (on-walk) turning, turning
+/// about the foot on the side of the turn, about the other foot, and turning in place.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Turn {
+    Extended,
+    Pivot(bool),
+    InPlace,
+}
+
+const TURNS: [Turn; 4] = [Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
+
+fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
+    let d = to - from;
+    d.y.atan2(d.x)
+}
+
+/// The line of motion through the stance's body along its heading, its origin at the point
+/// nearest `target`.
+fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
+    let b = st.body();
+    let e = b.forward();
+    let origin = b.position() + e * (target - b.position()).dot(&e);
+    Line { target: origin, heading: b.theta }
+}
+
+/// Where the line from `from` touches the circle of radius `rho` around `v`, passing it on the
+/// right (`sign` = -1) or left (+1). From inside the circle: `v` pushed out by `rho`
+/// perpendicular to `dir`.
+fn tangent_point(from: &Point2<f64>, v: &Point2<f64>, rho: f64, sign: f64, dir: &Vector2<f64>) -> Point2<f64> {
+    let d = v - from;
+    let dist = d.norm();
+    if dist <= rho * 1.0001 {
+        let u = if dir.norm() > 1e-12 { dir.normalize() } else { Vector2::new(1.0, 0.0) };
+        return v + Vector2::new(-u.y, u.x) * (sign * rho);
+    }
+    let a = sign * (rho / dist).asin();
+    let (sa, ca) = a.sin_cos();
+    let u = d / dist;
+    let dir = Vector2::new(ca * u.x - sa * u.y, sa * u.x + ca * u.y);
+    from + dir * (dist * dist - rho * rho).sqrt()
+}
+
+/// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
+/// segment is inside).
+fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut best = distance_to_outline(a, c).min(distance_to_outline(b, c));
+    for i in 0..4 {
+        let p = c[i];
+        let q = c[(i + 1) % 4];
+        let d1 = cross(&(b - a), &(p - a));
+        let d2 = cross(&(b - a), &(q - a));
+        let d3 = cross(&(q - p), &(a - p));
+        let d4 = cross(&(q - p), &(b - p));
+        if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+            return 0.0;
+        }
+        for (pt, s0, s1) in [(p, a, b), (q, a, b)] {
+            let ab = s1 - s0;
+            let len2 = ab.norm_squared();
+            let t = if len2 > 0.0 { ((pt - s0).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            best = best.min((pt - (s0 + ab * t)).norm());
+        }
+    }
+    best
+}
+
+/// Distance from `q` to a quadrilateral outline (0 inside).
+fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut inside = false;
+    let mut best = f64::INFINITY;
+    for i in 0..4 {
+        let a = c[i];
+        let b = c[(i + 1) % 4];
+        let ab = b - a;
+        let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        best = best.min((q - (a + ab * t)).norm());
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    if inside { 0.0 } else { best }
+}
+
 #[derive(Debug, Clone, Copy)]
 enum Side {
     Right,
@@ -192,17 +275,25 @@ impl Search<'_> {
         self.handle(from, target, hist, bound, depth, verdict);
     }
 
-    /// Builds the leg from `stance` to `target` into `scratch` and checks it.
+    /// Builds the leg from `stance` to `target` into `scratch` and checks it. Turning
+    /// techniques are tried cheapest first; one whose turn itself collides gives way to the
+    /// next, since branching around an obstacle the robot merely turns into is pointless.
     fn evaluate(&mut self, stance: &Stance, target: Target) -> Verdict {
         self.legs += 1;
-        self.scratch.clear();
-        match self.build_leg(stance, target) {
-            Ok((from, to)) => {
-                self.generated += self.scratch.len();
-                self.first_hindrance(stance, from, to)
+        let mut turn_blocked = None;
+        for turn in TURNS {
+            self.scratch.clear();
+            let Ok((from, to, turned)) = self.build_leg(stance, target, turn) else { continue };
+            self.generated += self.scratch.len();
+            let (verdict, at) = self.first_hindrance(stance, from, to);
+            if verdict != Verdict::Clear && at < turned {
+                turn_blocked.get_or_insert(verdict);
+                continue;
             }
-            Err(_) => Verdict::Infeasible,
+            return verdict;
         }
+        self.scratch.clear();
+        turn_blocked.unwrap_or(Verdict::Infeasible)
     }
 
     fn handle(&mut self, from: u32, target: Target, hist: u32, bound: Bound, depth: u32, verdict: Verdict) {
@@ -267,19 +358,22 @@ impl Search<'_> {
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
         for side in [Side::Right, Side::Left] {
-            let Some((p1, p2)) = self.pivots(&here, o, side, &target.point) else { continue };
-            let Some(a) = self.reach_best(from, p1, h, depth) else { continue };
-            let a_hist = self.nodes[a as usize].hist;
-            let a_stance = self.nodes[a as usize].stance;
-            let verdict = self.evaluate(&a_stance, target);
-            if verdict == Verdict::Blocked(o) {
-                // Still in the way from the first pivot: round its far corner first.
-                if let Some(b) = self.reach_best(a, p2, a_hist, depth) {
-                    let b_hist = self.nodes[b as usize].hist;
-                    self.reach(b, target, b_hist, bound, depth + 1);
+            let Some((chain, m)) = self.pivots(&here, o, side, &target.point) else { continue };
+            let Some(mut a) = self.reach_best(from, chain[0], h, depth) else { continue };
+            let mut next = 1;
+            loop {
+                let a_hist = self.nodes[a as usize].hist;
+                let a_stance = self.nodes[a as usize].stance;
+                let verdict = self.evaluate(&a_stance, target);
+                if verdict == Verdict::Blocked(o) && next < m {
+                    // Still in the way: round its next corner on this side first.
+                    let Some(b) = self.reach_best(a, chain[next], a_hist, depth) else { break };
+                    a = b;
+                    next += 1;
+                    continue;
                 }
-            } else {
                 self.handle(a, target, a_hist, bound, depth + 1, verdict);
+                break;
             }
         }
         if let Some(c) = self.step_over(from, o, &target, h) {
@@ -304,18 +398,24 @@ impl Search<'_> {
         (out, n)
     }
 
-    /// Pivot points for dodging obstacle `o` on `side` (section 5.3, Fig. 8): near the corner
-    /// that is extreme on that side as seen from `here`, and near its neighbour on the far
-    /// side, each set off from both sides meeting at the corner by `d`.
-    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>) -> Option<(Point2<f64>, Point2<f64>)> {
+    /// Pivot points for dodging obstacle `o` on `side` (section 5.3, Fig. 8): the first near
+    /// the corner that is extreme on that side as seen from `here`, the next near its
+    /// neighbour on the far side, and so on around the obstacle. Each lies where the line from
+    /// the previous point touches a circle of radius `d` around its corner — `d` out along the
+    /// extended side, as in Fig. 8 — so the gallery leading to it clears the corner. `d` is
+    /// half the diagonal of the double-support polygon (the arms' for type 3) plus the
+    /// clearance, grown where the spot leaves no room to turn or the way there grazes the
+    /// obstacle.
+    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>) -> Option<([Point2<f64>; 4], usize)> {
         let (hull, n) = self.hull(o);
         if n < 3 {
             return None;
         }
-        let to = target - here.position();
+        let c = here.position();
+        let to = target - c;
         let e = if to.norm() > 1e-9 { to.normalize() } else { here.forward() };
         let angle = |v: &Point2<f64>| {
-            let d = v - here.position();
+            let d = v - c;
             cross(&e, &d).atan2(e.dot(&d))
         };
         let mut k = 0;
@@ -328,58 +428,132 @@ impl Search<'_> {
                 k = i;
             }
         }
-        let prev = (k + n - 1) % n;
-        let next = (k + 1) % n;
-        let along = |i: usize| (hull[i] - here.position()).dot(&e);
-        let far = if along(next) >= along(prev) { next } else { prev };
-        let d = match self.world.obstacle_type(o) {
-            ObstacleType::Tall => self.p.arm_half_diagonal(),
-            _ => self.p.support_half_diagonal(),
-        } + self.opts.clearance;
-        let offset = |i: usize| -> Point2<f64> {
-            let v = hull[i];
-            let a = hull[(i + n - 1) % n];
-            let b = hull[(i + 1) % n];
-            let e1 = (v - a).normalize();
-            let e2 = (v - b).normalize();
-            let bis = e1 + e2;
-            let dir = if bis.norm() > 1e-9 { bis.normalize() } else { Vector2::new(-e1.y, e1.x) };
-            // Distance d from both side lines: t = d / sin(α/2), α the interior angle.
-            let cos_a = (a - v).normalize().dot(&(b - v).normalize()).clamp(-1.0, 1.0);
-            let half = cos_a.acos() / 2.0;
-            v + dir * (d / half.sin().max(0.3))
+        let along = |i: usize| (hull[i] - c).dot(&e);
+        let step = if along((k + 1) % n) >= along((k + n - 1) % n) { 1 } else { n - 1 };
+        let tall = self.world.obstacle_type(o) == ObstacleType::Tall;
+        let d0 = if tall { self.p.arm_half_diagonal() } else { self.p.support_half_diagonal() } + self.opts.clearance;
+        let half_width = if tall { self.p.arm_span / 2.0 } else { (self.p.stance_width + self.p.foot_width) / 2.0 };
+        let sign = match side {
+            Side::Right => -1.0,
+            Side::Left => 1.0,
         };
-        Some((offset(k), offset(far)))
+        let obstacle = &self.world.obstacles()[o].corners;
+        let mut chain = [Point2::origin(); 4];
+        let mut from = c;
+        let mut dir = hull[k] - c;
+        for (j, slot) in chain.iter_mut().enumerate().take(n - 1) {
+            let v = hull[(k + j * step) % n];
+            if j > 0 {
+                dir = v - hull[(k + (j - 1) * step) % n];
+            }
+            let mut rho = d0;
+            let mut chosen = None;
+            while rho <= 3.0 * d0 {
+                let q = tangent_point(&from, &v, rho, sign, &dir);
+                chosen.get_or_insert(q);
+                if self.room_to_turn(&q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
+                    chosen = Some(q);
+                    break;
+                }
+                rho += 0.02;
+            }
+            *slot = chosen.unwrap_or(v);
+            from = *slot;
+        }
+        Some((chain, n - 1))
     }
 
-    /// Generates the leg into `scratch`: turn to face `target`, walk there, and at the goal turn
-    /// to its heading. Returns the body poses bounding the collision gallery.
-    fn build_leg(&mut self, stance: &Stance, target: Target) -> Result<(Pose2, Pose2), LegFail> {
+    /// Turns toward `target` with the given technique, pushing the turning steps into
+    /// `scratch`. Returns the line of motion, built from the stance after the turn so that both
+    /// feet lie exactly on it, and the foot that should step first.
+    fn turn_towards(&mut self, st: &mut Stance, target: &Point2<f64>, turn: Turn) -> Result<(Line, Foot), LegFail> {
         let p = self.p;
-        let mut st = *stance;
-        let (pivot, heading) = steps::choose_turn(&st, &target.point, &p, self.opts.goal_tolerance)?;
-        let line = Line { target: target.point, heading };
-        let mut prefer = Foot::Left;
         let r = p.turning_radius();
-        if let Some(pv) = pivot {
-            let foot = st.foot(pv);
-            let delta = wrap_angle(heading - foot.theta);
-            let u0 = line.u(&foot);
-            let s_e = p.extended_step_length.min(-u0);
-            let other = st.foot(pv.other());
-            let landing = line.foot_at(pv, u0 + s_e, r);
-            let extended = delta.abs() <= p.max_twist
-                && delta.signum() == pv.side()
-                && s_e >= 0.5 * p.extended_step_length
-                && self.model.is_usable_step(false, pv.other(), &other.relative(&landing));
-            if extended {
-                steps::push(&mut self.scratch, &mut st, pv, landing, StepKind::Extended, p.normal_swing_height);
-                prefer = pv.other();
-            } else {
-                steps::pivot_turn(&mut self.scratch, &mut st, pv, heading, &p);
-                prefer = pv;
+        let (first, heading) = steps::choose_turn(st, target, &p, self.opts.goal_tolerance)?;
+        let Some(first) = first else {
+            // Already facing the target: one way only.
+            if turn != Turn::Extended {
+                return Err(LegFail::NotApplicable);
+            }
+            return Ok((line_through(st, target), Foot::Left));
+        };
+        match turn {
+            Turn::Extended => {
+                let foot = st.foot(first);
+                let delta = wrap_angle(heading - foot.theta);
+                let line = Line { target: *target, heading };
+                let u0 = line.u(&foot);
+                let s_e = p.extended_step_length.min(-u0);
+                let other = st.foot(first.other());
+                let landing = line.foot_at(first, u0 + s_e, r);
+                let ok = delta.abs() <= p.max_twist
+                    && delta.signum() == first.side()
+                    && s_e >= 0.5 * p.extended_step_length
+                    && self.model.is_usable_step(false, first.other(), &other.relative(&landing));
+                if !ok {
+                    return Err(LegFail::NotApplicable);
+                }
+                steps::push(&mut self.scratch, st, first, landing, StepKind::Extended, p.normal_swing_height);
+                Ok((line, first.other()))
+            }
+            Turn::Pivot(use_first) => {
+                let pivot = if use_first { first } else { first.other() };
+                let h = if use_first {
+                    heading
+                } else {
+                    steps::tangent_heading(&st.foot(pivot).position(), pivot, target, r).ok_or(LegFail::TargetTooClose)?
+                };
+                steps::pivot_turn(&mut self.scratch, st, pivot, h, &p);
+                Ok((line_through(st, target), pivot))
+            }
+            Turn::InPlace => {
+                // The in-place turn drifts the body by millimetres; aim from where it ends up.
+                let mut aim = st.body();
+                for _ in 0..3 {
+                    let mut trial = *st;
+                    let mark = self.scratch.len();
+                    let h = bearing(&aim.position(), target);
+                    steps::turn_in_place(&mut self.scratch, &mut trial, h, &p);
+                    self.scratch.truncate(mark);
+                    aim = trial.body();
+                }
+                let h = bearing(&aim.position(), target);
+                steps::turn_in_place(&mut self.scratch, st, h, &p);
+                Ok((line_through(st, target), Foot::Left))
             }
         }
+    }
+
+    /// True when a robot standing at `q` can turn on the spot: no obstacle within the feet's
+    /// turning radius, no type-3 obstacle within the arms'.
+    fn room_to_turn(&self, q: &Point2<f64>) -> bool {
+        let feet = self.p.support_half_diagonal() + self.opts.clearance;
+        let arms = self.p.arm_half_diagonal() + self.opts.clearance;
+        let reach = feet.max(arms);
+        let square = [
+            Point2::new(q.x - reach, q.y - reach),
+            Point2::new(q.x + reach, q.y - reach),
+            Point2::new(q.x + reach, q.y + reach),
+            Point2::new(q.x - reach, q.y + reach),
+        ];
+        let mut clear = true;
+        self.world.for_each_overlap(&square, |i| {
+            let limit = if self.world.obstacle_type(i) == ObstacleType::Tall { arms } else { feet };
+            if distance_to_outline(q, &self.world.obstacles()[i].corners) < limit {
+                clear = false;
+            }
+        });
+        clear
+    }
+
+    /// Generates the leg into `scratch` with turning technique `turn`: face `target`, walk
+    /// there, and at the goal turn to its heading. Returns the body poses bounding the
+    /// collision gallery and how many of the steps belong to the initial turn.
+    fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<(Pose2, Pose2, usize), LegFail> {
+        let p = self.p;
+        let mut st = *stance;
+        let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
+        let turned = self.scratch.len();
         let u_start = line.u(&st.left).min(line.u(&st.right));
         let from = line.body_at(u_start.min(0.0));
         steps::walk(&mut self.scratch, &mut st, &line, 0.0, prefer, &p);
@@ -392,19 +566,19 @@ impl Search<'_> {
                 return Err(LegFail::GoalDrift);
             }
         }
-        Ok((from, to))
+        Ok((from, to, turned))
     }
 
     /// The nearest obstacle hindering the leg in `scratch`: the mesh's nearest hit, unless a
     /// footstep check (soles, swing sweeps, arms) fails earlier along the leg.
-    fn first_hindrance(&self, stance: &Stance, from: Pose2, to: Pose2) -> Verdict {
+    fn first_hindrance(&self, stance: &Stance, from: Pose2, to: Pose2) -> (Verdict, usize) {
         let moving = (to.position() - from.position()).norm() > steps::EPS;
         let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
         let rear = from.position() - from.forward() * (self.p.foot_length / 2.0);
         let limit = hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
         let e = from.forward();
         match self.verify(stance, 0, self.scratch.len(), None, |s| (s.pose.position() - rear).dot(&e) <= limit) {
-            Verdict::Clear => hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)),
+            (Verdict::Clear, _) => (hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
             v => v,
         }
     }
@@ -412,34 +586,35 @@ impl Search<'_> {
     /// Checks `scratch[lo..hi]` from `stance`: soles on the floor, swing sweeps clear (enhanced
     /// steps may pass over `allowed`), soles apart, arms clear of type-3 obstacles. Stops at the
     /// first step for which `keep_going` is false.
-    fn verify(&self, stance: &Stance, lo: usize, hi: usize, allowed: Option<usize>, keep_going: impl Fn(&Footstep) -> bool) -> Verdict {
+    fn verify(&self, stance: &Stance, lo: usize, hi: usize, allowed: Option<usize>, keep_going: impl Fn(&Footstep) -> bool) -> (Verdict, usize) {
         let p = &self.p;
         let mut st = *stance;
-        for s in &self.scratch[lo..hi] {
+        for (k, s) in self.scratch[lo..hi].iter().enumerate() {
+            let fail = |v: Verdict| (v, lo + k);
             if !keep_going(s) {
                 break;
             }
             if let Some(i) = self.world.sole_overlap(&s.pose) {
-                return Verdict::Blocked(i);
+                return fail(Verdict::Blocked(i));
             }
             let old = st.foot(s.foot);
             let hull = self.world.swing_hull(&old, &s.pose);
             let pass_over = |i: usize| s.kind == StepKind::Enhanced && Some(i) == allowed;
             if let Some(i) = self.world.first_overlap(&hull, |i| !pass_over(i)) {
-                return Verdict::Blocked(i);
+                return fail(Verdict::Blocked(i));
             }
             let other = st.foot(s.foot.other());
             let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
             let b = sole_corners(&other, p.foot_length, p.foot_width);
             if convex_overlap(&a, &b, 0.0) {
-                return Verdict::Infeasible;
+                return fail(Verdict::Infeasible);
             }
             st.set(s.foot, s.pose);
             if let Some(i) = self.world.arms_overlap(&st.left, &st.right) {
-                return Verdict::Blocked(i);
+                return fail(Verdict::Blocked(i));
             }
         }
-        Verdict::Clear
+        (Verdict::Clear, usize::MAX)
     }
 
     /// Entry and exit coordinates of obstacle `o` along the strip a sole sweeps on `line`.
@@ -535,7 +710,8 @@ impl Search<'_> {
         let first = if ext(Foot::Left).0 >= ext(Foot::Right).0 { Foot::Left } else { Foot::Right };
         let r = p.turning_radius();
         let half = p.foot_length / 2.0;
-        let c = self.opts.clearance;
+        // The obstacle is centred in the enhanced gap: what the gap leaves over is the margin.
+        let c = self.opts.clearance.min((p.step_over_width - (whi - wlo)) / 2.0).max(0.0);
         for lead in [first, first.other()] {
             self.scratch.truncate(turned);
             st = after_turn;
@@ -573,7 +749,7 @@ impl Search<'_> {
             let follow = cross_pose.compose(&follow_rel);
             steps::push(&mut self.scratch, &mut st, lead, follow, StepKind::Enhanced, p.enhanced_swing_height);
             self.generated += self.scratch.len();
-            if self.verify(&stance, 0, self.scratch.len(), Some(o), |_| true) != Verdict::Clear {
+            if self.verify(&stance, 0, self.scratch.len(), Some(o), |_| true).0 != Verdict::Clear {
                 continue;
             }
             return Some(self.add_node(from, hist));

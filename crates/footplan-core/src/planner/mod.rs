@@ -137,7 +137,7 @@ impl Default for PlanOptions {
             search: SearchMode::BranchAndBound,
             max_nodes: Some(5_000_000),
             timeout_ms: None,
-            clearance: 0.01,
+            clearance: 0.03,
             goal_tolerance: 0.02,
         }
     }

@@ -91,6 +91,8 @@ pub(crate) enum LegFail {
     TargetTooClose,
     /// The final in-place turn would drift off the goal.
     GoalDrift,
+    /// This turning technique does not apply here.
+    NotApplicable,
 }
 
 /// A planned line of motion: after turning, both feet walk parallel to `heading`, the body
