@@ -636,7 +636,8 @@ impl Robot {
     /// with the leg twist (hip yaw) equal to the foot turn; the support leg and pelvis stay as
     /// the posture puts them. Kinematics only: joint limits are enforced, stability is not
     /// (see [`Self::classify_step`]). Never returns a wrong solution: every answer is checked
-    /// by forward kinematics.
+    /// by forward kinematics. Errors: [`RobotError::Unreachable`] (out of reach or a joint
+    /// limit, naming the joint) and [`RobotError::InvalidArgument`] for a non-finite pose.
     ///
     /// ```
     /// use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot, RobotError}};
