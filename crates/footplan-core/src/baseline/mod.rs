@@ -346,6 +346,8 @@ struct Search<'a> {
     moves: [Vec<Pose2>; 2],
     /// Largest body-centre displacement of one step (see `heuristic`).
     max_disp: f64,
+    /// Largest body-heading change of one step, radians (see `heuristic`).
+    max_turn: f64,
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
@@ -383,7 +385,7 @@ impl<'a> Search<'a> {
                 .collect()
         };
         let moves = [prep(Foot::Left), prep(Foot::Right)];
-        let max_disp = max_displacement(&moves, p.stance_width);
+        let (max_disp, max_turn) = max_displacement(&moves, p.stance_width);
         // Region: everything of interest plus a margin wide enough to walk round any obstacle
         // (arms, a sole and two steps). Without it an unreachable goal would let the search
         // roam the unbounded floor.
@@ -410,6 +412,7 @@ impl<'a> Search<'a> {
             start: scene.start,
             moves,
             max_disp,
+            max_turn,
             lo,
             hi,
             has_tall,
@@ -423,22 +426,28 @@ impl<'a> Search<'a> {
         }
     }
 
-    /// Admissible (and consistent) cost-to-go.
+    /// Admissible (and consistent) cost-to-go: the larger of a distance and a heading bound.
     ///
-    /// Why it never overestimates: after a step placed from stance foot P with the swing foot
-    /// coming from Q, the body centre (midpoint of the soles) moves by |Q' − Q| / 2, where
-    /// Q' − P is a placement `a` of the set and Q − P is the inverse of the placement `b` that
+    /// Why it never overestimates. Distance: after a step placed from stance foot P with the
+    /// swing foot coming from Q, the body centre (midpoint of the soles) moves by |Q' − Q| / 2,
+    /// where Q' − P is a set placement `a` and Q − P is the inverse of the placement `b` that
     /// put P down (or the side-by-side offset at the start). `max_disp` is the maximum of
     /// that over all pairs (a, b), so no set step moves the body more than `max_disp`, and
-    /// every step costs at least 1 (Table 1). A closing sequence is accepted only when it
-    /// moves the body at most `max_disp` per unit of its cost (see `closing`). Hence any
-    /// completion from a stance whose body is d from the goal costs at least
-    /// (d − tolerance) / max_disp ≥ h. The same argument bounds h(n) − h(n') by the edge
-    /// cost, so h is also consistent and the closed set never discards a better path to a
-    /// (continuous) state.
+    /// every step costs at least 1 (Table 1): reaching a stance within the tolerance of a goal
+    /// d away costs at least (d − tolerance) / `max_disp`. Heading: the body heading (mean of
+    /// the feet's) changes by (a.θ + b.θ) / 2 ≤ `max_turn` per step, and a step that changes
+    /// it rotates the swing foot, so it is a turning (2) or enhanced (4) step: facing a goal
+    /// heading Δ away costs at least 2|Δ| / `max_turn`. A closing sequence is accepted only
+    /// when it respects both rates per unit of its cost (see `try_closing`), so the bounds hold
+    /// for every completion. Each bound drops by at most the cost of any edge (a straight step
+    /// does not turn), so their maximum is also consistent and the closed set never discards
+    /// a cheaper path to a (continuous) state.
     fn heuristic(&self, st: &Stance) -> f64 {
-        let d = (st.body().position() - self.goal).norm();
-        (d - self.opts.goal_tolerance).max(0.0) / self.max_disp
+        let body = st.body();
+        let d = (body.position() - self.goal).norm();
+        let by_distance = (d - self.opts.goal_tolerance).max(0.0) / self.max_disp;
+        let by_heading = self.goal_theta.map_or(0.0, |t| 2.0 * wrap_angle(t - body.theta).abs() / self.max_turn);
+        by_distance.max(by_heading)
     }
 
     fn key(&self, pose: &Pose2, foot: Foot) -> Option<u64> {
@@ -675,7 +684,11 @@ impl<'a> Search<'a> {
             k += 1;
             cost += kind.cost();
         }
-        if dist > self.max_disp * f64::from(cost) + 1e-12 || !self.is_goal_stance(&st) {
+        let turn = wrap_angle(st.body().theta - n.stance.body().theta).abs();
+        if dist > self.max_disp * f64::from(cost) + 1e-12
+            || 2.0 * turn > self.max_turn * f64::from(cost) + 1e-12
+            || !self.is_goal_stance(&st)
+        {
             return;
         }
         let g = n.g + cost;
@@ -728,12 +741,12 @@ impl<'a> Search<'a> {
     }
 }
 
-/// Largest body-centre displacement of one set step: |a − b⁻¹| / 2 over every placement `a`
-/// from a stance foot and every way `b` that foot was put down (a set placement from the other
-/// foot, or the side-by-side start).
-fn max_displacement(moves: &[Vec<Pose2>; 2], w: f64) -> f64 {
+/// Largest body-centre displacement and body-heading change of one set step: |a − b⁻¹| / 2
+/// and |a.θ + b.θ| / 2 over every placement `a` from a stance foot and every way `b` that foot
+/// was put down (a set placement from the other foot, or the side-by-side start).
+fn max_displacement(moves: &[Vec<Pose2>; 2], w: f64) -> (f64, f64) {
     let beside = |f: Foot| Pose2::new(0.0, -f.side() * w, 0.0);
-    let mut best: f64 = 0.0;
+    let (mut disp, mut turn): (f64, f64) = (0.0, 0.0);
     for support in [Foot::Left, Foot::Right] {
         let other = support.other();
         let a_set = moves[support as usize].iter().copied().chain(std::iter::once(beside(support)));
@@ -741,12 +754,13 @@ fn max_displacement(moves: &[Vec<Pose2>; 2], w: f64) -> f64 {
             let b_set = moves[other as usize].iter().copied().chain(std::iter::once(beside(other)));
             for b in b_set {
                 let bi = b.inverse();
-                best = best.max(((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0);
+                disp = disp.max(((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0);
+                turn = turn.max((a.theta + b.theta).abs() / 2.0);
             }
         }
     }
-    // The closing guard divides by it; a degenerate set still needs a positive bound.
-    best.max(1e-3)
+    // The heuristic divides by both; a degenerate set still needs positive bounds.
+    (disp.max(1e-3), turn.max(1e-3))
 }
 
 #[cfg(test)]

@@ -27,7 +27,8 @@ fn body_displacement_bound_covers_straight_walking() {
     let p = params();
     let set = default_set(&p);
     let moves = [0, 1].map(|k| (0..set.len()).map(|i| set.placement(if k == 0 { Foot::Left } else { Foot::Right }, i)).collect());
-    let d = max_displacement(&moves, p.stance_width);
+    let (d, turn) = max_displacement(&moves, p.stance_width);
+    assert!((turn - p.max_twist).abs() < 1e-9, "{turn}");
     // Alternating full steps move the body one step length per step.
     assert!(d >= p.max_step_length - 1e-12, "{d}");
     assert!(d < p.max_step_length + p.lateral_range + 0.05, "{d}");
