@@ -247,7 +247,7 @@ def plan(
     if plan.found:
         title = (f"{plan.planner}: cost {plan.cost}, {max(len(plan.footsteps) - 2, 0)} steps, "
                  f"{stats.get('nodes', 0)} nodes, {stats.get('paths', 0)} paths, "
-                 f"{stats.get('planning_time_ms', 0.0):.0f} ms")
+                 f"{stats.get('planning_time_ms', 0.0):.1f} ms")
     else:
         title = f"{plan.planner}: no plan ({plan.status}), {stats.get('nodes', 0)} nodes"
     ax.set_title(title)
