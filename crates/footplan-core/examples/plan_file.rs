@@ -8,6 +8,9 @@ fn main() {
         if let Some(s) = args.get(2) {
             opts.search = s.parse()?;
         }
+        if let Some(k) = args.get(4) {
+            opts.planner = k.parse()?;
+        }
         if let Some(n) = args.get(3) {
             opts.mesh_lines = n.parse().unwrap_or(0);
         }

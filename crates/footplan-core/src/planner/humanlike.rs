@@ -203,7 +203,8 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
     s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
     let goal = Target { point: s.goal, is_goal: true };
     s.reach(0, goal, NONE, Bound::Global, 0);
-    s.finish(scene, start, started)
+    let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
+    s.finish(scene, start, started, shortcut)
 }
 
 impl Search<'_> {
@@ -479,18 +480,21 @@ impl Search<'_> {
         };
         match turn {
             Turn::Extended => {
-                let foot = st.foot(first);
-                let delta = wrap_angle(heading - foot.theta);
+                let delta = wrap_angle(heading - st.foot(first).theta);
                 let line = Line { target: *target, heading };
-                let u0 = line.u(&foot);
+                let u0 = line.u(&st.foot(first));
                 let s_e = p.extended_step_length.min(-u0);
+                if delta.signum() != first.side() || s_e < 0.5 * p.extended_step_length {
+                    return Err(LegFail::NotApplicable);
+                }
+                // Turn beyond one twist about the foot first; the last twist goes on-walk.
+                if delta.abs() > p.max_twist {
+                    let part = wrap_angle(heading - delta.signum() * p.max_twist);
+                    steps::pivot_turn(&mut self.scratch, st, first, part, &p);
+                }
                 let other = st.foot(first.other());
                 let landing = line.foot_at(first, u0 + s_e, r);
-                let ok = delta.abs() <= p.max_twist
-                    && delta.signum() == first.side()
-                    && s_e >= 0.5 * p.extended_step_length
-                    && self.model.is_usable_step(false, first.other(), &other.relative(&landing));
-                if !ok {
+                if !self.model.is_usable_step(false, first.other(), &other.relative(&landing)) {
                     return Err(LegFail::NotApplicable);
                 }
                 steps::push(&mut self.scratch, st, first, landing, StepKind::Extended, p.normal_swing_height);
@@ -757,7 +761,62 @@ impl Search<'_> {
         None
     }
 
-    fn finish(self, scene: &Scene, start: Stance, started: Instant) -> Plan {
+    /// Walks the best path again, heading straight for the farthest of its waypoints that is
+    /// in clear view from each stance, as a person who can see past a corner would. Returns the
+    /// footsteps, cost and waypoints when that is cheaper, else `None`.
+    fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
+        let mut ids = Vec::new();
+        let mut id = best;
+        while id != NONE {
+            ids.push(id);
+            id = self.nodes[id as usize].parent;
+        }
+        ids.reverse();
+        let original = self.nodes[best as usize].cost;
+        let mut st = self.nodes[0].stance;
+        let start = st.body();
+        let mut out = Vec::new();
+        let mut waypoints = vec![[start.x, start.y]];
+        let mut cost = 0;
+        // True while `st` is exactly the stance the tree reached at node `ids[i]`.
+        let mut in_sync = true;
+        let mut i = 1;
+        while i < ids.len() {
+            let mut advanced = false;
+            for j in (i..ids.len()).rev() {
+                if j == i && in_sync {
+                    let n = self.nodes[ids[j] as usize];
+                    out.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+                    st = n.stance;
+                    cost = n.cost;
+                    advanced = true;
+                } else {
+                    let goal = j == ids.len() - 1;
+                    let point = if goal { self.goal } else { self.nodes[ids[j] as usize].stance.body().position() };
+                    if self.evaluate(&st, Target { point, is_goal: goal }) != Verdict::Clear {
+                        continue;
+                    }
+                    for f in &self.scratch {
+                        st.set(f.foot, f.pose);
+                        cost += f.cost;
+                    }
+                    out.extend_from_slice(&self.scratch);
+                    in_sync = false;
+                    advanced = true;
+                }
+                let b = st.body();
+                waypoints.push([b.x, b.y]);
+                i = j + 1;
+                break;
+            }
+            if !advanced {
+                return None;
+            }
+        }
+        (cost < original).then_some((out, cost, waypoints))
+    }
+
+    fn finish(self, scene: &Scene, start: Stance, started: Instant, shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>) -> Plan {
         let p = self.p;
         let mut plan = Plan::empty("humanlike", &p, PlanStatus::NoPath);
         plan.stats = PlanStats {
@@ -789,9 +848,21 @@ impl Search<'_> {
             plan.cost = self.nodes[b as usize].cost;
             plan.footsteps.push(Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0));
             plan.footsteps.push(Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0));
-            for id in chain(b) {
-                let n = self.nodes[id as usize];
-                plan.footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+            match shortcut {
+                Some((steps, cost, waypoints)) => {
+                    plan.cost = cost;
+                    plan.footsteps.extend(steps);
+                    if let Some(best) = plan.paths.iter_mut().find(|a| a.best) {
+                        best.cost = cost;
+                        best.waypoints = waypoints;
+                    }
+                }
+                None => {
+                    for id in chain(b) {
+                        let n = self.nodes[id as usize];
+                        plan.footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+                    }
+                }
             }
         }
         plan.status = match (self.budget_hit, plan.found) {

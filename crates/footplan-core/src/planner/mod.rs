@@ -127,6 +127,9 @@ pub struct PlanOptions {
     pub clearance: f64,
     /// How close the final body centre must be to the goal, metres.
     pub goal_tolerance: f64,
+    /// After the search, walk the best path again heading for the farthest waypoint in clear
+    /// view (human-like look-ahead); off reproduces the chapter's paths exactly.
+    pub shortcut: bool,
 }
 
 impl Default for PlanOptions {
@@ -139,6 +142,7 @@ impl Default for PlanOptions {
             timeout_ms: None,
             clearance: 0.03,
             goal_tolerance: 0.02,
+            shortcut: true,
         }
     }
 }
@@ -231,9 +235,8 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     scene.validate_for(model.params())?;
     let plan = match opts.planner {
         PlannerKind::HumanLike => humanlike::plan(scene, model, opts),
-        kind => {
-            return Err(PlanError::Config(format!("planner {} is not available in this build", kind.name())).into());
-        }
+        PlannerKind::AStar => crate::baseline::plan(scene, model, opts, false),
+        PlannerKind::Greedy => crate::baseline::plan(scene, model, opts, true),
     };
     Ok(plan)
 }
