@@ -164,10 +164,10 @@ fn start_at_goal_needs_no_step() {
 fn boxed_in_start_has_no_plan_and_terminates() {
     // Tall walls all round the start: the closed set exhausts the enclosure.
     let walls = vec![
-        rect(1, -0.45, 0.0, 0.1, 1.0, 0.0, 1.0),
-        rect(2, 0.45, 0.0, 0.1, 1.0, 0.0, 1.0),
-        rect(3, 0.0, 0.45, 1.0, 0.1, 0.0, 1.0),
-        rect(4, 0.0, -0.45, 1.0, 0.1, 0.0, 1.0),
+        rect(1, -0.34, 0.0, 0.1, 0.78, 0.0, 1.0),
+        rect(2, 0.34, 0.0, 0.1, 0.78, 0.0, 1.0),
+        rect(3, 0.0, 0.34, 0.78, 0.1, 0.0, 1.0),
+        rect(4, 0.0, -0.34, 0.78, 0.1, 0.0, 1.0),
     ];
     let s = scene(Goal::new(1.5, 0.0, None), walls);
     for greedy in [false, true] {
@@ -288,6 +288,14 @@ proptest! {
 }
 
 /// Prints nodes, expansions and times; run with `--ignored --nocapture` (release for timings).
+#[test]
+#[ignore]
+fn profile_box() {
+    let s = scene(Goal::new(3.0, 0.0, None), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 0.3)]);
+    let p = baseline::plan(&s, robot_model(), &PlanOptions { max_nodes: Some(5_000_000), ..Default::default() }, false);
+    eprintln!("box astar cost={} nodes={} exp={} t={:.1}ms", p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
+}
+
 #[test]
 #[ignore]
 fn measure() {

@@ -308,30 +308,45 @@ struct Node {
     g: u32,
     parent: u32,
     state: State,
-    /// The placements that created this node (one for a step, up to two closing steps).
-    steps: [Footstep; 2],
-    n_steps: u8,
+    /// How the support foot got to its pose (meaningless for roots and terminals).
+    kind: StepKind,
+    /// Terminal nodes: index of their closing steps in `Search::closings`.
+    extra: u32,
 }
 
-/// FxHash-style multiplicative hasher: the keys are already well-mixed lattice indices.
-#[derive(Default, Clone, Copy)]
-struct FxHasher(u64);
+/// A state-table entry: the best node of a lattice cell, its cost and whether it is closed,
+/// so duplicate successors are rejected without touching the node arena.
+#[derive(Debug, Clone, Copy)]
+struct Cell {
+    idx: u32,
+    g: u32,
+    closed: bool,
+}
 
-impl Hasher for FxHasher {
+/// Hasher for the packed lattice keys: one multiply-xorshift round (the splitmix64
+/// finaliser). A bare multiply would leave the low bits, which pick the bucket, depending on
+/// the low key bits only (foot, heading, y), and x would never spread the table.
+#[derive(Default, Clone, Copy)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
     fn finish(&self) -> u64 {
-        self.0
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
     }
     fn write(&mut self, bytes: &[u8]) {
         for &b in bytes {
-            self.write_u64(u64::from(b));
+            self.0 = self.0.rotate_left(8) ^ u64::from(b);
         }
     }
     fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        self.0 ^= v;
     }
 }
 
-type Table = HashMap<u64, u32, BuildHasherDefault<FxHasher>>;
+type Table = HashMap<u64, Cell, BuildHasherDefault<KeyHasher>>;
 
 struct Search<'a> {
     world: &'a CollisionWorld,
@@ -353,6 +368,8 @@ struct Search<'a> {
     hi: Point2<f64>,
     has_tall: bool,
     nodes: Vec<Node>,
+    /// Closing steps of terminal nodes (at most two each).
+    closings: Vec<([Footstep; 2], u8)>,
     open: BinaryHeap<Open>,
     table: Table,
     expanded: usize,
@@ -417,6 +434,7 @@ impl<'a> Search<'a> {
             hi,
             has_tall,
             nodes: Vec::with_capacity(4096),
+            closings: Vec::new(),
             open: BinaryHeap::with_capacity(4096),
             table: Table::with_capacity_and_hasher(4096, Default::default()),
             expanded: 0,
@@ -481,16 +499,16 @@ impl<'a> Search<'a> {
         let start = Stance::from_body(&self.start, self.p.stance_width);
         // Already there: a plan of the two initial feet.
         if self.is_goal_stance(&start) {
-            self.nodes.push(self.node(start, Foot::Left, 0, NONE, State::Terminal, &[]));
+            self.nodes.push(Node { stance: start, support: Foot::Left, g: 0, parent: NONE, state: State::Terminal, kind: StepKind::Initial, extra: NONE });
             self.solution = Some(0);
             return;
         }
         // Either foot may swing first: one root per stance foot.
         for support in [Foot::Left, Foot::Right] {
             let idx = self.nodes.len() as u32;
-            self.nodes.push(self.node(start, support, 0, NONE, State::Open, &[]));
+            self.nodes.push(Node { stance: start, support, g: 0, parent: NONE, state: State::Open, kind: StepKind::Initial, extra: NONE });
             if let Some(k) = self.key(&start.foot(support), support) {
-                self.table.insert(k, idx);
+                self.table.insert(k, Cell { idx, g: 0, closed: false });
             }
             let f = self.heuristic(&start);
             self.open.push(Open { f, g: 0, idx });
@@ -506,6 +524,12 @@ impl<'a> Search<'a> {
                 State::Closed | State::Stale => continue,
             }
             self.nodes[idx as usize].state = State::Closed;
+            if let Some(k) = self.key(&n.stance.foot(n.support), n.support)
+                && let Some(c) = self.table.get_mut(&k)
+                && c.idx == idx
+            {
+                c.closed = true;
+            }
             self.expanded += 1;
             if self.out_of_budget() {
                 return;
@@ -518,15 +542,6 @@ impl<'a> Search<'a> {
         }
     }
 
-
-    fn node(&self, stance: Stance, support: Foot, g: u32, parent: u32, state: State, steps: &[Footstep]) -> Node {
-        let blank = Footstep::new(Foot::Left, Pose2::default(), StepKind::Initial, 0.0);
-        let mut arr = [blank; 2];
-        for (a, s) in arr.iter_mut().zip(steps) {
-            *a = *s;
-        }
-        Node { stance, support, g, parent, state, steps: arr, n_steps: steps.len().min(2) as u8 }
-    }
 
     /// The end condition of `check_plan`, slightly tightened: right foot exactly beside the
     /// left, body within the goal tolerance, heading exact when the goal has one.
@@ -609,26 +624,24 @@ impl<'a> Search<'a> {
             // The state table first: a closed cell, or an open one at least as cheap as the
             // cheapest possible step, needs no collision query.
             let existing = self.table.get(&key).copied();
-            if let Some(e) = existing {
-                let en = &self.nodes[e as usize];
-                if en.state == State::Closed || en.g <= n.g + 1 {
-                    continue;
-                }
+            if let Some(c) = existing
+                && (c.closed || c.g <= n.g + 1)
+            {
+                continue;
             }
-            let Some((kind, lift)) = self.check_step(&n.stance, swing, new, rel, false) else { continue };
+            let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { continue };
             let g = n.g + kind.cost();
-            if let Some(e) = existing {
-                if self.nodes[e as usize].g <= g {
+            if let Some(c) = existing {
+                if c.g <= g {
                     continue;
                 }
-                self.nodes[e as usize].state = State::Stale;
+                self.nodes[c.idx as usize].state = State::Stale;
             }
             let mut st = n.stance;
             st.set(swing, new);
             let child = self.nodes.len() as u32;
-            let step = Footstep::new(swing, new, kind, lift);
-            self.nodes.push(self.node(st, swing, g, idx, State::Open, &[step]));
-            self.table.insert(key, child);
+            self.nodes.push(Node { stance: st, support: swing, g, parent: idx, state: State::Open, kind, extra: NONE });
+            self.table.insert(key, Cell { idx: child, g, closed: false });
             let f = self.f_of(g, self.heuristic(&st));
             self.open.push(Open { f, g, idx: child });
             if self.out_of_budget() {
@@ -693,7 +706,9 @@ impl<'a> Search<'a> {
         }
         let g = n.g + cost;
         let child = self.nodes.len() as u32;
-        self.nodes.push(self.node(st, support, g, idx, State::Terminal, &steps[..k]));
+        let extra = self.closings.len() as u32;
+        self.closings.push((steps, k as u8));
+        self.nodes.push(Node { stance: st, support, g, parent: idx, state: State::Terminal, kind: StepKind::Initial, extra });
         let f = self.f_of(g, 0.0);
         self.open.push(Open { f, g, idx: child });
     }
@@ -715,8 +730,16 @@ impl<'a> Search<'a> {
             let mut waypoints = vec![[scene.start.x, scene.start.y]];
             for &id in &chain {
                 let n = &self.nodes[id as usize];
-                plan.footsteps.extend_from_slice(&n.steps[..n.n_steps as usize]);
-                if n.n_steps > 0 {
+                let before = plan.footsteps.len();
+                if n.state == State::Terminal {
+                    if let Some((steps, k)) = self.closings.get(n.extra as usize) {
+                        plan.footsteps.extend_from_slice(&steps[..usize::from(*k)]);
+                    }
+                } else if n.parent != NONE {
+                    let lift = if n.kind == StepKind::Enhanced { self.p.enhanced_swing_height } else { self.p.normal_swing_height };
+                    plan.footsteps.push(Footstep::new(n.support, n.stance.foot(n.support), n.kind, lift));
+                }
+                if plan.footsteps.len() > before {
                     let b = n.stance.body();
                     waypoints.push([b.x, b.y]);
                 }
