@@ -164,3 +164,13 @@ def test_console_script_entry_point():
     eps = entry_points()
     scripts = eps.select(group="console_scripts") if hasattr(eps, "select") else eps["console_scripts"]
     assert any(ep.name == "footplan" and ep.value == "footplan.cli:main" for ep in scripts)
+
+
+def test_main_in_process(scene_file, capsys):
+    from footplan.cli import main
+
+    assert main(["plan", str(scene_file), "--mesh-lines", "3"]) == 0
+    assert "found: yes" in capsys.readouterr().out
+    assert main(["plan", str(scene_file), "--mesh-lines", "4"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("footplan: error: ") and err.count("\n") == 1 and "mesh_lines" in err

@@ -42,7 +42,24 @@ def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
         assert s.y == pytest.approx(st["y"] + side * half * math.cos(st["theta"]), abs=1e-9)
         assert s.cost == 0
     assert all(s.kind != "initial" for s in steps[2:])
-    # Feet alternate after the initial stance is left.
+    # Every later step has its kind's cost and swing height (Table 1, section 4).
+    costs = {"straight": 1, "turning": 2, "extended": 3, "enhanced": 4}
+    for s in steps[2:]:
+        assert s.cost == costs[s.kind]
+        lift = params["enhanced_swing_height"] if s.kind == "enhanced" else params["normal_swing_height"]
+        assert s.swing_height == pytest.approx(lift, abs=1e-12)
+    # The final stance is the parallel normal stance at the goal.
+    last = {s.foot: s for s in steps}
+    left, right = last["left"], last["right"]
+    mid = ((left.x + right.x) / 2.0, (left.y + right.y) / 2.0)
+    goal = scene.goal
+    assert math.hypot(mid[0] - goal["x"], mid[1] - goal["y"]) <= 0.02 + 1e-9
+    assert abs(math.remainder(left.theta - right.theta, 2 * math.pi)) <= 1e-6
+    assert math.hypot(left.x - right.x, left.y - right.y) == pytest.approx(params["stance_width"], abs=1e-6)
+    if goal["theta"] is not None:
+        assert abs(math.remainder(left.theta - goal["theta"], 2 * math.pi)) <= 1e-6
+    # The chosen path is the cheapest alternative found.
+    assert all(path["cost"] >= p.cost for path in p.paths)
     arr = p.footsteps_array()
     assert arr.shape == (len(steps), 3) and arr.dtype == np.float64
     np.testing.assert_array_equal(arr[:, 0], [s.x for s in steps])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 from hypothesis import HealthCheck, given, settings
@@ -44,6 +45,16 @@ def test_random_scenes_never_crash(params, scene, planner, mesh_lines):
     except footplan.SceneError:
         return  # e.g. the start stance overlaps a random box: a reported error, not a crash
     check_plan(p, scene, params)
+    doc = json.loads(p.to_json())
+    assert doc["cost"] == p.cost and doc["found"] == p.found and len(doc["footsteps"]) == len(p.footsteps)
+
+
+@settings(max_examples=40, deadline=None)
+@given(scene=scenes())
+def test_scene_json_round_trip(scene):
+    again = footplan.Scene.from_json(scene.to_json())
+    assert again == scene
+    assert footplan.Scene(start=again.start, goal=again.goal, obstacles=again.obstacles) == scene
 
 
 @settings(max_examples=60, deadline=None)

@@ -112,6 +112,7 @@ def test_malformed_json_raises_scene_error(text, fragment):
         (dict(start=(float("nan"), 0.0), goal=(1, 0)), "start.x"),
         (dict(start=(0, 0), goal=(1, float("inf"))), "goal.y"),
         (dict(start="nowhere", goal=(1, 0)), "start"),
+        (dict(start={"x": 0, "y": None}, goal=(1, 0)), "start.y"),
         (dict(start=(0, 0), goal=(1, 0), obstacles=[{"corners": SQUARE}]), "height"),
         (dict(start=(0, 0), goal=(1, 0), obstacles=[{"corners": SQUARE, "height": 1, "colour": "red"}]), "unknown field"),
         (dict(start=(0, 0), goal=(1, 0), obstacles=[(0, SQUARE, 1.0)]), "positive integer"),
@@ -134,3 +135,12 @@ def test_load_missing_file_names_path(tmp_path):
 def test_scene_files_exist():
     # The README's first command plans this scene.
     assert (SCENES / "room20.json").is_file()
+
+
+def test_getters_feed_the_constructor():
+    s = footplan.Scene.from_json(TEXT)
+    assert s.goal["theta"] is None
+    again = footplan.Scene(start=s.start, goal=s.goal, obstacles=s.obstacles, name=s.name)
+    assert again == s
+    no_ids = [{"id": None, "corners": o["corners"], "height": o["height"]} for o in s.obstacles]
+    assert footplan.Scene(start=s.start, goal=s.goal, obstacles=no_ids).obstacles[0]["id"] == 1

@@ -469,7 +469,18 @@ fn pose_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Value>
             return named_items(items, &["x", "y", "theta"], path);
         }
     }
-    py_to_value(obj, path)
+    Ok(drop_none(py_to_value(obj, path)?, "theta"))
+}
+
+/// Python's `None` for an optional field means "absent" (`{"theta": None}` is what `Scene.goal`
+/// returns for a goal without a heading).
+fn drop_none(mut v: serde_json::Value, key: &str) -> serde_json::Value {
+    if let serde_json::Value::Object(map) = &mut v
+        && map.get(key).is_some_and(serde_json::Value::is_null)
+    {
+        map.remove(key);
+    }
+    v
 }
 
 /// An obstacle given as a sequence `(corners, height)` or `(id, corners, height)` becomes a
@@ -483,7 +494,7 @@ fn obstacle_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Va
             _ => {}
         }
     }
-    py_to_value(obj, path)
+    Ok(drop_none(py_to_value(obj, path)?, "id"))
 }
 
 /// A planning problem: start stance, goal and obstacles (the scene JSON format).
