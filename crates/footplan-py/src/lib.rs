@@ -369,7 +369,6 @@ fn stepping_area(
         size,
         resolution,
         foot_turn,
-        ..SteppingAreaOptions::default()
     };
     let area = py.detach(|| robot.stepping_area(&opts)).py()?;
     Ok(PySteppingArea { inner: area })
