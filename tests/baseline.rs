@@ -258,8 +258,36 @@ fn custom_set_without_turns_cannot_meet_a_turned_goal_heading() {
     check_plan(&ok, &s2, p, 0.02).expect("invariants");
 }
 
+#[test]
+fn arms_keep_the_robot_out_of_a_door_only_its_feet_fit() {
+    // A 0.4 m door: wider than the feet (stance + sole width), narrower than the arms.
+    let p = example();
+    assert!(p.stance_width + p.foot_width < 0.4 - 0.05 && p.arm_span > 0.4);
+    let door = |h: f64| {
+        scene(Goal::new(1.4, 0.0, None), vec![rect(1, 0.7, 1.6, 0.1, 2.8, 0.0, h), rect(2, 0.7, -1.6, 0.1, 2.8, 0.0, h)])
+    };
+    let o = PlanOptions { max_nodes: Some(30_000), ..Default::default() };
+    // Low walls: the feet walk through the door.
+    let low = door(0.3);
+    let through = baseline::plan(&low, p, &o, false);
+    assert!(through.found, "{:?}", through.status);
+    check_plan(&through, &low, p, 0.02).expect("invariants");
+    assert!(through.footsteps[2..].iter().all(|f| f.kind == StepKind::Straight));
+    // Tall walls: facing the door the arms hit them; the way through is sideways (arm span
+    // along the walking line), which takes turning steps and costs more.
+    let tall = door(1.0);
+    for greedy in [false, true] {
+        let plan = baseline::plan(&tall, p, &o, greedy);
+        check_plan(&plan, &tall, p, 0.02).expect("invariants");
+        if plan.found {
+            assert!(plan.footsteps.iter().any(|f| f.kind == StepKind::Turning));
+            assert!(plan.cost > through.cost);
+        }
+    }
+}
+
 fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
-    (0.3f64..1.5, -0.8f64..0.8, 0.03f64..0.4, 0.03f64..0.4, 0.0f64..3.14, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
+    (0.3f64..1.5, -0.8f64..0.8, 0.03f64..0.4, 0.03f64..0.4, 0.0f64..std::f64::consts::PI, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
 }
 
 proptest! {

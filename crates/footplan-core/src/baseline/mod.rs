@@ -480,14 +480,16 @@ impl<'a> Search<'a> {
         Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
     }
 
-    fn out_of_budget(&mut self) -> bool {
+    /// Node budget, and the clock when `clock` (once every `CLOCK_EVERY` expansions).
+    fn out_of_budget(&mut self, clock: bool) -> bool {
         if self.budget_hit {
             return true;
         }
         if self.opts.max_nodes.is_some_and(|m| self.nodes.len() >= m) {
             self.budget_hit = true;
         } else if let Some(t) = self.opts.timeout_ms
-            && self.expanded % CLOCK_EVERY == 0
+            && clock
+            && self.expanded.is_multiple_of(CLOCK_EVERY)
             && self.started.elapsed().as_secs_f64() * 1e3 > t
         {
             self.budget_hit = true;
@@ -531,7 +533,7 @@ impl<'a> Search<'a> {
                 c.closed = true;
             }
             self.expanded += 1;
-            if self.out_of_budget() {
+            if self.out_of_budget(true) {
                 return;
             }
             self.try_closing(idx, &n);
@@ -644,7 +646,7 @@ impl<'a> Search<'a> {
             self.table.insert(key, Cell { idx: child, g, closed: false });
             let f = self.f_of(g, self.heuristic(&st));
             self.open.push(Open { f, g, idx: child });
-            if self.out_of_budget() {
+            if self.out_of_budget(false) {
                 return;
             }
         }
