@@ -363,6 +363,8 @@ struct Search<'a> {
     max_disp: f64,
     /// Largest body-heading change of one step, radians (see `heuristic`).
     max_turn: f64,
+    /// 1, or 0 to turn A* into Dijkstra's search (unit tests of optimality).
+    h_scale: f64,
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
@@ -430,6 +432,7 @@ impl<'a> Search<'a> {
             moves,
             max_disp,
             max_turn,
+            h_scale: 1.0,
             lo,
             hi,
             has_tall,
@@ -465,7 +468,7 @@ impl<'a> Search<'a> {
         let d = (body.position() - self.goal).norm();
         let by_distance = (d - self.opts.goal_tolerance).max(0.0) / self.max_disp;
         let by_heading = self.goal_theta.map_or(0.0, |t| 2.0 * wrap_angle(t - body.theta).abs() / self.max_turn);
-        by_distance.max(by_heading)
+        self.h_scale * by_distance.max(by_heading)
     }
 
     fn key(&self, pose: &Pose2, foot: Foot) -> Option<u64> {

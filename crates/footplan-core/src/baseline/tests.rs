@@ -56,3 +56,34 @@ fn open_list_pops_lowest_f_then_deepest() {
     assert_eq!(h.pop().map(|o| o.idx), Some(1));
     assert_eq!(h.pop().map(|o| o.idx), Some(0));
 }
+
+/// A* with the heuristic against the same search without it (Dijkstra): an inadmissible
+/// heuristic would show as a dearer A* plan.
+#[test]
+fn astar_matches_dijkstra() {
+    let p = params();
+    let scenes = [
+        scene(Goal::new(0.6, 0.0, None), vec![]),
+        scene(Goal::new(0.5, 0.25, None), vec![]),
+        scene(Goal::new(0.4, 0.1, Some(0.6)), vec![]),
+        scene(Goal::new(0.7, 0.0, None), vec![Obstacle::new(1, [[0.3, -0.02], [0.45, -0.02], [0.45, 0.3], [0.3, 0.3]], 0.3).expect("box")]),
+    ];
+    let set = default_set(&p);
+    for s in &scenes {
+        let o = PlanOptions::default();
+        let world = CollisionWorld::new(s, &p);
+        let run = |h_scale: f64| {
+            let started = Instant::now();
+            let mut search = Search::new(s, &p, &o, false, &set, &world, started);
+            search.h_scale = h_scale;
+            search.run();
+            search.finish(s, started)
+        };
+        let (a, d) = (run(1.0), run(0.0));
+        assert!(a.found && d.found, "{:?}", s.goal);
+        check_plan(&a, s, &p, 0.02).expect("A* invariants");
+        check_plan(&d, s, &p, 0.02).expect("Dijkstra invariants");
+        assert_eq!(a.cost, d.cost, "goal {:?}", s.goal);
+        assert!(a.stats.expanded < d.stats.expanded, "the heuristic saves work");
+    }
+}
