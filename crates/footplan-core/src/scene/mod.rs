@@ -21,6 +21,7 @@
 //! assert_eq!(Scene::from_json(&scene.to_json()).unwrap(), scene);
 //! ```
 
+pub mod generate;
 mod json;
 mod obstacle;
 mod parse;

@@ -1,0 +1,176 @@
+//! Micro-benchmarks of the planner's building blocks: one collision-mesh query (27 lines) and
+//! one sole-overlap query in a 2,000-obstacle world, building that world's BVHs, and one
+//! human-like plan (tree expansion) on a small 3-obstacle scene.
+//!
+//! Queries cycle through 256 fixed poses spread over the room, so the figures are averages over
+//! hits and misses, not one lucky case. Besides criterion's report this writes the `micro`
+//! section of `benches/RESULTS.md` from its own `Instant` timings.
+//!
+//! `cargo bench --bench micro`
+
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use footplan::collision::CollisionWorld;
+use footplan::geometry::Pose2;
+use footplan::planner::{PlanOptions, plan};
+use footplan::robot::Robot;
+use footplan::scene::Scene;
+use footplan::scene::generate::{random_room, room_side};
+
+const SMALL_SCENE: &str = r#"{"name": "three obstacles", "start": {"x": 0.0, "y": 0.0, "theta": 0.0}, "goal": {"x": 2.4, "y": 0.3},
+  "obstacles": [
+    {"id": 1, "corners": [[0.7, -0.25], [0.75, -0.25], [0.75, 0.25], [0.7, 0.25]], "height": 0.05},
+    {"id": 2, "corners": [[1.3, -0.1], [1.6, -0.1], [1.6, 0.3], [1.3, 0.3]], "height": 0.3},
+    {"id": 3, "corners": [[1.9, 0.5], [2.1, 0.5], [2.1, 0.8], [1.9, 0.8]], "height": 1.2}
+  ]}"#;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// 256 query poses over the room: a stance every so often, heading anywhere, moving 0.3 m.
+fn query_poses(side: f64) -> Vec<(Pose2, Pose2)> {
+    let mut s = 0x1234_5678_9ABC_DEF0u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..256)
+        .map(|_| {
+            let (x, y, th) = (0.5 + next() * (side - 1.0), 0.5 + next() * (side - 1.0), next() * std::f64::consts::TAU);
+            let from = Pose2::new(x, y, th);
+            let to = Pose2::new(x + 0.3 * th.cos(), y + 0.3 * th.sin(), th);
+            (from, to)
+        })
+        .collect()
+}
+
+/// Median over `batches` batches of `per` calls of `f`, in nanoseconds per call.
+fn time_ns(batches: usize, per: usize, mut f: impl FnMut(usize)) -> f64 {
+    let mut v = Vec::with_capacity(batches);
+    let mut k = 0;
+    for _ in 0..batches {
+        let t = Instant::now();
+        for _ in 0..per {
+            f(k);
+            k += 1;
+        }
+        v.push(t.elapsed().as_secs_f64() * 1e9 / per as f64);
+    }
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn fmt_ns(ns: f64) -> String {
+    if ns < 1e3 {
+        format!("{ns:.0} ns")
+    } else if ns < 1e6 {
+        format!("{:.2} µs", ns / 1e3)
+    } else {
+        format!("{:.2} ms", ns / 1e6)
+    }
+}
+
+/// Replaces the text between `<!-- {key}:begin -->` and `<!-- {key}:end -->` in `path`
+/// (appending the section when absent), leaving every other section alone.
+fn write_section(path: &Path, key: &str, body: &str) {
+    let begin = format!("<!-- {key}:begin -->");
+    let end = format!("<!-- {key}:end -->");
+    let old = std::fs::read_to_string(path).unwrap_or_else(|_| "# Benchmark results\n\n".to_string());
+    let block = format!("{begin}\n{body}\n{end}");
+    let new = match (old.find(&begin), old.find(&end)) {
+        (Some(b), Some(e)) if e > b => format!("{}{}{}", &old[..b], block, &old[e + end.len()..]),
+        _ => format!("{}\n\n{}\n", old.trim_end(), block),
+    };
+    std::fs::write(path, new).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+}
+
+fn micro(c: &mut Criterion) {
+    let robot = Robot::saika3().unwrap_or_else(|e| panic!("bundled model must load: {e}"));
+    let params = robot.walking_params().unwrap_or_else(|e| panic!("walking params: {e}"));
+    let room = random_room(2_000, 7, 0.5, &params);
+    let side = room_side(2_000, 0.5);
+    let world = CollisionWorld::new(&room, &params);
+    let poses = query_poses(side);
+    let small = Scene::from_json(SMALL_SCENE).unwrap_or_else(|e| panic!("{e}"));
+    let opts = PlanOptions::default();
+    let small_plan = plan(&small, &robot, &opts).unwrap_or_else(|e| panic!("{e}"));
+    assert!(small_plan.found, "the small scene must be solvable");
+    let hits = poses.iter().filter(|(a, b)| world.mesh_first_hit(a, b, 27).is_some()).count();
+    let sole_hits = poses.iter().filter(|(a, _)| world.sole_overlap(a).is_some()).count();
+
+    // Own timings for RESULTS.md.
+    let mesh_ns = time_ns(51, 2_000, |k| {
+        let (a, b) = &poses[k % poses.len()];
+        black_box(world.mesh_first_hit(black_box(a), black_box(b), 27));
+    });
+    let sole_ns = time_ns(51, 5_000, |k| {
+        black_box(world.sole_overlap(black_box(&poses[k % poses.len()].0)));
+    });
+    let build_ns = time_ns(21, 3, |_| {
+        black_box(CollisionWorld::new(black_box(&room), &params));
+    });
+    let plan_ns = time_ns(31, 20, |_| {
+        black_box(plan(black_box(&small), &robot, &opts).ok());
+    });
+    let gen_ns = time_ns(7, 1, |_| {
+        black_box(random_room(2_000, 7, 0.5, &params));
+    });
+    let mut md = String::new();
+    let _ = writeln!(md, "## Micro-benchmarks (`cargo bench --bench micro`)\n");
+    let _ = writeln!(
+        md,
+        "World: `random_room(2000, seed 7, 0.5 per m²)` ({side:.1} m square), saika3 walking parameters. \
+         Queries cycle through 256 fixed poses (0.3 m moves, random headings): {hits}/256 mesh queries hit, \
+         {sole_hits}/256 soles overlap. Median of batches, `Instant`; criterion's figures are in \
+         `target/criterion/micro/`.\n"
+    );
+    let _ = writeln!(md, "| operation | time per call |");
+    let _ = writeln!(md, "|---|---:|");
+    let _ = writeln!(md, "| `CollisionWorld::mesh_first_hit`, 27 lines, 2,000 obstacles | {} |", fmt_ns(mesh_ns));
+    let _ = writeln!(md, "| `CollisionWorld::sole_overlap`, 2,000 obstacles | {} |", fmt_ns(sole_ns));
+    let _ = writeln!(md, "| `CollisionWorld::new`, 2,000 obstacles (8,000 edges) | {} |", fmt_ns(build_ns));
+    let _ = writeln!(
+        md,
+        "| human-like plan (27 lines, bnb), 3 obstacles: {} nodes, {} paths, cost {} | {} ({:.0} ns/node) |",
+        small_plan.stats.nodes,
+        small_plan.stats.paths,
+        small_plan.cost,
+        fmt_ns(plan_ns),
+        plan_ns / small_plan.stats.nodes.max(1) as f64
+    );
+    let _ = writeln!(md, "| `random_room(2000, …)` | {} |", fmt_ns(gen_ns));
+    write_section(&root().join("benches").join("RESULTS.md"), "micro", &md);
+    eprintln!("{md}");
+
+    let mut group = c.benchmark_group("micro");
+    group.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+    let mut k = 0usize;
+    group.bench_function("mesh_first_hit 27 lines 2000 obstacles", |b| {
+        b.iter(|| {
+            k = (k + 1) % poses.len();
+            let (a, t) = &poses[k];
+            world.mesh_first_hit(black_box(a), black_box(t), 27)
+        })
+    });
+    let mut k = 0usize;
+    group.bench_function("sole_overlap 2000 obstacles", |b| {
+        b.iter(|| {
+            k = (k + 1) % poses.len();
+            world.sole_overlap(black_box(&poses[k].0))
+        })
+    });
+    group.bench_function("plan humanlike 3 obstacles", |b| b.iter(|| plan(black_box(&small), &robot, &opts)));
+    group.sample_size(20);
+    group.bench_function("CollisionWorld::new 2000 obstacles", |b| b.iter(|| CollisionWorld::new(black_box(&room), &params)));
+    group.finish();
+}
+
+criterion_group!(benches, micro);
+criterion_main!(benches);
