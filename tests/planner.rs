@@ -127,7 +127,7 @@ fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 160, ..ProptestConfig::default() })]
 
     #[test]
     fn random_scenes_satisfy_invariants_and_searches_agree(

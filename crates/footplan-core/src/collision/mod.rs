@@ -67,6 +67,47 @@ pub struct CollisionWorld {
     outline_bvh: Bvh,
 }
 
+thread_local! {
+    /// Reused candidate list for mesh queries: no allocation per query.
+    static CANDIDATES: std::cell::RefCell<Vec<(f64, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Separating-axis test of an axis-aligned box against a rectangle (corners in order).
+fn aabb_meets_rect(bb: &Aabb, rect: &[Point2<f64>; 4]) -> bool {
+    let (lo, hi) = (bb.mins, bb.maxs);
+    let (mut rx0, mut rx1, mut ry0, mut ry1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for c in rect {
+        rx0 = rx0.min(c.x);
+        rx1 = rx1.max(c.x);
+        ry0 = ry0.min(c.y);
+        ry1 = ry1.max(c.y);
+    }
+    if rx1 < lo.x || rx0 > hi.x || ry1 < lo.y || ry0 > hi.y {
+        return false;
+    }
+    let box_pts = [Point2::new(lo.x, lo.y), Point2::new(hi.x, lo.y), Point2::new(hi.x, hi.y), Point2::new(lo.x, hi.y)];
+    for k in 0..2 {
+        let edge = rect[k + 1] - rect[k];
+        let axis = Vector2::new(-edge.y, edge.x);
+        let (mut a0, mut a1) = (f64::INFINITY, f64::NEG_INFINITY);
+        for c in rect {
+            let d = c.coords.dot(&axis);
+            a0 = a0.min(d);
+            a1 = a1.max(d);
+        }
+        let (mut b0, mut b1) = (f64::INFINITY, f64::NEG_INFINITY);
+        for c in &box_pts {
+            let d = c.coords.dot(&axis);
+            b0 = b0.min(d);
+            b1 = b1.max(d);
+        }
+        if a1 < b0 || b1 < a0 {
+            return false;
+        }
+    }
+    true
+}
+
 fn pv(p: &Point2<f64>) -> PVec {
     PVec::new(p.x, p.y)
 }
@@ -164,55 +205,64 @@ impl CollisionWorld {
     pub fn mesh_first_hit(&self, from: &Pose2, to: &Pose2, lines: usize) -> Option<MeshHit> {
         let p = &self.params;
         let lines = lines.max(2);
-        let heading = Pose2::new(from.x, from.y, from.theta);
-        let e = heading.forward();
-        let n = heading.left();
+        let e = from.forward();
+        let n = from.left();
         let half = p.foot_length / 2.0;
         let start = from.position() - e * half;
         let end = to.position() + e * half;
+        let len = (end - start).dot(&e);
+        if len <= 0.0 {
+            return None;
+        }
+        let dir = e * len;
         let feet_half = (p.stance_width + p.foot_width) / 2.0;
         let spacing = 2.0 * feet_half / (lines - 1) as f64;
         let arm_half = p.arm_span / 2.0;
         let arm_lines = if arm_half > feet_half + 1e-9 { ((arm_half - feet_half) / spacing).ceil().max(1.0) as usize } else { 0 };
-        let mut best: Option<MeshHit> = None;
-        let cast = |offset: f64, line: usize, tall_only: bool, best: &mut Option<MeshHit>| {
-            let a = start + n * offset;
-            let b = end + n * offset;
-            let dir = b - a;
-            let len = dir.norm();
-            if len <= 0.0 {
-                return;
+        let outer = feet_half.max(arm_half);
+        let gallery = [start - n * outer, start + dir - n * outer, start + dir + n * outer, start + n * outer];
+        // The edge BVH yields the few obstacle edges inside the gallery; nearest first, so the
+        // scan stops as soon as no remaining edge can be hit before the best hit so far.
+        CANDIDATES.with(|cell| {
+            let mut cand = cell.borrow_mut();
+            cand.clear();
+            for leaf in self.edge_bvh.leaves(|node| aabb_meets_rect(&node.aabb(), &gallery)) {
+                let seg = &self.edges[leaf as usize].seg;
+                let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y)
+                    .min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
+                cand.push((near, leaf));
             }
-            let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));
-            let max_toi = best.map_or(1.0, |h| (h.distance / len).min(1.0));
-            let hit = self.edge_bvh.cast_ray(&ray, max_toi, |leaf, so_far| {
+            cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let mut best: Option<MeshHit> = None;
+            for &(near, leaf) in cand.iter() {
+                if best.is_some_and(|h| near > h.distance) {
+                    break;
+                }
                 let edge = &self.edges[leaf as usize];
-                if tall_only && self.types[edge.obstacle as usize] != ObstacleType::Tall {
-                    return None;
-                }
-                edge.seg.cast_local_ray(&ray, so_far, true)
-            });
-            if let Some((leaf, toi)) = hit {
-                let d = toi * len;
-                if best.is_none_or(|h| d < h.distance) {
-                    *best = Some(MeshHit {
-                        obstacle: self.edges[leaf as usize].obstacle as usize,
-                        distance: d,
-                        point: a + dir * toi,
-                        line,
-                    });
+                let i = edge.obstacle as usize;
+                let tall = self.types[i] == ObstacleType::Tall;
+                let total = lines + if tall { 2 * arm_lines } else { 0 };
+                for line in 0..total {
+                    let offset = if line < lines {
+                        -feet_half + spacing * line as f64
+                    } else {
+                        let k = (line - lines) / 2 + 1;
+                        let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
+                        if (line - lines) % 2 == 0 { -off } else { off }
+                    };
+                    let a = start + n * offset;
+                    let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));
+                    let max_toi = best.map_or(1.0, |h| (h.distance / len).min(1.0));
+                    if let Some(toi) = edge.seg.cast_local_ray(&ray, max_toi, true) {
+                        let d = toi * len;
+                        if best.is_none_or(|h| d < h.distance || (d == h.distance && i < h.obstacle)) {
+                            best = Some(MeshHit { obstacle: i, distance: d, point: a + dir * toi, line });
+                        }
+                    }
                 }
             }
-        };
-        for i in 0..lines {
-            cast(-feet_half + spacing * i as f64, i, false, &mut best);
-        }
-        for k in 1..=arm_lines {
-            let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
-            cast(-off, lines + 2 * (k - 1), true, &mut best);
-            cast(off, lines + 2 * (k - 1) + 1, true, &mut best);
-        }
-        best
+            best
+        })
     }
 
     /// The lowest-index obstacle whose outline overlaps the convex polygon `poly` (positive-area

@@ -55,6 +55,9 @@ enum Bound {
 struct Target {
     point: Point2<f64>,
     is_goal: bool,
+    /// Stable identity: the goal, or the pivot key's hash — pivot coordinates depend on where
+    /// they were computed from, their identity does not.
+    id: u64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -147,6 +150,35 @@ fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
     if inside { 0.0 } else { best }
 }
 
+/// A generated leg: where its gallery starts, how many of its steps turn, the mesh's hit.
+struct Leg {
+    from: Pose2,
+    turned: usize,
+    hit: Option<crate::collision::MeshHit>,
+}
+
+/// Identity of a pivot for merging converging alternatives: which corner of which obstacle,
+/// rounded on which side, on the way to which target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct PivotKey {
+    obstacle: u32,
+    side: u8,
+    corner: u8,
+    target: u64,
+}
+
+impl PivotKey {
+    /// A well-mixed identity for use as the target id of legs heading to this pivot.
+    fn id(&self) -> u64 {
+        let mut h = 0x9E37_79B9_7F4A_7C15u64;
+        for v in [self.obstacle as u64, self.side as u64, self.corner as u64, self.target] {
+            h = (h ^ v).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            h ^= h >> 31;
+        }
+        h
+    }
+}
+
 #[derive(Debug, Clone, Copy)]
 enum Side {
     Right,
@@ -167,6 +199,7 @@ struct Search<'a> {
     arrivals: Vec<u32>,
     groups: Vec<(Point2<f64>, u32)>,
     complete: Vec<u32>,
+    merged: std::collections::HashMap<PivotKey, u32>,
     best: Option<u32>,
     legs: usize,
     generated: usize,
@@ -194,6 +227,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         arrivals: Vec::with_capacity(64),
         groups: Vec::with_capacity(32),
         complete: Vec::with_capacity(64),
+        merged: std::collections::HashMap::new(),
         best: None,
         legs: 0,
         generated: 0,
@@ -201,7 +235,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         started,
     };
     s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
-    let goal = Target { point: s.goal, is_goal: true };
+    let goal = Target { point: s.goal, is_goal: true, id: u64::MAX };
     s.reach(0, goal, NONE, Bound::Global, 0);
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
     s.finish(scene, start, started, shortcut)
@@ -284,10 +318,10 @@ impl Search<'_> {
         let mut turn_blocked = None;
         for turn in TURNS {
             self.scratch.clear();
-            let Ok((from, to, turned)) = self.build_leg(stance, target, turn) else { continue };
+            let Ok(leg) = self.build_leg(stance, target, turn) else { continue };
             self.generated += self.scratch.len();
-            let (verdict, at) = self.first_hindrance(stance, from, to);
-            if verdict != Verdict::Clear && at < turned {
+            let (verdict, at) = self.first_hindrance(stance, &leg);
+            if verdict != Verdict::Clear && at < leg.turned {
                 turn_blocked.get_or_insert(verdict);
                 continue;
             }
@@ -339,15 +373,35 @@ impl Search<'_> {
     }
 
     /// Section 5.6: of all alternatives that reach `pivot`, only the cheapest continues.
-    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, hist: u32, depth: u32) -> Option<u32> {
+    ///
+    /// With `merge_pivots`, the same rule holds across the whole tree: an arrival at the same
+    /// corner of the same obstacle, rounded on the same side toward the same target, that is
+    /// not cheaper than an earlier one is pruned — the chapter's argument that converging
+    /// paths have similar descendants, and what keeps large rooms from exploding.
+    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, hist: u32, depth: u32, key: PivotKey) -> Option<u32> {
         let mark = self.arrivals.len();
         self.groups.push((pivot, NONE));
         let g = self.groups.len() - 1;
-        self.reach(from, Target { point: pivot, is_goal: false }, hist, Bound::Group(g), depth + 1);
+        self.reach(from, Target { point: pivot, is_goal: false, id: key.id() }, hist, Bound::Group(g), depth + 1);
         self.groups.pop();
         let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
         self.arrivals.truncate(mark);
-        best
+        let best = best?;
+        if self.opts.merge_pivots {
+            let cost = self.nodes[best as usize].cost;
+            match self.merged.entry(key) {
+                std::collections::hash_map::Entry::Occupied(mut e) => {
+                    if *e.get() <= cost {
+                        return None;
+                    }
+                    e.insert(cost);
+                }
+                std::collections::hash_map::Entry::Vacant(e) => {
+                    e.insert(cost);
+                }
+            }
+        }
+        Some(best)
     }
 
     /// Branches on a hindering obstacle: right, left, over (section 3.1, 5.3, 5.4).
@@ -358,9 +412,26 @@ impl Search<'_> {
         }
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
-        for side in [Side::Right, Side::Left] {
-            let Some((chain, m)) = self.pivots(&here, o, side, &target.point) else { continue };
-            let Some(mut a) = self.reach_best(from, chain[0], h, depth) else { continue };
+        let chains = [self.pivots(&here, o, Side::Right, &target.point), self.pivots(&here, o, Side::Left, &target.point)];
+        // The chapter's order: right, left, over.
+        let order = [(0.0, 0usize), (0.0, 1), (0.0, 2)];
+        for (_, branch) in order {
+            if branch == 2 {
+                if let Some(c) = self.step_over(from, o, &target, h) {
+                    let c_hist = self.nodes[c as usize].hist;
+                    self.reach(c, target, c_hist, bound, depth + 1);
+                }
+                continue;
+            }
+            let side = if branch == 0 { Side::Right } else { Side::Left };
+            let Some((chain, m)) = chains[branch] else { continue };
+            let key = |i: usize| PivotKey {
+                obstacle: o as u32,
+                side: side as u8,
+                corner: i as u8,
+                target: target.id,
+            };
+            let Some(mut a) = self.reach_best(from, chain[0], h, depth, key(0)) else { continue };
             let mut next = 1;
             loop {
                 let a_hist = self.nodes[a as usize].hist;
@@ -368,7 +439,7 @@ impl Search<'_> {
                 let verdict = self.evaluate(&a_stance, target);
                 if verdict == Verdict::Blocked(o) && next < m {
                     // Still in the way: round its next corner on this side first.
-                    let Some(b) = self.reach_best(a, chain[next], a_hist, depth) else { break };
+                    let Some(b) = self.reach_best(a, chain[next], a_hist, depth, key(next)) else { break };
                     a = b;
                     next += 1;
                     continue;
@@ -376,10 +447,6 @@ impl Search<'_> {
                 self.handle(a, target, a_hist, bound, depth + 1, verdict);
                 break;
             }
-        }
-        if let Some(c) = self.step_over(from, o, &target, h) {
-            let c_hist = self.nodes[c as usize].hist;
-            self.reach(c, target, c_hist, bound, depth + 1);
         }
     }
 
@@ -553,16 +620,21 @@ impl Search<'_> {
     /// Generates the leg into `scratch` with turning technique `turn`: face `target`, walk
     /// there, and at the goal turn to its heading. Returns the body poses bounding the
     /// collision gallery and how many of the steps belong to the initial turn.
-    fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<(Pose2, Pose2, usize), LegFail> {
+    fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<Leg, LegFail> {
         let p = self.p;
         let mut st = *stance;
         let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
         let turned = self.scratch.len();
-        let u_start = line.u(&st.left).min(line.u(&st.right));
-        let from = line.body_at(u_start.min(0.0));
-        steps::walk(&mut self.scratch, &mut st, &line, 0.0, prefer, &p);
+        let u_start = line.u(&st.left).min(line.u(&st.right)).min(0.0);
+        let from = line.body_at(u_start);
         let to = line.body_at(0.0);
-        if target.is_goal
+        let moving = (to.position() - from.position()).norm() > steps::EPS;
+        let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
+        // A blocked leg is only checked up to a sole's length past the hit: generate no more.
+        let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
+        steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, stop_at);
+        if hit.is_none()
+            && target.is_goal
             && let Some(theta) = self.goal_theta
         {
             steps::turn_in_place(&mut self.scratch, &mut st, theta, &p);
@@ -570,19 +642,19 @@ impl Search<'_> {
                 return Err(LegFail::GoalDrift);
             }
         }
-        Ok((from, to, turned))
+        Ok(Leg { from, turned, hit })
     }
 
     /// The nearest obstacle hindering the leg in `scratch`: the mesh's nearest hit, unless a
-    /// footstep check (soles, swing sweeps, arms) fails earlier along the leg.
-    fn first_hindrance(&self, stance: &Stance, from: Pose2, to: Pose2) -> (Verdict, usize) {
-        let moving = (to.position() - from.position()).norm() > steps::EPS;
-        let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
+    /// footstep check (soles, swing sweeps, arms) fails earlier along the leg. Also returns the
+    /// index of the failing footstep (`usize::MAX` for a mesh hit).
+    fn first_hindrance(&self, stance: &Stance, leg: &Leg) -> (Verdict, usize) {
+        let from = leg.from;
         let rear = from.position() - from.forward() * (self.p.foot_length / 2.0);
-        let limit = hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
+        let limit = leg.hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
         let e = from.forward();
         match self.verify(stance, 0, self.scratch.len(), None, |s| (s.pose.position() - rear).dot(&e) <= limit) {
-            (Verdict::Clear, _) => (hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
+            (Verdict::Clear, _) => (leg.hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
             v => v,
         }
     }
@@ -793,7 +865,7 @@ impl Search<'_> {
                 } else {
                     let goal = j == ids.len() - 1;
                     let point = if goal { self.goal } else { self.nodes[ids[j] as usize].stance.body().position() };
-                    if self.evaluate(&st, Target { point, is_goal: goal }) != Verdict::Clear {
+                    if self.evaluate(&st, Target { point, is_goal: goal, id: 0 }) != Verdict::Clear {
                         continue;
                     }
                     for f in &self.scratch {

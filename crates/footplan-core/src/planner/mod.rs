@@ -130,6 +130,10 @@ pub struct PlanOptions {
     /// After the search, walk the best path again heading for the farthest waypoint in clear
     /// view (human-like look-ahead); off reproduces the chapter's paths exactly.
     pub shortcut: bool,
+    /// Keep only the cheapest of the alternatives that reach the same pivot (same corner,
+    /// side and target) anywhere in the tree — section 5.6 applied globally. Off, only
+    /// alternatives within one intermediate path are merged, as in the chapter.
+    pub merge_pivots: bool,
 }
 
 impl Default for PlanOptions {
@@ -143,6 +147,7 @@ impl Default for PlanOptions {
             clearance: 0.03,
             goal_tolerance: 0.02,
             shortcut: true,
+            merge_pivots: true,
         }
     }
 }

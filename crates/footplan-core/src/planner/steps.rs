@@ -196,6 +196,12 @@ pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot
 /// moves the trailing foot at most one maximum step ahead of the other, the last one
 /// shortened to land exactly. `prefer` moves first when the feet are level.
 pub(crate) fn walk(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams) {
+    walk_until(steps, st, line, u_end, prefer, p, f64::INFINITY);
+}
+
+/// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
+/// leg up to where the mesh found it blocked.
+pub(crate) fn walk_until(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams, stop_at: f64) {
     let r = p.turning_radius();
     let s = p.max_step_length;
     let mut last: Option<Foot> = None;
@@ -226,6 +232,9 @@ pub(crate) fn walk(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_en
         let u_new = (u_other + s).min(u_end);
         push(steps, st, mover, line.foot_at(mover, u_new, r), StepKind::Straight, p.normal_swing_height);
         last = Some(mover);
+        if u_new >= stop_at {
+            return;
+        }
     }
 }
 
