@@ -82,7 +82,7 @@ fn default_set_has_15_usable_placements_for_both_models() {
         let w = m.params().stance_width;
         for i in 0..set.len() {
             for f in [Foot::Left, Foot::Right] {
-                let q = set.placement(f, i);
+                let q = set.placement(f, i).expect("in range");
                 assert!(m.is_usable_step(false, f, &q), "placement {i} {q:?} from the {f:?} foot");
                 assert!(-f.side() * q.y >= w - 1e-9, "placement {i} crosses over");
             }

@@ -8,7 +8,8 @@
 //! `BinaryHeap` of `(f, g, index)` entries; a hashed table maps each discretised state
 //! (stance-foot x, y at [`POSITION_RESOLUTION`], heading in [`HEADING_BINS`] bins, which
 //! foot) to its best node. Poses are kept exact (never snapped), so every returned footstep
-//! is the pose that was checked. Expanding a node allocates nothing.
+//! is the pose that was checked. Expanding a node allocates nothing beyond the growth of the
+//! arena, the open list and the table.
 //!
 //! ```
 //! use footplan_core::baseline;
@@ -59,7 +60,7 @@ pub const DEFAULT_SET_SIZE: usize = 15;
 const EPS: f64 = 1e-9;
 const NONE: u32 = u32::MAX;
 /// Check the clock every this many expansions.
-const CLOCK_EVERY: usize = 256;
+const CLOCK_EVERY: usize = 64;
 
 /// A fixed set of swing-foot placements, each expressed in the frame of a **left** stance
 /// foot (the right foot swings, so `y <= -stance_width`); the placements for a right stance
@@ -70,7 +71,7 @@ const CLOCK_EVERY: usize = 256;
 /// use footplan_core::geometry::{Foot, Pose2};
 /// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.16, 0.2)]);
 /// assert_eq!(set.len(), 1);
-/// let r = set.placement(Foot::Right, 0);
+/// let r = set.placement(Foot::Right, 0).unwrap();
 /// assert!((r.y - 0.16).abs() < 1e-12 && (r.theta + 0.2).abs() < 1e-12);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -120,19 +121,31 @@ impl FootstepSet {
         self.placements.is_empty()
     }
 
-    /// Placement `i` for the given stance (support) foot, in that foot's frame. Out-of-range
-    /// indices give the side-by-side placement.
+    /// Placement `i` for the given stance (support) foot, in that foot's frame; `None` when
+    /// `i` is out of range.
     ///
     /// ```
     /// use footplan_core::baseline::FootstepSet;
     /// use footplan_core::geometry::{Foot, Pose2};
     /// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.2, -0.3)]);
-    /// assert_eq!(set.placement(Foot::Left, 0), Pose2::new(0.1, -0.2, -0.3));
-    /// assert_eq!(set.placement(Foot::Right, 0), Pose2::new(0.1, 0.2, 0.3));
+    /// assert_eq!(set.placement(Foot::Left, 0), Some(Pose2::new(0.1, -0.2, -0.3)));
+    /// assert_eq!(set.placement(Foot::Right, 0), Some(Pose2::new(0.1, 0.2, 0.3)));
+    /// assert_eq!(set.placement(Foot::Right, 1), None);
     /// ```
-    pub fn placement(&self, support: Foot, i: usize) -> Pose2 {
-        let p = self.placements.get(i).copied().unwrap_or_default();
-        mirror(&p, support)
+    pub fn placement(&self, support: Foot, i: usize) -> Option<Pose2> {
+        self.placements.get(i).map(|p| mirror(p, support))
+    }
+
+    /// Every placement for the given stance foot, in that foot's frame.
+    ///
+    /// ```
+    /// use footplan_core::baseline::default_set;
+    /// use footplan_core::geometry::Foot;
+    /// let p = footplan_core::robot::WalkingParams::example();
+    /// assert!(default_set(&p).placements_for(Foot::Right).all(|q| q.y >= p.stance_width - 1e-9));
+    /// ```
+    pub fn placements_for(&self, support: Foot) -> impl Iterator<Item = Pose2> + '_ {
+        self.placements.iter().map(move |p| mirror(p, support))
     }
 }
 
@@ -169,10 +182,8 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// use footplan_core::planner::StepModel;
 /// let p = footplan_core::robot::WalkingParams::example();
 /// let set = default_set(&p);
-/// for i in 0..set.len() {
-///     for f in [Foot::Left, Foot::Right] {
-///         assert!(p.is_usable_step(false, f, &set.placement(f, i)));
-///     }
+/// for f in [Foot::Left, Foot::Right] {
+///     assert!(set.placements_for(f).all(|q| p.is_usable_step(false, f, &q)));
 /// }
 /// ```
 pub fn default_set(model: &dyn StepModel) -> FootstepSet {

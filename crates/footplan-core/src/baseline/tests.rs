@@ -17,7 +17,7 @@ fn default_set_is_usable_from_both_feet() {
     assert_eq!(set.len(), DEFAULT_SET_SIZE);
     for i in 0..set.len() {
         for f in [Foot::Left, Foot::Right] {
-            assert!(p.is_usable_step(false, f, &set.placement(f, i)), "placement {i} from {f:?}");
+            assert!(p.is_usable_step(false, f, &set.placement(f, i).expect("in range")), "placement {i} from {f:?}");
         }
     }
 }
@@ -26,7 +26,7 @@ fn default_set_is_usable_from_both_feet() {
 fn body_displacement_bound_covers_straight_walking() {
     let p = params();
     let set = default_set(&p);
-    let moves = [0, 1].map(|k| (0..set.len()).map(|i| set.placement(if k == 0 { Foot::Left } else { Foot::Right }, i)).collect());
+    let moves = [Foot::Left, Foot::Right].map(|f| set.placements_for(f).collect());
     let (d, turn) = max_displacement(&moves, p.stance_width);
     assert!((turn - p.max_twist).abs() < 1e-9, "{turn}");
     // Alternating full steps move the body one step length per step.
