@@ -21,19 +21,44 @@ use crate::scene::{Obstacle, ObstacleType, Scene};
 ///
 /// ```
 /// use footplan_core::collision::MeshHit;
-/// let h = MeshHit { obstacle: 0, distance: 0.5, point: nalgebra::Point2::new(0.5, 0.0), line: 13 };
+/// let h = MeshHit { obstacle: 0, edge: 3, distance: 0.5, point: nalgebra::Point2::new(0.5, 0.0), line: 13 };
 /// assert_eq!(h.obstacle, 0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshHit {
     /// Index of the obstacle in the scene's obstacle list.
     pub obstacle: usize,
+    /// Which of its edges was hit (edge `k` runs from corner `k` to corner `k + 1`).
+    pub edge: usize,
     /// Distance along the line of motion from the rear of the current stance to the hit.
     pub distance: f64,
     /// The intersection point on the floor.
     pub point: Point2<f64>,
     /// Index of the mesh line that hit (0 = rightmost foot line; arm lines follow the foot lines).
     pub line: usize,
+}
+
+/// A hindering obstacle as section 5.2 describes it. Sides and corners are indices into the
+/// obstacle's `corners` (side `k` runs from corner `k` to corner `k + 1`).
+///
+/// ```
+/// # use footplan_core::collision::{Hindrance, MeshHit};
+/// let hit = MeshHit { obstacle: 2, edge: 0, distance: 1.0, point: nalgebra::Point2::new(1.0, 0.0), line: 0 };
+/// let h = Hindrance { hit, near_side: 0, far_side: 2, left_corner: 1, right_corner: 0 };
+/// assert_eq!(h.hit.obstacle, 2);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hindrance {
+    /// The nearest mesh hit.
+    pub hit: MeshHit,
+    /// The side the mesh met first.
+    pub near_side: usize,
+    /// The side facing most along the line of motion.
+    pub far_side: usize,
+    /// The corner extreme to the left as seen from the current stance.
+    pub left_corner: usize,
+    /// The corner extreme to the right.
+    pub right_corner: usize,
 }
 
 /// One obstacle edge, a BVH leaf.
@@ -256,13 +281,59 @@ impl CollisionWorld {
                     if let Some(toi) = edge.seg.cast_local_ray(&ray, max_toi, true) {
                         let d = toi * len;
                         if best.is_none_or(|h| d < h.distance || (d == h.distance && i < h.obstacle)) {
-                            best = Some(MeshHit { obstacle: i, distance: d, point: a + dir * toi, line });
+                            best = Some(MeshHit { obstacle: i, edge: leaf as usize % 4, distance: d, point: a + dir * toi, line });
                         }
                     }
                 }
             }
             best
         })
+    }
+
+    /// The hindering obstacle of a leg, described as in section 5.2: the nearest mesh hit, the
+    /// obstacle's near side (the edge hit), its far side (the edge facing most along the line of
+    /// motion) and its left and right corners (extreme by angle as seen from `from`).
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.2],[1.2,-0.2],[1.2,0.2],[1,0.2]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let h = w.hindrance(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(3.0, 0.0, 0.0), 27).unwrap();
+    /// let c = &w.obstacles()[h.hit.obstacle].corners;
+    /// assert_eq!(c[h.near_side].x, 1.0);                // the near side is x = 1
+    /// assert_eq!(c[h.far_side].x, 1.2);                 // the far side is x = 1.2
+    /// assert!(c[h.left_corner].y > 0.0 && c[h.right_corner].y < 0.0);
+    /// ```
+    pub fn hindrance(&self, from: &Pose2, to: &Pose2, lines: usize) -> Option<Hindrance> {
+        let hit = self.mesh_first_hit(from, to, lines)?;
+        let c = &self.obstacles[hit.obstacle].corners;
+        let e = from.forward();
+        let mut far_side = 0;
+        let mut best = f64::NEG_INFINITY;
+        for k in 0..4 {
+            let d = c[(k + 1) % 4] - c[k];
+            // Corners are counter-clockwise, so (dy, -dx) points out of the obstacle.
+            let facing = Vector2::new(d.y, -d.x).normalize().dot(&e);
+            if facing > best {
+                best = facing;
+                far_side = k;
+            }
+        }
+        let angle = |p: &Point2<f64>| {
+            let d = p - from.position();
+            (e.x * d.y - e.y * d.x).atan2(e.dot(&d))
+        };
+        let (mut left_corner, mut right_corner) = (0, 0);
+        for k in 1..4 {
+            if angle(&c[k]) > angle(&c[left_corner]) {
+                left_corner = k;
+            }
+            if angle(&c[k]) < angle(&c[right_corner]) {
+                right_corner = k;
+            }
+        }
+        Some(Hindrance { hit, near_side: hit.edge, far_side, left_corner, right_corner })
     }
 
     /// The lowest-index obstacle whose outline overlaps the convex polygon `poly` (positive-area
