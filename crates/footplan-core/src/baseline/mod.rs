@@ -176,6 +176,12 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// shrinking rescues, or that duplicates an earlier one, is left out, so the set may have
 /// fewer than 15 placements for a very restricted robot.
 ///
+/// Every set step stays in the normal area, so a sole can only be carried over an obstacle
+/// when `max_step_length` exceeds the sole length plus the obstacle's width (the swing foot
+/// must land clear beyond it while the stance foot stands clear before it). For Saika-3
+/// (`max_step_length` ≈ 0.170 m < `foot_length` 0.18 m) no set step crosses anything: the
+/// baseline walks round the type-1 obstacles the human-like planner steps over.
+///
 /// ```
 /// use footplan_core::baseline::default_set;
 /// use footplan_core::geometry::Foot;
@@ -237,6 +243,16 @@ fn accepts(model: &dyn StepModel, q: &Pose2) -> bool {
 /// `"astar"`), greedy best-first otherwise (`"greedy"`). `opts` is assumed validated
 /// ([`PlanOptions::validate`]); `opts.max_nodes` bounds the states generated and
 /// `opts.timeout_ms` the wall-clock time. A* returns a plan only when it reached the goal.
+///
+/// Statistics: `nodes` counts every state generated (the two roots, one per stance foot, each
+/// accepted step, each complete closing), `expanded` the states taken off the open list,
+/// `paths` is 1 for a found plan; there is no collision mesh (`mesh_lines` 0). `Plan::paths`
+/// holds the one path's body-centre waypoints.
+///
+/// The end is exact: from every expanded stance near the goal the planner tries the two
+/// steps into the goal's parallel stance (swing foot to its place, stance foot beside it,
+/// facing the goal heading if one is given, else keeping the stance foot's heading), checked
+/// like every other step; A* stops when such a complete plan is the cheapest open entry.
 ///
 /// ```
 /// use footplan_core::{baseline, planner::{PlanOptions, PlanStatus}, scene::Scene};
