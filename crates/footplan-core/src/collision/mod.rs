@@ -90,6 +90,7 @@ pub struct CollisionWorld {
     edges: Vec<Edge>,
     edge_bvh: Bvh,
     outline_bvh: Bvh,
+    has_tall: bool,
 }
 
 thread_local! {
@@ -158,7 +159,7 @@ impl CollisionWorld {
     /// ```
     pub fn new(scene: &Scene, params: &WalkingParams) -> Self {
         let obstacles = scene.obstacles.clone();
-        let types = obstacles.iter().map(|o| o.classify(params)).collect();
+        let types: Vec<ObstacleType> = obstacles.iter().map(|o| o.classify(params)).collect();
         let mut edges = Vec::with_capacity(obstacles.len() * 4);
         let mut edge_boxes = Vec::with_capacity(obstacles.len() * 4);
         let mut outline_boxes = Vec::with_capacity(obstacles.len());
@@ -173,7 +174,19 @@ impl CollisionWorld {
         }
         let edge_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &edge_boxes);
         let outline_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &outline_boxes);
-        Self { params: *params, obstacles, types, edges, edge_bvh, outline_bvh }
+        let has_tall = types.contains(&ObstacleType::Tall);
+        Self { params: *params, obstacles, types, edges, edge_bvh, outline_bvh, has_tall }
+    }
+
+    /// True when the scene has a type-3 obstacle, i.e. when arm checks can fail at all.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams};
+    /// # let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// assert!(!CollisionWorld::new(&s, &WalkingParams::example()).has_tall());
+    /// ```
+    pub fn has_tall(&self) -> bool {
+        self.has_tall
     }
 
     /// The walking parameters the world was built for.
@@ -362,6 +375,26 @@ impl CollisionWorld {
             }
         }
         best
+    }
+
+    /// Calls `f` with every obstacle whose bounding box meets the box `lo`–`hi` (a BVH query,
+    /// no exact test).
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams};
+    /// # use nalgebra::Point2;
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let mut n = 0;
+    /// w.for_each_in_box(&Point2::new(0.9, -1.0), &Point2::new(1.1, 1.0), |_| n += 1);
+    /// assert_eq!(n, 1);
+    /// ```
+    pub fn for_each_in_box(&self, lo: &Point2<f64>, hi: &Point2<f64>, mut f: impl FnMut(usize)) {
+        let bb = Aabb::new(pv(lo), pv(hi));
+        for leaf in self.outline_bvh.intersect_aabb(&bb) {
+            f(leaf as usize);
+        }
     }
 
     /// Calls `f` with every obstacle index whose outline overlaps the convex polygon `poly`

@@ -109,6 +109,15 @@ fn tangent_point(from: &Point2<f64>, v: &Point2<f64>, rho: f64, sign: f64, dir: 
     from + dir * (dist * dist - rho * rho).sqrt()
 }
 
+/// Cheap separation test before the exact one: two soles whose lateral gap in one sole's frame
+/// exceeds the other's rotated half-extent cannot overlap.
+fn soles_may_touch(a: &Pose2, b: &Pose2, p: &WalkingParams) -> bool {
+    let rel = a.relative(b);
+    let (s, c) = rel.theta.sin_cos();
+    let reach = p.foot_width / 2.0 + (p.foot_length / 2.0) * s.abs() + (p.foot_width / 2.0) * c.abs();
+    rel.y.abs() < reach
+}
+
 /// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
 /// segment is inside).
 fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
@@ -601,16 +610,12 @@ impl Search<'_> {
         let feet = self.p.support_half_diagonal() + self.opts.clearance;
         let arms = self.p.arm_half_diagonal() + self.opts.clearance;
         let reach = feet.max(arms);
-        let square = [
-            Point2::new(q.x - reach, q.y - reach),
-            Point2::new(q.x + reach, q.y - reach),
-            Point2::new(q.x + reach, q.y + reach),
-            Point2::new(q.x - reach, q.y + reach),
-        ];
+        let lo = Point2::new(q.x - reach, q.y - reach);
+        let hi = Point2::new(q.x + reach, q.y + reach);
         let mut clear = true;
-        self.world.for_each_overlap(&square, |i| {
+        self.world.for_each_in_box(&lo, &hi, |i| {
             let limit = if self.world.obstacle_type(i) == ObstacleType::Tall { arms } else { feet };
-            if distance_to_outline(q, &self.world.obstacles()[i].corners) < limit {
+            if clear && distance_to_outline(q, &self.world.obstacles()[i].corners) < limit {
                 clear = false;
             }
         });
@@ -670,23 +675,32 @@ impl Search<'_> {
             if !keep_going(s) {
                 break;
             }
-            if let Some(i) = self.world.sole_overlap(&s.pose) {
-                return fail(Verdict::Blocked(i));
-            }
+            // The sweep contains the landing sole, so a clear sweep clears the sole too; only a
+            // step allowed over an obstacle needs its sole checked on its own.
             let old = st.foot(s.foot);
             let hull = self.world.swing_hull(&old, &s.pose);
             let pass_over = |i: usize| s.kind == StepKind::Enhanced && Some(i) == allowed;
             if let Some(i) = self.world.first_overlap(&hull, |i| !pass_over(i)) {
                 return fail(Verdict::Blocked(i));
             }
+            if allowed.is_some()
+                && s.kind == StepKind::Enhanced
+                && let Some(i) = self.world.sole_overlap(&s.pose)
+            {
+                return fail(Verdict::Blocked(i));
+            }
             let other = st.foot(s.foot.other());
-            let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
-            let b = sole_corners(&other, p.foot_length, p.foot_width);
-            if convex_overlap(&a, &b, 0.0) {
-                return fail(Verdict::Infeasible);
+            if soles_may_touch(&s.pose, &other, p) {
+                let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
+                let b = sole_corners(&other, p.foot_length, p.foot_width);
+                if convex_overlap(&a, &b, 0.0) {
+                    return fail(Verdict::Infeasible);
+                }
             }
             st.set(s.foot, s.pose);
-            if let Some(i) = self.world.arms_overlap(&st.left, &st.right) {
+            if self.world.has_tall()
+                && let Some(i) = self.world.arms_overlap(&st.left, &st.right)
+            {
                 return fail(Verdict::Blocked(i));
             }
         }
