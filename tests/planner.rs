@@ -155,3 +155,12 @@ proptest! {
         prop_assert!(bnb.stats.nodes <= ex.stats.nodes);
     }
 }
+
+#[test]
+fn far_goal_ends_on_the_budget_not_in_memory() {
+    let s = scene((900_000.0, 0.0), vec![]);
+    let o = PlanOptions { max_nodes: Some(10_000), ..Default::default() };
+    let p = plan(&s, robot(), &o).expect("plans");
+    assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    assert!(!p.found);
+}

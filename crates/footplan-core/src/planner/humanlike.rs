@@ -637,6 +637,15 @@ impl Search<'_> {
         let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
         // A blocked leg is only checked up to a sole's length past the hit: generate no more.
         let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
+        // A leg longer than the node budget allows (a goal kilometres away) ends the search
+        // instead of filling memory with footsteps.
+        let planned = (stop_at.min(0.0) - u_start) / p.max_step_length + 4.0;
+        if let Some(max) = self.opts.max_nodes
+            && self.generated as f64 + planned > max as f64
+        {
+            self.budget_hit = true;
+            return Err(LegFail::NotApplicable);
+        }
         steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, stop_at);
         if hit.is_none()
             && target.is_goal
