@@ -324,6 +324,21 @@ fn profile_box() {
     eprintln!("box astar cost={} nodes={} exp={} t={:.1}ms", p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
 }
 
+/// The human-like planner on the same scenes, for comparison (`--ignored --nocapture`).
+#[test]
+#[ignore]
+fn measure_humanlike() {
+    let scenes = [
+        ("open diag", scene(Goal::new(1.5, 0.8, Some(1.0)), vec![])),
+        ("box", scene(Goal::new(3.0, 0.0, None), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 0.3)])),
+        ("bar", corridor_with_bar()),
+    ];
+    for (name, s) in &scenes {
+        let p = footplan::planner::plan_with_model(s, robot_model(), &PlanOptions::default()).expect("plans");
+        eprintln!("{name} humanlike found={} cost={} nodes={} exp={} t={:.1}ms", p.found, p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
+    }
+}
+
 #[test]
 #[ignore]
 fn measure() {
