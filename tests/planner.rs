@@ -1,7 +1,7 @@
 //! Integration and property tests of the human-like planner against the bundled robot.
 
 use footplan::geometry::Pose2;
-use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, SearchMode, StepKind};
+use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, RobotStepModel, SearchMode, StepKind};
 use footplan::robot::Robot;
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
@@ -39,19 +39,9 @@ fn open_floor_goes_straight() {
     check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
 }
 
-fn robot_model() -> &'static dyn footplan::planner::StepModel {
-    struct M(&'static Robot, footplan::robot::WalkingParams);
-    impl footplan::planner::StepModel for M {
-        fn params(&self) -> &footplan::robot::WalkingParams {
-            &self.1
-        }
-        fn is_usable_step(&self, enhanced: bool, support: footplan::geometry::Foot, swing: &Pose2) -> bool {
-            let posture = if enhanced { footplan::robot::Posture::Enhanced } else { footplan::robot::Posture::Normal };
-            self.0.is_usable_step(posture, support, *swing)
-        }
-    }
-    static M_: OnceLock<M> = OnceLock::new();
-    M_.get_or_init(|| M(robot(), robot().walking_params().expect("params")))
+fn robot_model() -> &'static RobotStepModel<'static> {
+    static M: OnceLock<RobotStepModel<'static>> = OnceLock::new();
+    M.get_or_init(|| RobotStepModel::new(robot()).expect("walking parameters"))
 }
 
 #[test]

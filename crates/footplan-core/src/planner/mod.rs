@@ -246,13 +246,37 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     Ok(plan)
 }
 
-/// A robot together with its (successfully) derived walking parameters.
-struct RobotModel<'a> {
+/// A robot as a [`StepModel`]: its derived walking parameters and its exact stepping-area
+/// test (inverse kinematics, joint limits, static stability). What [`plan`] plans with, and
+/// what to hand [`check_plan`] to verify a plan against the robot.
+///
+/// ```
+/// use footplan_core::planner::{RobotStepModel, StepModel};
+/// use footplan_core::geometry::{Foot, Pose2};
+/// let robot = footplan_core::robot::Robot::saika3().unwrap();
+/// let model = RobotStepModel::new(&robot).unwrap();
+/// let w = model.params().stance_width;
+/// assert!(model.is_usable_step(false, Foot::Left, &Pose2::new(0.1, -w, 0.0)));
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct RobotStepModel<'a> {
     robot: &'a crate::robot::Robot,
     params: WalkingParams,
 }
 
-impl StepModel for RobotModel<'_> {
+impl<'a> RobotStepModel<'a> {
+    /// Wraps `robot`; fails when its analysis did not yield walking parameters.
+    ///
+    /// ```
+    /// let robot = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(footplan_core::planner::RobotStepModel::new(&robot).is_ok());
+    /// ```
+    pub fn new(robot: &'a crate::robot::Robot) -> crate::Result<Self> {
+        Ok(Self { robot, params: robot.walking_params()? })
+    }
+}
+
+impl StepModel for RobotStepModel<'_> {
     fn params(&self) -> &WalkingParams {
         &self.params
     }
@@ -274,6 +298,5 @@ impl StepModel for RobotModel<'_> {
 /// assert!(p.found);
 /// ```
 pub fn plan(scene: &Scene, robot: &crate::robot::Robot, opts: &PlanOptions) -> crate::Result<Plan> {
-    let model = RobotModel { robot, params: robot.walking_params()? };
-    plan_with_model(scene, &model, opts)
+    plan_with_model(scene, &RobotStepModel::new(robot)?, opts)
 }
