@@ -83,7 +83,15 @@ fn default_set_has_15_usable_placements_for_both_models() {
         for i in 0..set.len() {
             for f in [Foot::Left, Foot::Right] {
                 let q = set.placement(f, i).expect("in range");
-                assert!(m.is_usable_step(false, f, &q), "placement {i} {q:?} from the {f:?} foot");
+                // The high step (placement 0) lives in the enhanced area only; the rest in the
+                // normal area.
+                let normal = m.is_usable_step(false, f, &q);
+                if i == 0 {
+                    assert!(!normal && m.is_usable_step(true, f, &q), "high step {q:?} from the {f:?} foot");
+                    assert!(q.x > m.params().max_step_length);
+                } else {
+                    assert!(normal, "placement {i} {q:?} from the {f:?} foot");
+                }
                 assert!(-f.side() * q.y >= w - 1e-9, "placement {i} crosses over");
             }
         }

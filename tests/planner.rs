@@ -154,3 +154,64 @@ fn far_goal_ends_on_the_budget_not_in_memory() {
     assert_eq!(p.status, PlanStatus::BudgetExhausted);
     assert!(!p.found);
 }
+
+#[test]
+fn tilted_bar_is_crossed_with_the_foot_perpendicular_to_its_far_side() {
+    // A low bar tilted by 0.3 rad across a corridor of tall walls.
+    let tilt = 0.3;
+    let obstacles = vec![
+        rect(1, 1.0, 0.0, 0.04, 1.2, tilt, 0.05),
+        rect(2, 1.0, 0.9, 2.4, 0.5, 0.0, 1.0),
+        rect(3, 1.0, -0.9, 2.4, 0.5, 0.0, 1.0),
+    ];
+    let s = scene((2.0, 0.0), obstacles);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+    let enhanced: Vec<_> = p.footsteps.iter().filter(|f| f.kind == StepKind::Enhanced).collect();
+    assert_eq!(enhanced.len(), 2);
+    // The bar's far side faces +x rotated by the tilt; both crossing feet end up facing it.
+    for f in enhanced {
+        assert!((footplan::geometry::wrap_angle(f.pose.theta - tilt)).abs() < 1e-6, "{}", f.pose.theta);
+        assert!((f.swing_height - robot().walking_params().expect("params").enhanced_swing_height).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn bundled_ring_needs_the_step_over() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/fig10_ring.json");
+    let s = Scene::load(path).expect("bundled scene");
+    for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
+        let p = plan(&s, robot(), &opts(search)).expect("plans");
+        assert!(p.found);
+        check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+        assert_eq!(p.footsteps.iter().filter(|f| f.kind == StepKind::Enhanced).count(), 2);
+        // Every alternative the tree found crosses the bar: dodging it loops (section 5.4).
+        assert!(p.paths.iter().all(|a| a.waypoints.len() >= 2));
+    }
+    // Without stepping over (a bar too tall for it) there is no way in at all.
+    let mut tall = s.clone();
+    tall.obstacles[0].height = 0.3;
+    let p = plan(&tall, robot(), &PlanOptions::default()).expect("plans");
+    assert!(!p.found);
+}
+
+#[test]
+fn every_bundled_scene_plans_and_checks() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes");
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).expect("scenes dir") {
+        let path = entry.expect("entry").path();
+        if path.extension().and_then(|e| e.to_str()) != Some("json") {
+            continue;
+        }
+        let s = Scene::load(&path).expect("bundled scene parses");
+        for lines in [3, 27] {
+            let p = plan(&s, robot(), &PlanOptions { mesh_lines: lines, ..Default::default() }).expect("plans");
+            assert!(p.found, "{}", path.display());
+            check_plan(&p, &s, robot_model(), 0.02).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        }
+        n += 1;
+    }
+    assert!(n >= 5);
+}

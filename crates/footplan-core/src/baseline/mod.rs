@@ -56,6 +56,10 @@ pub const HEADING_BINS: u32 = 64;
 /// ```
 pub const DEFAULT_SET_SIZE: usize = 15;
 
+/// Forward offset (relative to the stance foot) beyond which a twisting step counts as
+/// extended turning rather than turning on the spot, metres.
+pub const EXTENDED_FORWARD: f64 = 0.02;
+
 /// Tolerance for "no twist" / "already there" decisions.
 const EPS: f64 = 1e-9;
 const NONE: u32 = u32::MAX;
@@ -161,7 +165,10 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// foot, right foot swinging; `L = max_step_length`, `s = lateral_range`,
 /// `m = max_twist`, `w = stance_width`; negative twist turns the right foot outward):
 ///
-/// 1–4. forward `L/4, L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
+/// 1. the high step `(R, -w, 0)`, `R = enhanced_reach`, usable only as an enhanced step over a
+///    type-1 obstacle (the fixed high-stepping posture of section 2), when the enhanced area
+///    accepts it — else the forward step `(L/4, -w, 0)`;
+/// 2–4. forward `L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
 /// 5. the short back step `(-L/4, -w, 0)` if the model accepts it, otherwise (the usable
 ///    area of the chapter excludes backward steps) the closing step beside the stance foot
 ///    `(0, -w, 0)`;
@@ -176,11 +183,9 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// shrinking rescues, or that duplicates an earlier one, is left out, so the set may have
 /// fewer than 15 placements for a very restricted robot.
 ///
-/// Every set step stays in the normal area, so a sole can only be carried over an obstacle
-/// when `max_step_length` exceeds the sole length plus the obstacle's width (the swing foot
-/// must land clear beyond it while the stance foot stands clear before it). For Saika-3
-/// (`max_step_length` ≈ 0.170 m < `foot_length` 0.18 m) no set step crosses anything: the
-/// baseline walks round the type-1 obstacles the human-like planner steps over.
+/// Every other set step stays in the normal area, which cannot carry a sole over anything
+/// when `max_step_length` is below the sole length (Saika-3): the high step is what lets the
+/// baseline step over what the human-like planner steps over.
 ///
 /// ```
 /// use footplan_core::baseline::default_set;
@@ -189,7 +194,7 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// let p = footplan_core::robot::WalkingParams::example();
 /// let set = default_set(&p);
 /// for f in [Foot::Left, Foot::Right] {
-///     assert!(set.placements_for(f).all(|q| p.is_usable_step(false, f, &q)));
+///     assert!(set.placements_for(f).all(|q| p.is_usable_step(false, f, &q) || p.is_usable_step(true, f, &q)));
 /// }
 /// ```
 pub fn default_set(model: &dyn StepModel) -> FootstepSet {
@@ -197,6 +202,12 @@ pub fn default_set(model: &dyn StepModel) -> FootstepSet {
     let (l, s, m, w) = (p.max_step_length, p.lateral_range, p.max_twist, p.stance_width);
     let back = Pose2::new(-l / 4.0, -w, 0.0);
     let back_slot = if accepts(model, &back) { back } else { Pose2::new(0.0, -w, 0.0) };
+    // The high step (the chapter's fixed high-stepping posture): the only way this set can
+    // carry a foot over an obstacle, so it is usable only as an enhanced crossing step.
+    let high = [1.0, 0.98, 0.95, 0.9]
+        .iter()
+        .map(|k| Pose2::new(p.enhanced_reach * k, -w, 0.0))
+        .find(|q| accepts_high(model, q));
     let candidates = [
         Pose2::new(l / 4.0, -w, 0.0),
         Pose2::new(l / 2.0, -w, 0.0),
@@ -215,7 +226,10 @@ pub fn default_set(model: &dyn StepModel) -> FootstepSet {
         Pose2::new(l / 2.0, -w, -m),
     ];
     let mut out: Vec<Pose2> = Vec::with_capacity(candidates.len());
-    for c in candidates {
+    out.extend(high);
+    // With the high step in, the shortest forward step makes way to keep the set at 15.
+    let skip = usize::from(high.is_some());
+    for c in candidates.into_iter().skip(skip) {
         for k in [1.0, 0.75, 0.5, 0.25] {
             let q = Pose2::new(c.x * k, -w + (c.y + w) * k, c.theta * k);
             if accepts(model, &q) {
@@ -227,6 +241,15 @@ pub fn default_set(model: &dyn StepModel) -> FootstepSet {
         }
     }
     FootstepSet::new(out)
+}
+
+/// A left-support placement usable from both stance feet in the enhanced posture only.
+fn accepts_high(model: &dyn StepModel, q: &Pose2) -> bool {
+    q.is_finite()
+        && [Foot::Left, Foot::Right].iter().all(|&f| {
+            let m = mirror(q, f);
+            model.is_usable_step(true, f, &m) && !model.is_usable_step(false, f, &m)
+        })
 }
 
 /// A left-support placement usable from both stance feet (mirrored) and clear of the stance
@@ -385,7 +408,9 @@ struct Search<'a> {
     goal_theta: Option<f64>,
     start: Pose2,
     /// Usable placements per stance foot (index 0 = left stance, 1 = right stance).
-    moves: [Vec<Pose2>; 2],
+    /// Per stance foot: the set's placements and whether each may only be used to step over a
+    /// type-1 obstacle (a high step outside the normal area).
+    moves: [Vec<(Pose2, bool)>; 2],
     /// Largest body-centre displacement of one step (see `heuristic`).
     max_disp: f64,
     /// Largest body-heading change of one step, radians (see `heuristic`).
@@ -419,14 +444,17 @@ impl<'a> Search<'a> {
     ) -> Self {
         let p = *model.params();
         let origin = sole_corners(&Pose2::default(), p.foot_length, p.foot_width);
-        let prep = |support: Foot| -> Vec<Pose2> {
+        let prep = |support: Foot| -> Vec<(Pose2, bool)> {
             set.placements
                 .iter()
                 .map(|q| mirror(q, support))
-                .filter(|q| {
-                    q.is_finite()
-                        && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0)
-                        && model.is_usable_step(false, support, q)
+                .filter(|q| q.is_finite() && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0))
+                .filter_map(|q| {
+                    if model.is_usable_step(false, support, &q) {
+                        Some((q, false))
+                    } else {
+                        model.is_usable_step(true, support, &q).then_some((q, true))
+                    }
                 })
                 .collect()
         };
@@ -637,7 +665,14 @@ impl<'a> Search<'a> {
         // Any rotation of the foot, relative to the stance foot or to its own last pose, is a
         // turning step (as the human-like planner counts both steps of a pivot).
         let turned = rel.theta.abs() > EPS || wrap_angle(new.theta - old.theta).abs() > EPS;
-        Some((if turned { StepKind::Turning } else { StepKind::Straight }, p.normal_swing_height))
+        // Table 1: a twist on the spot is a turning step; a twist coupled with a step forward is
+        // the chapter's extended (on-walk) turning.
+        let kind = match (turned, rel.x > EXTENDED_FORWARD) {
+            (false, _) => StepKind::Straight,
+            (true, false) => StepKind::Turning,
+            (true, true) => StepKind::Extended,
+        };
+        Some((kind, p.normal_swing_height))
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {
@@ -650,7 +685,7 @@ impl<'a> Search<'a> {
         let here = n.stance.foot(support);
         let side = support as usize;
         for i in 0..self.moves[side].len() {
-            let rel = self.moves[side][i];
+            let (rel, crossing_only) = self.moves[side][i];
             let new = here.compose(&rel);
             let Some(key) = self.key(&new, swing) else { continue };
             // The state table first: a closed cell, or an open one at least as cheap as the
@@ -662,6 +697,9 @@ impl<'a> Search<'a> {
                 continue;
             }
             let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { continue };
+            if crossing_only && kind != StepKind::Enhanced {
+                continue;
+            }
             let g = n.g + kind.cost();
             if let Some(c) = existing {
                 if c.g <= g {
@@ -799,17 +837,19 @@ impl<'a> Search<'a> {
 /// Largest body-centre displacement and body-heading change of one set step: |a − b⁻¹| / 2
 /// and |a.θ + b.θ| / 2 over every placement `a` from a stance foot and every way `b` that foot
 /// was put down (a set placement from the other foot, or the side-by-side start).
-fn max_displacement(moves: &[Vec<Pose2>; 2], w: f64) -> (f64, f64) {
-    let beside = |f: Foot| Pose2::new(0.0, -f.side() * w, 0.0);
+fn max_displacement(moves: &[Vec<(Pose2, bool)>; 2], w: f64) -> (f64, f64) {
+    let beside = |f: Foot| (Pose2::new(0.0, -f.side() * w, 0.0), false);
     let (mut disp, mut turn): (f64, f64) = (0.0, 0.0);
     for support in [Foot::Left, Foot::Right] {
         let other = support.other();
         let a_set = moves[support as usize].iter().copied().chain(std::iter::once(beside(support)));
-        for a in a_set {
+        for (a, a_high) in a_set {
+            // A high step costs an enhanced step at least: bound its movement per unit cost.
+            let cost = if a_high { f64::from(StepKind::Enhanced.cost()) } else { 1.0 };
             let b_set = moves[other as usize].iter().copied().chain(std::iter::once(beside(other)));
-            for b in b_set {
+            for (b, _) in b_set {
                 let bi = b.inverse();
-                disp = disp.max(((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0);
+                disp = disp.max(((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0 / cost);
                 turn = turn.max((a.theta + b.theta).abs() / 2.0);
             }
         }

@@ -847,6 +847,15 @@ impl Search<'_> {
             }
             let follow = cross_pose.compose(&follow_rel);
             steps::push(&mut self.scratch, &mut st, lead, follow, StepKind::Enhanced, p.enhanced_swing_height);
+            // Standing just past the far side there may be no room to turn toward the next
+            // target without sweeping back over the obstacle: walk on until there is.
+            let body = st.body();
+            if !self.room_to_turn(&body.position()) {
+                let gap = distance_to_outline(&body.position(), &obs.corners);
+                let needed = p.support_half_diagonal() + self.opts.clearance - gap + 0.01;
+                let away = Line { target: body.position() + body.forward() * needed, heading: body.theta };
+                steps::walk(&mut self.scratch, &mut st, &away, 0.0, crossing, &p);
+            }
             self.generated += self.scratch.len();
             if self.verify(&stance, 0, self.scratch.len(), Some(o), |_| true).0 != Verdict::Clear {
                 continue;
