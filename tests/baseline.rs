@@ -3,7 +3,7 @@
 
 use footplan::baseline::{self, default_set, plan_with_set, FootstepSet, DEFAULT_SET_SIZE};
 use footplan::geometry::{Foot, Pose2};
-use footplan::planner::{check_plan, PlanOptions, PlanStatus, StepKind, StepModel};
+use footplan::planner::{check_plan, PlanOptions, PlanStatus, RobotStepModel, StepKind, StepModel};
 use footplan::robot::{Robot, WalkingParams};
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
@@ -16,18 +16,8 @@ fn robot() -> &'static Robot {
 
 /// The bundled robot as a `StepModel` (its stepping areas decide every placement).
 fn robot_model() -> &'static dyn StepModel {
-    struct M(&'static Robot, WalkingParams);
-    impl StepModel for M {
-        fn params(&self) -> &WalkingParams {
-            &self.1
-        }
-        fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool {
-            let posture = if enhanced { footplan::robot::Posture::Enhanced } else { footplan::robot::Posture::Normal };
-            self.0.is_usable_step(posture, support, *swing)
-        }
-    }
-    static M_: OnceLock<M> = OnceLock::new();
-    M_.get_or_init(|| M(robot(), robot().walking_params().expect("params")))
+    static M: OnceLock<RobotStepModel<'static>> = OnceLock::new();
+    M.get_or_init(|| RobotStepModel::new(robot()).expect("walking parameters"))
 }
 
 fn example() -> &'static WalkingParams {
