@@ -17,7 +17,10 @@ fn default_set_is_usable_from_both_feet() {
     assert_eq!(set.len(), DEFAULT_SET_SIZE);
     for i in 0..set.len() {
         for f in [Foot::Left, Foot::Right] {
-            assert!(p.is_usable_step(false, f, &set.placement(f, i).expect("in range")), "placement {i} from {f:?}");
+            let q = set.placement(f, i).expect("in range");
+            // Placement 0 is the high step: enhanced area only.
+            let ok = if i == 0 { !p.is_usable_step(false, f, &q) && p.is_usable_step(true, f, &q) } else { p.is_usable_step(false, f, &q) };
+            assert!(ok, "placement {i} from {f:?}");
         }
     }
 }
@@ -26,7 +29,7 @@ fn default_set_is_usable_from_both_feet() {
 fn body_displacement_bound_covers_straight_walking() {
     let p = params();
     let set = default_set(&p);
-    let moves = [Foot::Left, Foot::Right].map(|f| set.placements_for(f).collect());
+    let moves = [Foot::Left, Foot::Right].map(|f| set.placements_for(f).map(|q| (q, !p.is_usable_step(false, f, &q))).collect());
     let (d, turn) = max_displacement(&moves, p.stance_width);
     assert!((turn - p.max_twist).abs() < 1e-9, "{turn}");
     // Alternating full steps move the body one step length per step.
