@@ -21,19 +21,45 @@ use footplan::robot::Robot;
 use footplan::scene::Scene;
 use footplan::scene::generate::{random_room, room_side};
 
-const SMALL_SCENE: &str = r#"{"name": "three obstacles", "start": {"x": 0.0, "y": 0.0, "theta": 0.0}, "goal": {"x": 2.4, "y": 0.3},
+const SMALL_SCENE: &str = r#"{"name": "three obstacles", "start": {"x": 0.0, "y": 0.0, "theta": 0.0}, "goal": {"x": 2.6, "y": 0.0},
   "obstacles": [
     {"id": 1, "corners": [[0.7, -0.25], [0.75, -0.25], [0.75, 0.25], [0.7, 0.25]], "height": 0.05},
     {"id": 2, "corners": [[1.3, -0.1], [1.6, -0.1], [1.6, 0.3], [1.3, 0.3]], "height": 0.3},
-    {"id": 3, "corners": [[1.9, 0.5], [2.1, 0.5], [2.1, 0.8], [1.9, 0.8]], "height": 1.2}
+    {"id": 3, "corners": [[1.9, 0.6], [2.1, 0.6], [2.1, 0.9], [1.9, 0.9]], "height": 1.2}
   ]}"#;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// 256 query poses over the room: a stance every so often, heading anywhere, moving 0.3 m.
-fn query_poses(side: f64) -> Vec<(Pose2, Pose2)> {
+/// Which code was measured and how busy the machine was: the commit, any uncommitted library
+/// files (other people edit concurrently), and the load average.
+fn provenance() -> String {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .arg("-C")
+            .arg(root())
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let head = git(&["rev-parse", "--short", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let dirty: Vec<String> = git(&["status", "--porcelain", "--", "crates/footplan-core/src", "src"])
+        .unwrap_or_default()
+        .lines()
+        .filter_map(|l| l.get(3..).map(|p| format!("`{p}`")))
+        .collect();
+    let dirty = if dirty.is_empty() { String::new() } else { format!(" with uncommitted changes in {}", dirty.join(", ")) };
+    let load = std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into());
+    format!("Measured on commit `{head}`{dirty}; load average (1, 5, 15 min) when the table was written {load} (2 cores shared with other work, so times are noisy).")
+}
+
+/// 256 query poses over the room: a stance every so often, heading anywhere, moving `reach` m.
+fn query_poses(side: f64, reach: f64) -> Vec<(Pose2, Pose2)> {
     let mut s = 0x1234_5678_9ABC_DEF0u64;
     let mut next = move || {
         s ^= s << 13;
@@ -45,7 +71,7 @@ fn query_poses(side: f64) -> Vec<(Pose2, Pose2)> {
         .map(|_| {
             let (x, y, th) = (0.5 + next() * (side - 1.0), 0.5 + next() * (side - 1.0), next() * std::f64::consts::TAU);
             let from = Pose2::new(x, y, th);
-            let to = Pose2::new(x + 0.3 * th.cos(), y + 0.3 * th.sin(), th);
+            let to = Pose2::new(x + reach * th.cos(), y + reach * th.sin(), th);
             (from, to)
         })
         .collect()
@@ -97,17 +123,23 @@ fn micro(c: &mut Criterion) {
     let room = random_room(2_000, 7, 0.5, &params);
     let side = room_side(2_000, 0.5);
     let world = CollisionWorld::new(&room, &params);
-    let poses = query_poses(side);
+    let poses = query_poses(side, 0.3);
+    let long = query_poses(side, 5.0);
     let small = Scene::from_json(SMALL_SCENE).unwrap_or_else(|e| panic!("{e}"));
     let opts = PlanOptions::default();
     let small_plan = plan(&small, &robot, &opts).unwrap_or_else(|e| panic!("{e}"));
     assert!(small_plan.found, "the small scene must be solvable");
     let hits = poses.iter().filter(|(a, b)| world.mesh_first_hit(a, b, 27).is_some()).count();
+    let long_hits = long.iter().filter(|(a, b)| world.mesh_first_hit(a, b, 27).is_some()).count();
     let sole_hits = poses.iter().filter(|(a, _)| world.sole_overlap(a).is_some()).count();
 
     // Own timings for RESULTS.md.
     let mesh_ns = time_ns(51, 2_000, |k| {
         let (a, b) = &poses[k % poses.len()];
+        black_box(world.mesh_first_hit(black_box(a), black_box(b), 27));
+    });
+    let long_ns = time_ns(51, 500, |k| {
+        let (a, b) = &long[k % long.len()];
         black_box(world.mesh_first_hit(black_box(a), black_box(b), 27));
     });
     let sole_ns = time_ns(51, 5_000, |k| {
@@ -124,16 +156,19 @@ fn micro(c: &mut Criterion) {
     });
     let mut md = String::new();
     let _ = writeln!(md, "## Micro-benchmarks (`cargo bench --bench micro`)\n");
+    let _ = writeln!(md, "{}\n", provenance());
     let _ = writeln!(
         md,
         "World: `random_room(2000, seed 7, 0.5 per m²)` ({side:.1} m square), saika3 walking parameters. \
-         Queries cycle through 256 fixed poses (0.3 m moves, random headings): {hits}/256 mesh queries hit, \
+         Queries cycle through 256 fixed poses (random headings; 0.3 m moves — one step — and 5 m galleries, \
+         like the planner's look toward a waypoint): {hits}/256 short and {long_hits}/256 long mesh queries hit, \
          {sole_hits}/256 soles overlap. Median of batches, `Instant`; criterion's figures are in \
          `target/criterion/micro/`.\n"
     );
     let _ = writeln!(md, "| operation | time per call |");
     let _ = writeln!(md, "|---|---:|");
     let _ = writeln!(md, "| `CollisionWorld::mesh_first_hit`, 27 lines, 2,000 obstacles | {} |", fmt_ns(mesh_ns));
+    let _ = writeln!(md, "| `CollisionWorld::mesh_first_hit`, 27 lines, 5 m gallery, 2,000 obstacles | {} |", fmt_ns(long_ns));
     let _ = writeln!(md, "| `CollisionWorld::sole_overlap`, 2,000 obstacles | {} |", fmt_ns(sole_ns));
     let _ = writeln!(md, "| `CollisionWorld::new`, 2,000 obstacles (8,000 edges) | {} |", fmt_ns(build_ns));
     let _ = writeln!(
@@ -156,6 +191,14 @@ fn micro(c: &mut Criterion) {
         b.iter(|| {
             k = (k + 1) % poses.len();
             let (a, t) = &poses[k];
+            world.mesh_first_hit(black_box(a), black_box(t), 27)
+        })
+    });
+    let mut k = 0usize;
+    group.bench_function("mesh_first_hit 27 lines 5 m 2000 obstacles", |b| {
+        b.iter(|| {
+            k = (k + 1) % long.len();
+            let (a, t) = &long[k];
             world.mesh_first_hit(black_box(a), black_box(t), 27)
         })
     });

@@ -31,6 +31,32 @@ fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
 }
 
+/// Which code was measured and how busy the machine was: the commit, any uncommitted library
+/// files (other people edit concurrently), and the load average.
+fn provenance() -> String {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .arg("-C")
+            .arg(root())
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let head = git(&["rev-parse", "--short", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let dirty: Vec<String> = git(&["status", "--porcelain", "--", "crates/footplan-core/src", "src"])
+        .unwrap_or_default()
+        .lines()
+        .filter_map(|l| l.get(3..).map(|p| format!("`{p}`")))
+        .collect();
+    let dirty = if dirty.is_empty() { String::new() } else { format!(" with uncommitted changes in {}", dirty.join(", ")) };
+    let load = std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into());
+    format!("Measured on commit `{head}`{dirty}; load average (1, 5, 15 min) when the table was written {load} (2 cores shared with other work, so times are noisy).")
+}
+
 fn configs() -> Vec<(&'static str, PlanOptions)> {
     vec![
         (
@@ -102,6 +128,7 @@ fn fmt_ms(ms: f64) -> String {
 fn table(rows: &[Row]) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "## Scaling with obstacle count (`cargo bench --bench scaling`)\n");
+    let _ = writeln!(md, "{}\n", provenance());
     let _ = writeln!(
         md,
         "Rooms from `scene::generate::random_room(n, seed {SEED}, {DENSITY} per m², saika3 params)`: square rooms \
