@@ -1,7 +1,8 @@
 //! Scaling with obstacle count: seeded random rooms (`scene::generate::random_room`) of 20,
 //! 200, 2,000 and 20,000 obstacles at 0.5 obstacles per m², planned by the human-like planner
-//! (27 lines, branch-and-bound) and by A*, both under budgets. Budget exhaustion is reported as
-//! such. Writes the `scaling` section of `benches/RESULTS.md` (and `target/scaling-table.md`).
+//! (27 lines, branch-and-bound) and by A*, both under budgets, on two trips per room: corner to
+//! corner, and a fixed 6 m walk across the centre (criterion times the latter). Budget
+//! exhaustion is reported as such. Writes the `scaling` section of `benches/RESULTS.md` (and `target/scaling-table.md`).
 //!
 //! `cargo bench --bench scaling`; set `FOOTPLAN_BENCH_TABLE_ONLY=1` to skip criterion.
 
@@ -19,6 +20,30 @@ use footplan::scene::generate::{random_room, room_side};
 const DENSITY: f64 = 0.5;
 const SEED: u64 = 2007;
 const COUNTS: [usize; 4] = [20, 200, 2_000, 20_000];
+/// Length of the fixed trip across each room's centre: the same walk whatever the room size,
+/// so what changes with `n` is only how many obstacles are in the room, not in the way.
+const TRIP_M: f64 = 6.0;
+const CORNER: &str = "corner to corner";
+const FIXED: &str = "6 m across the centre";
+
+/// The same room with a fixed-length trip through its centre; the start and goal are nudged
+/// sideways (deterministically) until both stances are clear.
+fn fixed_trip(room: &Scene, params: &footplan::robot::WalkingParams) -> Scene {
+    let side = (room.goal.x - room.start.x).abs().max((room.goal.y - room.start.y).abs()) + 0.8;
+    let c = side / 2.0;
+    for k in 0..200 {
+        let dy = if k % 2 == 0 { 0.07 * k as f64 } else { -0.07 * k as f64 };
+        let start = footplan::geometry::Pose2::new(c - TRIP_M / 2.0, c + dy, 0.0);
+        let goal = footplan::scene::Goal::new(c + TRIP_M / 2.0, c + dy, None);
+        if let Ok(s) = Scene::new(Some(format!("{TRIP_M} m trip")), start, goal, room.obstacles.clone())
+            && s.validate_for(params).is_ok()
+        {
+            return s;
+        }
+    }
+    panic!("no clear {TRIP_M} m trip found in the room");
+}
+
 /// Budgets: the human-like planner and A* both stop here at the latest.
 const MAX_NODES: usize = 2_000_000;
 const TIMEOUT_MS: f64 = 20_000.0;
@@ -77,6 +102,7 @@ fn configs() -> Vec<(&'static str, PlanOptions)> {
 }
 
 struct Row {
+    trip: &'static str,
     obstacles: usize,
     side: f64,
     gen_ms: f64,
@@ -137,14 +163,21 @@ fn table(rows: &[Row]) -> String {
          budget ran out (the plan, if any, is the best found by then). Median of N runs (`Instant`).\n",
         TIMEOUT_MS / 1e3
     );
-    let _ = writeln!(md, "| obstacles | room side m | generate ms | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | µs per node |");
-    let _ = writeln!(md, "|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        md,
+        "Two trips per room: *{CORNER}* (the path, and the obstacles in its way, grow with √n) and *{FIXED}* \
+         (a {TRIP_M} m walk through the same room: the obstacles in the way stay about the same while the \
+         room fills up — the human-like planner's cost should not grow with n).\n"
+    );
+    let _ = writeln!(md, "| trip | obstacles | room side m | generate ms | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | µs per node |");
+    let _ = writeln!(md, "|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|");
     for r in rows {
         let s = &r.plan.stats;
         let steps = r.plan.footsteps.iter().filter(|f| f.kind != StepKind::Initial).count();
         let _ = writeln!(
             md,
-            "| {} | {:.1} | {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} | {:.2} |",
+            "| {} | {} | {:.1} | {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} | {:.2} |",
+            r.trip,
             r.obstacles,
             r.side,
             fmt_ms(r.gen_ms),
@@ -161,11 +194,11 @@ fn table(rows: &[Row]) -> String {
         );
     }
     let _ = writeln!(md, "\n### Human-like vs A* by obstacle count\n");
-    let _ = writeln!(md, "| obstacles | speed-up (A* ms / HL ms) | node ratio (A* / HL) | cost ratio (HL / A*) |");
-    let _ = writeln!(md, "|---:|---:|---:|---:|");
-    for n in COUNTS {
-        let h = rows.iter().find(|r| r.obstacles == n && r.config.starts_with("humanlike"));
-        let a = rows.iter().find(|r| r.obstacles == n && r.config == "astar");
+    let _ = writeln!(md, "| trip | obstacles | speed-up (A* ms / HL ms) | node ratio (A* / HL) | cost ratio (HL / A*) |");
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|");
+    for (trip, n) in [CORNER, FIXED].into_iter().flat_map(|t| COUNTS.map(|n| (t, n))) {
+        let h = rows.iter().find(|r| r.trip == trip && r.obstacles == n && r.config.starts_with("humanlike"));
+        let a = rows.iter().find(|r| r.trip == trip && r.obstacles == n && r.config == "astar");
         if let (Some(h), Some(a)) = (h, a) {
             let lb = if a.plan.status.name() == "budget_exhausted" { "≥ " } else { "" };
             let cost = if h.plan.found && a.plan.found {
@@ -175,7 +208,7 @@ fn table(rows: &[Row]) -> String {
             };
             let _ = writeln!(
                 md,
-                "| {n} | {lb}{:.0}× | {lb}{:.0}× | {cost} |",
+                "| {trip} | {n} | {lb}{:.0}× | {lb}{:.0}× | {cost} |",
                 a.median_ms / h.median_ms,
                 a.plan.stats.nodes as f64 / h.plan.stats.nodes.max(1) as f64
             );
@@ -208,18 +241,21 @@ fn scaling(c: &mut Criterion) {
         let t = Instant::now();
         let scene = random_room(n, SEED, DENSITY, &params);
         let gen_ms = t.elapsed().as_secs_f64() * 1e3;
-        for (label, opts) in configs() {
-            let (p, median_ms, runs) = measure(&scene, &robot, &opts);
-            eprintln!(
-                "{n:>6} obstacles {label:<24} {:<17} nodes {:>9} median {:>10.3} ms ({runs} runs) cost {}",
-                p.status.name(),
-                p.stats.nodes,
-                median_ms,
-                p.cost
-            );
-            rows.push(Row { obstacles: n, side: room_side(n, DENSITY), gen_ms, config: label, plan: p, median_ms, runs });
+        let fixed = fixed_trip(&scene, &params);
+        for (trip, s) in [(CORNER, &scene), (FIXED, &fixed)] {
+            for (label, opts) in configs() {
+                let (p, median_ms, runs) = measure(s, &robot, &opts);
+                eprintln!(
+                    "{n:>6} obstacles {trip:<22} {label:<24} {:<17} nodes {:>9} median {:>10.3} ms ({runs} runs) cost {}",
+                    p.status.name(),
+                    p.stats.nodes,
+                    median_ms,
+                    p.cost
+                );
+                rows.push(Row { trip, obstacles: n, side: room_side(n, DENSITY), gen_ms, config: label, plan: p, median_ms, runs });
+            }
         }
-        scenes.push((n, scene));
+        scenes.push((n, fixed));
     }
     let md = table(&rows);
     let target = target_dir();
@@ -236,7 +272,7 @@ fn scaling(c: &mut Criterion) {
     group.bench_function("random_room generate 20000", |b| b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params)));
     for (n, scene) in &scenes {
         for (label, opts) in configs() {
-            let slow = rows.iter().any(|r| r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);
+            let slow = rows.iter().any(|r| r.trip == FIXED && r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);
             if slow {
                 eprintln!("scaling/{label}/{n}: skipped in criterion (> 1.5 s a run; see the table)");
                 continue;
