@@ -215,3 +215,20 @@ fn every_bundled_scene_plans_and_checks() {
     }
     assert!(n >= 5);
 }
+
+#[test]
+fn regression_low_bar_box_and_tall_post_is_solved() {
+    // Once returned no path while the greedy baseline found one.
+    let s = Scene::from_json(
+        r#"{"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 2.4, "y": 0.3}, "obstacles": [
+        {"id": 1, "corners": [[0.7,-0.25],[0.75,-0.25],[0.75,0.25],[0.7,0.25]], "height": 0.05},
+        {"id": 2, "corners": [[1.3,-0.1],[1.6,-0.1],[1.6,0.3],[1.3,0.3]], "height": 0.3},
+        {"id": 3, "corners": [[1.9,0.5],[2.1,0.5],[2.1,0.8],[1.9,0.8]], "height": 1.2}]}"#,
+    )
+    .expect("scene");
+    for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
+        let p = plan(&s, robot(), &opts(search)).expect("plans");
+        assert!(p.found);
+        check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+    }
+}
