@@ -14,6 +14,11 @@ fn main() {
         if let Some(n) = args.get(3) {
             opts.mesh_lines = n.parse().unwrap_or(0);
         }
+        if std::env::var_os("FOOTPLAN_CHAPTER").is_some() {
+            // The chapter's own tree: no global pivot merging, no shortcut pass.
+            opts.merge_pivots = false;
+            opts.shortcut = false;
+        }
         let robot = footplan_core::robot::Robot::saika3()?;
         footplan_core::planner::plan(&scene, &robot, &opts)
     };
