@@ -1,5 +1,7 @@
 //! Plans one scene file for the bundled Saika-3-like robot and prints the plan JSON.
-//! Usage: `cargo run --example plan_file -- SCENE.json [bnb|exhaustive] [MESH_LINES]`
+//! Usage: `cargo run --example plan_file -- SCENE.json [bnb|exhaustive] [MESH_LINES] [PLANNER]`;
+//! `FOOTPLAN_MAX_NODES=N` sets the node budget, `FOOTPLAN_CHAPTER=1` turns off pivot merging
+//! and the shortcut pass (the chapter's own tree).
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let run = || -> footplan_core::Result<footplan_core::planner::Plan> {
@@ -13,6 +15,9 @@ fn main() {
         }
         if let Some(n) = args.get(3) {
             opts.mesh_lines = n.parse().unwrap_or(0);
+        }
+        if let Some(n) = std::env::var("FOOTPLAN_MAX_NODES").ok().and_then(|v| v.parse().ok()) {
+            opts.max_nodes = Some(n);
         }
         if std::env::var_os("FOOTPLAN_CHAPTER").is_some() {
             // The chapter's own tree: no global pivot merging, no shortcut pass.
