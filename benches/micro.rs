@@ -120,7 +120,7 @@ fn write_section(path: &Path, key: &str, body: &str) {
 fn micro(c: &mut Criterion) {
     let robot = Robot::saika3().unwrap_or_else(|e| panic!("bundled model must load: {e}"));
     let params = robot.walking_params().unwrap_or_else(|e| panic!("walking params: {e}"));
-    let room = random_room(2_000, 7, 0.5, &params);
+    let room = random_room(2_000, 7, 0.5, &params).expect("valid room");
     let side = room_side(2_000, 0.5);
     let world = CollisionWorld::new(&room, &params);
     let poses = query_poses(side, 0.3);
@@ -152,7 +152,7 @@ fn micro(c: &mut Criterion) {
         black_box(plan(black_box(&small), &robot, &opts).ok());
     });
     let gen_ns = time_ns(7, 1, |_| {
-        black_box(random_room(2_000, 7, 0.5, &params));
+        black_box(random_room(2_000, 7, 0.5, &params).expect("valid room"));
     });
     let mut md = String::new();
     let _ = writeln!(md, "## Micro-benchmarks (`cargo bench --bench micro`)\n");

@@ -239,7 +239,7 @@ fn scaling(c: &mut Criterion) {
     let mut rows = Vec::new();
     for n in COUNTS {
         let t = Instant::now();
-        let scene = random_room(n, SEED, DENSITY, &params);
+        let scene = random_room(n, SEED, DENSITY, &params).expect("valid room");
         let gen_ms = t.elapsed().as_secs_f64() * 1e3;
         let fixed = fixed_trip(&scene, &params);
         for (trip, s) in [(CORNER, &scene), (FIXED, &fixed)] {
@@ -269,7 +269,7 @@ fn scaling(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("scaling");
     group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
-    group.bench_function("random_room generate 20000", |b| b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params)));
+    group.bench_function("random_room generate 20000", |b| b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params).expect("valid room")));
     for (n, scene) in &scenes {
         for (label, opts) in configs() {
             let slow = rows.iter().any(|r| r.trip == FIXED && r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);

@@ -14,19 +14,19 @@ fn params() -> WalkingParams {
 fn same_seed_same_scene() {
     let p = params();
     for seed in [0, 1, 42, u64::MAX] {
-        let a = random_room(300, seed, 0.5, &p);
-        let b = random_room(300, seed, 0.5, &p);
+        let a = random_room(300, seed, 0.5, &p).expect("valid room");
+        let b = random_room(300, seed, 0.5, &p).expect("valid room");
         assert_eq!(a, b);
         assert_eq!(a.to_json(), b.to_json());
     }
-    assert_ne!(random_room(300, 1, 0.5, &p), random_room(300, 2, 0.5, &p));
+    assert_ne!(random_room(300, 1, 0.5, &p).expect("valid room"), random_room(300, 2, 0.5, &p).expect("valid room"));
 }
 
 #[test]
 fn density_and_count_as_asked() {
     let p = params();
     for (n, density) in [(20, 0.5), (200, 0.5), (2_000, 0.5), (500, 0.25), (500, 0.8)] {
-        let s = random_room(n, 3, density, &p);
+        let s = random_room(n, 3, density, &p).expect("valid room");
         assert_eq!(s.obstacles.len(), n, "n={n} density={density}");
         let side = room_side(n, density);
         let achieved = s.obstacles.len() as f64 / (side * side);
@@ -42,7 +42,7 @@ fn density_and_count_as_asked() {
 #[test]
 fn type_mix_and_sizes() {
     let p = params();
-    let s = random_room(1_000, 9, 0.5, &p);
+    let s = random_room(1_000, 9, 0.5, &p).expect("valid room");
     let count = |t| s.obstacles.iter().filter(|o| o.classify(&p) == t).count();
     assert_eq!(count(ObstacleType::StepOver), 350);
     assert_eq!(count(ObstacleType::Low), 400);
@@ -67,7 +67,7 @@ fn type_mix_and_sizes() {
 fn valid_for_the_robot_and_the_example_params() {
     for p in [params(), WalkingParams::example()] {
         for seed in 0..20 {
-            let s = random_room(20 + seed as usize * 10, seed, 0.5, &p);
+            let s = random_room(20 + seed as usize * 10, seed, 0.5, &p).expect("valid room");
             s.validate_for(&p).unwrap();
         }
     }
@@ -94,7 +94,7 @@ fn outline_distance(a: &[Point2<f64>; 4], b: &[Point2<f64>; 4]) -> f64 {
 #[test]
 fn no_overlaps_and_gaps_kept() {
     let p = params();
-    let s = random_room(3_000, 5, 0.5, &p);
+    let s = random_room(3_000, 5, 0.5, &p).expect("valid room");
     // Every pair of obstacles close enough to matter, through a sort on x (sampled check of
     // the generator's own grid, with an independent method).
     let mut order: Vec<usize> = (0..s.obstacles.len()).collect();
@@ -120,7 +120,7 @@ fn no_overlaps_and_gaps_kept() {
 fn twenty_thousand_obstacles_in_well_under_a_second() {
     let p = params();
     let t = std::time::Instant::now();
-    let s = random_room(20_000, 1, 0.5, &p);
+    let s = random_room(20_000, 1, 0.5, &p).expect("valid room");
     let dt = t.elapsed();
     assert_eq!(s.obstacles.len(), 20_000);
     // Debug builds are several times slower than release; the bound still shows O(n).

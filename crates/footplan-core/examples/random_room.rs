@@ -14,7 +14,13 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let mut scene = footplan_core::scene::generate::random_room(n, seed, density, &params);
+    let mut scene = match footplan_core::scene::generate::random_room(n, seed, density, &params) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("{e}");
+            std::process::exit(2);
+        }
+    };
     if let Some(len) = trip {
         let c = footplan_core::scene::generate::room_side(n, density) / 2.0;
         for k in 0..200 {

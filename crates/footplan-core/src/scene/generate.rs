@@ -9,9 +9,9 @@
 //! use footplan_core::robot::WalkingParams;
 //! use footplan_core::scene::generate::random_room;
 //! let p = WalkingParams::example();
-//! let room = random_room(50, 7, 0.5, &p);
+//! let room = random_room(50, 7, 0.5, &p).unwrap();
 //! assert_eq!(room.obstacles.len(), 50);
-//! assert_eq!(room, random_room(50, 7, 0.5, &p));
+//! assert_eq!(room, random_room(50, 7, 0.5, &p).unwrap());
 //! room.validate_for(&p).unwrap();
 //! ```
 
@@ -192,31 +192,38 @@ fn draw_shape(rng: &mut SplitMix64, kind: u8, p: &WalkingParams) -> (f64, f64, f
 /// At densities too high for the gaps (above roughly 1 obstacle per m²) fewer obstacles
 /// than asked may fit; the generator gives up after `200 + 100 * obstacles` rejected draws.
 ///
-/// # Panics
+/// # Errors
 ///
-/// When `density` is not a positive finite number, when `params` is invalid, or when the
-/// room would exceed [`crate::scene::MAX_COORDINATE`].
+/// [`SceneError::Params`] when `density` is not a positive finite number, when `params` is
+/// invalid, when more than [`MAX_GENERATED`] obstacles are asked for, or when the room would
+/// exceed [`crate::scene::MAX_COORDINATE`].
 ///
 /// ```
 /// use footplan_core::robot::WalkingParams;
 /// use footplan_core::scene::{ObstacleType, generate::{random_room, room_side}};
 /// let p = WalkingParams::example();
-/// let room = random_room(200, 1, 0.5, &p);
+/// let room = random_room(200, 1, 0.5, &p).unwrap();
 /// assert_eq!(room.obstacles.len(), 200);
 /// let side = room_side(200, 0.5);
 /// assert!(room.obstacles.iter().all(|o| o.corners.iter().all(|c| c.x >= 0.0 && c.x <= side && c.y >= 0.0 && c.y <= side)));
 /// let tall = room.obstacles.iter().filter(|o| o.classify(&p) == ObstacleType::Tall).count();
 /// assert_eq!(tall, 50);
 /// // Different seeds, different rooms.
-/// assert_ne!(room, random_room(200, 2, 0.5, &p));
+/// assert_ne!(room, random_room(200, 2, 0.5, &p).unwrap());
+/// assert!(random_room(10, 1, -1.0, &p).is_err());
 /// ```
-pub fn random_room(obstacles: usize, seed: u64, density: f64, params: &WalkingParams) -> Scene {
-    assert!(density.is_finite() && density > 0.0, "random_room: density must be a positive number, got {density}");
-    if let Err(m) = params.validate() {
-        panic!("random_room: invalid walking parameters: {m}");
+pub fn random_room(obstacles: usize, seed: u64, density: f64, params: &WalkingParams) -> Result<Scene, SceneError> {
+    if !(density.is_finite() && density > 0.0) {
+        return Err(SceneError::Params(format!("random_room: density must be a positive number, got {density}")));
     }
+    if obstacles > MAX_GENERATED {
+        return Err(SceneError::Params(format!("random_room: at most {MAX_GENERATED} obstacles, got {obstacles}")));
+    }
+    params.validate().map_err(|m| SceneError::Params(format!("random_room: {m}")))?;
     let side = room_side(obstacles, density);
-    assert!(side < crate::scene::MAX_COORDINATE, "random_room: a room of side {side} m is too large");
+    if side >= crate::scene::MAX_COORDINATE {
+        return Err(SceneError::Params(format!("random_room: a room of side {side} m is too large")));
+    }
     let mut rng = SplitMix64(seed ^ 0x5EED_F007_9A17_0001);
 
     let start = Pose2::new(CORNER_INSET, CORNER_INSET, PI / 4.0);
@@ -284,15 +291,18 @@ pub fn random_room(obstacles: usize, seed: u64, density: f64, params: &WalkingPa
             debug_assert_eq!(again.as_ref().ok(), Some(&scene), "generated scene must be valid: {again:?}");
         }
         let remove: Vec<u32> = match scene.validate_for(params) {
-            Ok(()) => return scene,
+            Ok(()) => return Ok(scene),
             Err(SceneError::StanceOverlap { obstacle, .. }) => vec![obstacle],
             Err(SceneError::GoalBlocked { obstacles, .. }) => obstacles,
-            Err(e) => panic!("random_room: unexpected validation error: {e}"),
+            Err(e) => return Err(e),
         };
         list = scene.obstacles;
         list.retain(|o| !remove.contains(&o.id));
     }
 }
+
+/// Largest obstacle count [`random_room`] generates.
+pub const MAX_GENERATED: usize = 10_000_000;
 
 /// Half the extent of a stance around its midpoint (to the outer sole edge or the sole tip).
 fn p_stance_half(p: &WalkingParams) -> f64 {
