@@ -422,9 +422,8 @@ impl Search<'_> {
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
         let chains = [self.pivots(&here, o, Side::Right, &target.point), self.pivots(&here, o, Side::Left, &target.point)];
-        // The chapter's order: right, left, over.
-        let order = [(0.0, 0usize), (0.0, 1), (0.0, 2)];
-        for (_, branch) in order {
+        // The chapter's order: right (0), left (1), over (2).
+        for branch in 0..3 {
             if branch == 2 {
                 if let Some(c) = self.step_over(from, o, &target, h) {
                     let c_hist = self.nodes[c as usize].hist;
