@@ -165,17 +165,17 @@ fn mirror(p: &Pose2, support: Foot) -> Pose2 {
 /// foot, right foot swinging; `L = max_step_length`, `s = lateral_range`,
 /// `m = max_twist`, `w = stance_width`; negative twist turns the right foot outward):
 ///
-/// 1. the high step `(R, -w, 0)`, `R = enhanced_reach`, usable only as an enhanced step over a
-///    type-1 obstacle (the fixed high-stepping posture of section 2), when the enhanced area
-///    accepts it — else the forward step `(L/4, -w, 0)`;
-/// 2–4. forward `L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
-/// 5. the short back step `(-L/4, -w, 0)` if the model accepts it, otherwise (the usable
-///    area of the chapter excludes backward steps) the closing step beside the stance foot
-///    `(0, -w, 0)`;
-/// 6–7. outward side steps `(0, -w - s/2, 0)`, `(0, -w - s, 0)`;
-/// 8. forward-outward diagonal `(L/2, -w - s/2, 0)`;
-/// 9–12. turns in place `(0, -w, ∓m/2)`, `(0, -w, ∓m)` (outward, then inward);
-/// 13–15. turns while stepping `(L/2, -w, -m/2)`, `(L/2, -w, +m/2)`, `(L/2, -w, -m)`.
+/// - 1: the high step `(R, -w, 0)`, `R = enhanced_reach`, usable only as an enhanced step over
+///   a type-1 obstacle (the fixed high-stepping posture of section 2), when the enhanced area
+///   accepts it — else the forward step `(L/4, -w, 0)`;
+/// - 2–4: forward `L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
+/// - 5: the short back step `(-L/4, -w, 0)` if the model accepts it, otherwise (the usable
+///   area of the chapter excludes backward steps) the closing step beside the stance foot
+///   `(0, -w, 0)`;
+/// - 6–7: outward side steps `(0, -w - s/2, 0)`, `(0, -w - s, 0)`;
+/// - 8: forward-outward diagonal `(L/2, -w - s/2, 0)`;
+/// - 9–12: turns in place `(0, -w, ∓m/2)`, `(0, -w, ∓m)` (outward, then inward);
+/// - 13–15: turns while stepping `(L/2, -w, -m/2)`, `(L/2, -w, +m/2)`, `(L/2, -w, -m)`.
 ///
 /// A candidate rejected by `model.is_usable_step(false, ..)` for either stance foot (or whose
 /// sole would overlap the stance sole) is shrunk towards the side-by-side placement (factors

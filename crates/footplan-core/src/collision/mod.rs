@@ -286,7 +286,7 @@ impl CollisionWorld {
                     } else {
                         let k = (line - lines) / 2 + 1;
                         let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
-                        if (line - lines) % 2 == 0 { -off } else { off }
+                        if (line - lines).is_multiple_of(2) { -off } else { off }
                     };
                     let a = start + n * offset;
                     let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));

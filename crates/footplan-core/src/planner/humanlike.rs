@@ -258,7 +258,7 @@ impl Search<'_> {
         if self.opts.max_nodes.is_some_and(|m| self.generated >= m) {
             self.budget_hit = true;
         } else if let Some(t) = self.opts.timeout_ms
-            && self.legs % 16 == 0
+            && self.legs.is_multiple_of(16)
             && self.started.elapsed().as_secs_f64() * 1e3 > t
         {
             self.budget_hit = true;
@@ -421,18 +421,9 @@ impl Search<'_> {
         }
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
-        let chains = [self.pivots(&here, o, Side::Right, &target.point), self.pivots(&here, o, Side::Left, &target.point)];
-        // The chapter's order: right (0), left (1), over (2).
-        for branch in 0..3 {
-            if branch == 2 {
-                if let Some(c) = self.step_over(from, o, &target, h) {
-                    let c_hist = self.nodes[c as usize].hist;
-                    self.reach(c, target, c_hist, bound, depth + 1);
-                }
-                continue;
-            }
-            let side = if branch == 0 { Side::Right } else { Side::Left };
-            let Some((chain, m)) = chains[branch] else { continue };
+        // The chapter's order: right, left, then over.
+        for side in [Side::Right, Side::Left] {
+            let Some((chain, m)) = self.pivots(&here, o, side, &target.point) else { continue };
             let key = |i: usize| PivotKey {
                 obstacle: o as u32,
                 side: side as u8,
@@ -455,6 +446,10 @@ impl Search<'_> {
                 self.handle(a, target, a_hist, bound, depth + 1, verdict);
                 break;
             }
+        }
+        if let Some(c) = self.step_over(from, o, &target, h) {
+            let c_hist = self.nodes[c as usize].hist;
+            self.reach(c, target, c_hist, bound, depth + 1);
         }
     }
 

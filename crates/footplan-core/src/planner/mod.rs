@@ -161,7 +161,7 @@ impl PlanOptions {
     /// assert!(o.validate().unwrap_err().to_string().contains("mesh_lines"));
     /// ```
     pub fn validate(&self) -> Result<(), PlanError> {
-        if self.mesh_lines < 3 || self.mesh_lines % 2 == 0 || self.mesh_lines > 1001 {
+        if self.mesh_lines < 3 || self.mesh_lines.is_multiple_of(2) || self.mesh_lines > 1001 {
             return Err(PlanError::Config(format!("mesh_lines must be an odd number from 3 to 1001, got {}", self.mesh_lines)));
         }
         if self.max_nodes == Some(0) {
