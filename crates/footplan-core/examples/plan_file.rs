@@ -1,6 +1,6 @@
 //! Plans one scene file for the bundled Saika-3-like robot and prints the plan JSON.
 //! Usage: `cargo run --example plan_file -- SCENE.json [bnb|exhaustive] [MESH_LINES] [PLANNER]`;
-//! `FOOTPLAN_MAX_NODES=N` sets the node budget, `FOOTPLAN_CHAPTER=1` turns off pivot merging
+//! `FOOTPLAN_ROBOT=URDF` plans for another robot, `FOOTPLAN_MAX_NODES=N` sets the node budget, `FOOTPLAN_CHAPTER=1` turns off pivot merging
 //! and the shortcut pass (the chapter's own tree).
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -24,8 +24,18 @@ fn main() {
             opts.merge_pivots = false;
             opts.shortcut = false;
         }
-        let robot = footplan_core::robot::Robot::saika3()?;
-        footplan_core::planner::plan(&scene, &robot, &opts)
+        let robot = match std::env::var_os("FOOTPLAN_ROBOT") {
+            Some(path) => footplan_core::robot::Robot::from_urdf_file(path)?,
+            None => footplan_core::robot::Robot::saika3()?,
+        };
+        let plan = footplan_core::planner::plan(&scene, &robot, &opts)?;
+        // Every plan is checked against the robot's own stepping areas before it is printed.
+        let model = footplan_core::planner::RobotStepModel::new(&robot)?;
+        if let Err(e) = footplan_core::planner::check_plan(&plan, &scene, &model, opts.goal_tolerance) {
+            eprintln!("plan fails its invariants: {e}");
+            std::process::exit(3);
+        }
+        Ok(plan)
     };
     match run() {
         Ok(p) => println!("{}", p.to_json()),
