@@ -8,9 +8,11 @@
 //!
 //! `cargo bench --bench micro`
 
+mod common;
+use common::*;
+
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -27,36 +29,6 @@ const SMALL_SCENE: &str = r#"{"name": "three obstacles", "start": {"x": 0.0, "y"
     {"id": 2, "corners": [[1.3, -0.1], [1.6, -0.1], [1.6, 0.3], [1.3, 0.3]], "height": 0.3},
     {"id": 3, "corners": [[1.9, 0.6], [2.1, 0.6], [2.1, 0.9], [1.9, 0.9]], "height": 1.2}
   ]}"#;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// Which code was measured and how busy the machine was: the commit, any uncommitted library
-/// files (other people edit concurrently), and the load average.
-fn provenance() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .arg("-C")
-            .arg(root())
-            .args(args)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let head = git(&["rev-parse", "--short", "HEAD"]).unwrap_or_else(|| "unknown".into());
-    let dirty: Vec<String> = git(&["status", "--porcelain", "--", "crates/footplan-core/src", "src"])
-        .unwrap_or_default()
-        .lines()
-        .filter_map(|l| l.get(3..).map(|p| format!("`{p}`")))
-        .collect();
-    let dirty = if dirty.is_empty() { String::new() } else { format!(" with uncommitted changes in {}", dirty.join(", ")) };
-    let load = std::fs::read_to_string("/proc/loadavg")
-        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
-        .unwrap_or_else(|_| "unknown".into());
-    format!("Measured on commit `{head}`{dirty}; load average (1, 5, 15 min) when the table was written {load} (2 cores shared with other work, so times are noisy).")
-}
 
 /// 256 query poses over the room: a stance every so often, heading anywhere, moving `reach` m.
 fn query_poses(side: f64, reach: f64) -> Vec<(Pose2, Pose2)> {
@@ -101,20 +73,6 @@ fn fmt_ns(ns: f64) -> String {
     } else {
         format!("{:.2} ms", ns / 1e6)
     }
-}
-
-/// Replaces the text between `<!-- {key}:begin -->` and `<!-- {key}:end -->` in `path`
-/// (appending the section when absent), leaving every other section alone.
-fn write_section(path: &Path, key: &str, body: &str) {
-    let begin = format!("<!-- {key}:begin -->");
-    let end = format!("<!-- {key}:end -->");
-    let old = std::fs::read_to_string(path).unwrap_or_else(|_| "# Benchmark results\n\n".to_string());
-    let block = format!("{begin}\n{body}\n{end}");
-    let new = match (old.find(&begin), old.find(&end)) {
-        (Some(b), Some(e)) if e > b => format!("{}{}{}", &old[..b], block, &old[e + end.len()..]),
-        _ => format!("{}\n\n{}\n", old.trim_end(), block),
-    };
-    std::fs::write(path, new).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
 }
 
 fn micro(c: &mut Criterion) {
