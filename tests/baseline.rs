@@ -1,24 +1,16 @@
 //! Integration and property tests of the A* / greedy baseline (section 2) against the bundled
 //! robot and the parametric walking model.
 
+mod common;
+use common::{rect, robot_model};
+
 use footplan::baseline::{self, default_set, plan_with_set, FootstepSet, DEFAULT_SET_SIZE};
 use footplan::geometry::{Foot, Pose2};
-use footplan::planner::{check_plan, PlanOptions, PlanStatus, RobotStepModel, StepKind, StepModel};
-use footplan::robot::{Robot, WalkingParams};
+use footplan::planner::{check_plan, PlanOptions, PlanStatus, StepKind, StepModel};
+use footplan::robot::WalkingParams;
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
 use std::sync::OnceLock;
-
-fn robot() -> &'static Robot {
-    static R: OnceLock<Robot> = OnceLock::new();
-    R.get_or_init(|| Robot::saika3().expect("bundled robot loads"))
-}
-
-/// The bundled robot as a `StepModel` (its stepping areas decide every placement).
-fn robot_model() -> &'static dyn StepModel {
-    static M: OnceLock<RobotStepModel<'static>> = OnceLock::new();
-    M.get_or_init(|| RobotStepModel::new(robot()).expect("walking parameters"))
-}
 
 fn example() -> &'static WalkingParams {
     static P: OnceLock<WalkingParams> = OnceLock::new();
@@ -27,13 +19,6 @@ fn example() -> &'static WalkingParams {
 
 fn models() -> [&'static dyn StepModel; 2] {
     [robot_model(), example()]
-}
-
-fn rect(id: u32, cx: f64, cy: f64, len: f64, wid: f64, rot: f64, h: f64) -> Obstacle {
-    let (c, s) = (rot.cos(), rot.sin());
-    let pts = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
-        .map(|(a, b): (f64, f64)| [cx + c * a * len - s * b * wid, cy + s * a * len + c * b * wid]);
-    Obstacle::new(id, pts, h).expect("valid rectangle")
 }
 
 fn scene(goal: Goal, obstacles: Vec<Obstacle>) -> Scene {

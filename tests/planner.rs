@@ -1,23 +1,12 @@
 //! Integration and property tests of the human-like planner against the bundled robot.
 
+mod common;
+use common::{rect, robot, robot_model};
+
 use footplan::geometry::Pose2;
-use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, RobotStepModel, SearchMode, StepKind};
-use footplan::robot::Robot;
+use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, SearchMode, StepKind};
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
-use std::sync::OnceLock;
-
-fn robot() -> &'static Robot {
-    static R: OnceLock<Robot> = OnceLock::new();
-    R.get_or_init(|| Robot::saika3().expect("bundled robot loads"))
-}
-
-fn rect(id: u32, cx: f64, cy: f64, len: f64, wid: f64, rot: f64, h: f64) -> Obstacle {
-    let (c, s) = (rot.cos(), rot.sin());
-    let pts = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
-        .map(|(a, b): (f64, f64)| [cx + c * a * len - s * b * wid, cy + s * a * len + c * b * wid]);
-    Obstacle::new(id, pts, h).expect("valid rectangle")
-}
 
 fn scene(goal: (f64, f64), obstacles: Vec<Obstacle>) -> Scene {
     Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(goal.0, goal.1, None), obstacles).expect("valid scene")
@@ -37,11 +26,6 @@ fn open_floor_goes_straight() {
     // ceil(2 / step) steps to bring the lead foot to the goal, one to close the stance.
     assert_eq!(p.footsteps.len() - 2, (2.0 / step).ceil() as usize + 1);
     check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
-}
-
-fn robot_model() -> &'static RobotStepModel<'static> {
-    static M: OnceLock<RobotStepModel<'static>> = OnceLock::new();
-    M.get_or_init(|| RobotStepModel::new(robot()).expect("walking parameters"))
 }
 
 #[test]
