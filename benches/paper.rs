@@ -91,33 +91,6 @@ struct Row {
     runs: usize,
 }
 
-/// Median wall time: fast planners get many runs, slow ones fewer (at least one).
-fn measure(scene: &Scene, robot: &Robot, opts: &PlanOptions) -> (Plan, f64, usize) {
-    let (first, first_ms) = run_once(scene, robot, opts);
-    let runs = if first_ms < 50.0 {
-        15
-    } else if first_ms < 1_000.0 {
-        5
-    } else if first_ms < 3_000.0 {
-        3
-    } else {
-        1
-    };
-    let mut times = vec![first_ms];
-    let mut last = first;
-    // The first run is a warm-up when there are several.
-    if runs > 1 {
-        times.clear();
-        for _ in 0..runs {
-            let (p, ms) = run_once(scene, robot, opts);
-            times.push(ms);
-            last = p;
-        }
-    }
-    times.sort_by(f64::total_cmp);
-    (last, times[times.len() / 2], times.len())
-}
-
 fn steps(p: &Plan) -> usize {
     p.footsteps.iter().filter(|f| f.kind != StepKind::Initial).count()
 }
@@ -254,7 +227,7 @@ fn paper(c: &mut Criterion) {
     let mut rows = Vec::new();
     for (name, scene) in &scenes {
         for cfg in &configs {
-            let (p, median_ms, runs) = measure(scene, &robot, &cfg.opts);
+            let (p, median_ms, runs) = measure(scene, &robot, &cfg.opts, 15);
             eprintln!(
                 "{name:>14} {:<30} {:<17} nodes {:>9} paths {:>4} median {:>10.3} ms ({runs} runs) cost {}",
                 cfg.label,

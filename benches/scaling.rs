@@ -80,29 +80,6 @@ struct Row {
     runs: usize,
 }
 
-fn measure(scene: &Scene, robot: &Robot, opts: &PlanOptions) -> (Plan, f64, usize) {
-    let (first, first_ms) = run_once(scene, robot, opts);
-    let runs = if first_ms < 50.0 {
-        11
-    } else if first_ms < 1_000.0 {
-        5
-    } else {
-        1
-    };
-    if runs == 1 {
-        return (first, first_ms, 1);
-    }
-    let mut times = Vec::with_capacity(runs);
-    let mut last = first;
-    for _ in 0..runs {
-        let (p, ms) = run_once(scene, robot, opts);
-        times.push(ms);
-        last = p;
-    }
-    times.sort_by(f64::total_cmp);
-    (last, times[times.len() / 2], runs)
-}
-
 fn table(rows: &[Row]) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "## Scaling with obstacle count (`cargo bench --bench scaling`)\n");
@@ -182,7 +159,7 @@ fn scaling(c: &mut Criterion) {
         let fixed = fixed_trip(&scene, &params);
         for (trip, s) in [(CORNER, &scene), (FIXED, &fixed)] {
             for (label, opts) in configs() {
-                let (p, median_ms, runs) = measure(s, &robot, &opts);
+                let (p, median_ms, runs) = measure(s, &robot, &opts, 11);
                 eprintln!(
                     "{n:>6} obstacles {trip:<22} {label:<24} {:<17} nodes {:>9} median {:>10.3} ms ({runs} runs) cost {}",
                     p.status.name(),

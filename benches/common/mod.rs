@@ -72,3 +72,31 @@ pub fn write_section(path: &Path, key: &str, body: &str) {
     };
     std::fs::write(path, new).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
 }
+
+/// Median wall time: runs under 50 ms are repeated `fast_runs` times, under 1 s five times,
+/// slower ones once.
+pub fn measure(scene: &Scene, robot: &Robot, opts: &PlanOptions, fast_runs: usize) -> (Plan, f64, usize) {
+    let (first, first_ms) = run_once(scene, robot, opts);
+    let runs = if first_ms < 50.0 {
+        fast_runs
+    } else if first_ms < 1_000.0 {
+        5
+    } else if first_ms < 3_000.0 {
+        3
+    } else {
+        1
+    };
+    let mut times = vec![first_ms];
+    let mut last = first;
+    // The first run is a warm-up when there are several.
+    if runs > 1 {
+        times.clear();
+        for _ in 0..runs {
+            let (p, ms) = run_once(scene, robot, opts);
+            times.push(ms);
+            last = p;
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    (last, times[times.len() / 2], times.len())
+}

@@ -859,17 +859,22 @@ impl Search<'_> {
         None
     }
 
-    /// Walks the best path again, heading straight for the farthest of its waypoints that is
-    /// in clear view from each stance, as a person who can see past a corner would. Returns the
-    /// footsteps, cost and waypoints when that is cheaper, else `None`.
-    fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
+    /// Node ids from the root to `id`.
+    fn chain(&self, mut id: u32) -> Vec<u32> {
         let mut ids = Vec::new();
-        let mut id = best;
         while id != NONE {
             ids.push(id);
             id = self.nodes[id as usize].parent;
         }
         ids.reverse();
+        ids
+    }
+
+    /// Walks the best path again, heading straight for the farthest of its waypoints that is
+    /// in clear view from each stance, as a person who can see past a corner would. Returns the
+    /// footsteps, cost and waypoints when that is cheaper, else `None`.
+    fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
+        let ids = self.chain(best);
         let original = self.nodes[best as usize].cost;
         let mut st = self.nodes[0].stance;
         let start = st.body();
@@ -924,18 +929,9 @@ impl Search<'_> {
             mesh_lines: self.opts.mesh_lines,
             planning_time_ms: 0.0,
         };
-        let chain = |mut id: u32| {
-            let mut ids = Vec::new();
-            while id != NONE {
-                ids.push(id);
-                id = self.nodes[id as usize].parent;
-            }
-            ids.reverse();
-            ids
-        };
         for &c in self.complete.iter().take(MAX_REPORTED_PATHS) {
             let mut waypoints = vec![[scene.start.x, scene.start.y]];
-            for id in chain(c).into_iter().skip(1) {
+            for id in self.chain(c).into_iter().skip(1) {
                 let b = self.nodes[id as usize].stance.body();
                 waypoints.push([b.x, b.y]);
             }
@@ -956,7 +952,7 @@ impl Search<'_> {
                     }
                 }
                 None => {
-                    for id in chain(b) {
+                    for id in self.chain(b) {
                         let n = self.nodes[id as usize];
                         plan.footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
                     }
