@@ -192,8 +192,9 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// ```
 pub fn sole_corners(pose: &Pose2, length: f64, width: f64) -> [Point2<f64>; 4] {
     let c = pose.position();
-    let f = pose.forward() * (length / 2.0);
-    let l = pose.left() * (width / 2.0);
+    let (sn, cs) = pose.theta.sin_cos();
+    let f = Vector2::new(cs, sn) * (length / 2.0);
+    let l = Vector2::new(-sn, cs) * (width / 2.0);
     [c + f - l, c + f + l, c - f + l, c - f - l]
 }
 

@@ -277,17 +277,46 @@ impl CollisionWorld {
                     break;
                 }
                 let edge = &self.edges[leaf as usize];
+                let seg = &edge.seg;
                 let i = edge.obstacle as usize;
                 let tall = self.types[i] == ObstacleType::Tall;
                 let total = lines + if tall { 2 * arm_lines } else { 0 };
-                for line in 0..total {
-                    let offset = if line < lines {
+                let offset_of = |line: usize| {
+                    if line < lines {
                         -feet_half + spacing * line as f64
                     } else {
                         let k = (line - lines) / 2 + 1;
                         let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
                         if (line - lines).is_multiple_of(2) { -off } else { off }
-                    };
+                    }
+                };
+                // Along a straight edge the hit distance is linear in the line's offset, so the
+                // nearest hit is on one of the two outermost lines that reach the edge — unless
+                // the edge starts behind the gallery, where a middle line may hit first.
+                let (sa, sb) = (Point2::new(seg.a.x, seg.a.y), Point2::new(seg.b.x, seg.b.y));
+                let (la, lb) = ((sa - start).dot(&n), (sb - start).dot(&n));
+                let (lo, hi) = (la.min(lb) - 1e-9, la.max(lb) + 1e-9);
+                let behind = (sa - start).dot(&e).min((sb - start).dot(&e)) < 0.0;
+                let mut outer = [usize::MAX; 2];
+                if !behind {
+                    for line in 0..total {
+                        let o = offset_of(line);
+                        if o < lo || o > hi {
+                            continue;
+                        }
+                        if outer[0] == usize::MAX || o < offset_of(outer[0]) {
+                            outer[0] = line;
+                        }
+                        if outer[1] == usize::MAX || o > offset_of(outer[1]) {
+                            outer[1] = line;
+                        }
+                    }
+                }
+                for line in 0..total {
+                    if !behind && line != outer[0] && line != outer[1] {
+                        continue;
+                    }
+                    let offset = offset_of(line);
                     let a = start + n * offset;
                     let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));
                     let max_toi = best.map_or(1.0, |h| (h.distance / len).min(1.0));
