@@ -96,6 +96,25 @@ fn same_input_same_plan() {
     assert_eq!(a.paths, b.paths);
 }
 
+/// The human-like planner labels its steps as the A* baseline's `step_kind` would, so the two
+/// are compared on the same costs.
+fn kinds_as_the_baseline_counts_them(p: &footplan::planner::Plan) -> Result<(), String> {
+    let mut feet = [p.footsteps.first(), p.footsteps.get(1)];
+    for (k, s) in p.footsteps.iter().enumerate().skip(2) {
+        let (Some(a), Some(b)) = (feet[0], feet[1]) else { return Err("no initial feet".into()) };
+        let (support, old) = if a.foot == s.foot { (b, a) } else { (a, b) };
+        if s.kind != StepKind::Enhanced {
+            let rel = support.pose.relative(&s.pose);
+            let want = footplan::baseline::step_kind(&rel, footplan::geometry::wrap_angle(s.pose.theta - old.pose.theta));
+            if want != s.kind {
+                return Err(format!("footstep {k} is {:?}, the baseline counts it {want:?} ({rel:?})", s.kind));
+            }
+        }
+        feet = if a.foot == s.foot { [Some(s), Some(b)] } else { [Some(a), Some(s)] };
+    }
+    Ok(())
+}
+
 fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
     (0.4f64..3.6, -1.5f64..1.5, 0.03f64..0.8, 0.03f64..0.8, 0.0f64..3.14, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
 }
@@ -114,6 +133,7 @@ proptest! {
         prop_assume!(s.validate_for(&robot().walking_params().expect("params")).is_ok());
         let bnb = plan(&s, robot(), &opts(SearchMode::BranchAndBound)).expect("plans");
         check_plan(&bnb, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
+        kinds_as_the_baseline_counts_them(&bnb).map_err(TestCaseError::fail)?;
         let ex = plan(&s, robot(), &PlanOptions { max_nodes: Some(2_000_000), ..opts(SearchMode::Exhaustive) }).expect("plans");
         check_plan(&ex, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
         prop_assume!(ex.status != PlanStatus::BudgetExhausted);
@@ -194,6 +214,7 @@ fn every_bundled_scene_plans_and_checks() {
             let p = plan(&s, robot(), &PlanOptions { mesh_lines: lines, ..Default::default() }).expect("plans");
             assert!(p.found, "{}", path.display());
             check_plan(&p, &s, robot_model(), 0.02).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            kinds_as_the_baseline_counts_them(&p).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         }
         n += 1;
     }

@@ -60,6 +60,33 @@ pub const DEFAULT_SET_SIZE: usize = 15;
 /// extended turning rather than turning on the spot, metres.
 pub const EXTENDED_FORWARD: f64 = 0.02;
 
+/// Table 1 kind of a normal-posture step whose landing is `rel` in the stance sole's frame and
+/// which rotates the swing foot by `rotation` from its last pose. Counted as the human-like
+/// planner counts its own steps: a twist relative to the stance foot is turning on the spot,
+/// and the chapter's extended (on-walk) turning when it comes with a step forward; a foot that
+/// only rotates to come parallel to the stance foot turns on the spot (the second step of a
+/// pivot) but walks straight when it steps forward (the step after an on-walk turn).
+///
+/// ```
+/// use footplan_core::baseline::step_kind;
+/// use footplan_core::geometry::Pose2;
+/// use footplan_core::planner::StepKind;
+/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.3), 0.3), StepKind::Extended);
+/// assert_eq!(step_kind(&Pose2::new(0.0, 0.16, 0.3), 0.3), StepKind::Turning);
+/// assert_eq!(step_kind(&Pose2::new(0.0, 0.16, 0.0), 0.3), StepKind::Turning);
+/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.0), 0.3), StepKind::Straight);
+/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.0), 0.0), StepKind::Straight);
+/// ```
+pub fn step_kind(rel: &Pose2, rotation: f64) -> StepKind {
+    let twist = rel.theta.abs() > EPS;
+    let rotates = rotation.abs() > EPS;
+    match (twist, rotates, rel.x > EXTENDED_FORWARD) {
+        (true, _, true) => StepKind::Extended,
+        (true, _, false) | (false, true, false) => StepKind::Turning,
+        (false, _, _) => StepKind::Straight,
+    }
+}
+
 /// Tolerance for "no twist" / "already there" decisions.
 const EPS: f64 = 1e-9;
 const NONE: u32 = u32::MAX;
@@ -662,17 +689,7 @@ impl<'a> Search<'a> {
         if general && !self.model.is_usable_step(false, foot.other(), &rel) {
             return None;
         }
-        // Any rotation of the foot, relative to the stance foot or to its own last pose, is a
-        // turning step (as the human-like planner counts both steps of a pivot).
-        let turned = rel.theta.abs() > EPS || wrap_angle(new.theta - old.theta).abs() > EPS;
-        // Table 1: a twist on the spot is a turning step; a twist coupled with a step forward is
-        // the chapter's extended (on-walk) turning.
-        let kind = match (turned, rel.x > EXTENDED_FORWARD) {
-            (false, _) => StepKind::Straight,
-            (true, false) => StepKind::Turning,
-            (true, true) => StepKind::Extended,
-        };
-        Some((kind, p.normal_swing_height))
+        Some((step_kind(&rel, wrap_angle(new.theta - old.theta)), p.normal_swing_height))
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {

@@ -25,6 +25,11 @@ const NONE: u32 = u32::MAX;
 const MAX_DEPTH: u32 = 192;
 /// Most alternatives reported in `Plan::paths` (all are counted in the stats).
 const MAX_REPORTED_PATHS: usize = 4096;
+/// A leg to a pivot that would end on a step shorter than this fraction of the longest step
+/// closes the stance where it is instead: the pivot is a berth around a corner, not a mark.
+const EARLY_CLOSE: f64 = 0.5;
+/// How many waypoints ahead the shortcut pass looks from each waypoint.
+const SHORTCUT_WINDOW: usize = 8;
 
 #[derive(Debug, Clone, Copy)]
 struct Node {
@@ -58,6 +63,18 @@ struct Target {
     /// Stable identity: the goal, or the pivot key's hash — pivot coordinates depend on where
     /// they were computed from, their identity does not.
     id: u64,
+    /// Length of the way on from `point` to the goal through the targets still pending (0 for
+    /// the goal): every path below this target walks at least that far after arriving.
+    rest: f64,
+}
+
+impl Target {
+    /// A pivot on the way to `then`.
+    fn via(point: Point2<f64>, id: u64, then: &Target, slack: f64) -> Self {
+        // Arrivals at a pivot stand at most `slack` short of it (see `EARLY_CLOSE`).
+        let rest = ((then.point - point).norm() - slack - 1e-6).max(0.0) + then.rest;
+        Target { point, is_goal: false, id, rest }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,12 +88,14 @@ enum Verdict {
 /// about the foot on the side of the turn, about the other foot, and turning in place.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Turn {
+    /// No turn: side-step toward a target slightly off the heading.
+    Drift,
     Extended,
     Pivot(bool),
     InPlace,
 }
 
-const TURNS: [Turn; 4] = [Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
+const TURNS: [Turn; 5] = [Turn::Drift, Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
 
 fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
     let d = to - from;
@@ -89,7 +108,7 @@ fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
     let b = st.body();
     let e = b.forward();
     let origin = b.position() + e * (target - b.position()).dot(&e);
-    Line { target: origin, heading: b.theta }
+    Line::new(origin, b.theta)
 }
 
 /// Where the line from `from` touches the circle of radius `rho` around `v`, passing it on the
@@ -159,6 +178,17 @@ fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
     if inside { 0.0 } else { best }
 }
 
+/// Identity of a leg for the memo: the exact start stance and target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct LegKey([u64; 8], bool);
+
+impl LegKey {
+    fn new(st: &Stance, target: &Target) -> Self {
+        let v = [st.left.x, st.left.y, st.left.theta, st.right.x, st.right.y, st.right.theta, target.point.x, target.point.y];
+        LegKey(v.map(f64::to_bits), target.is_goal)
+    }
+}
+
 /// A generated leg: where its gallery starts, how many of its steps turn, the mesh's hit.
 struct Leg {
     from: Pose2,
@@ -209,11 +239,17 @@ struct Search<'a> {
     groups: Vec<(Point2<f64>, u32)>,
     complete: Vec<u32>,
     merged: std::collections::HashMap<PivotKey, u32>,
+    leg_memo: std::collections::HashMap<LegKey, (Verdict, u32, u32)>,
+    memo_steps: Vec<Footstep>,
     best: Option<u32>,
     legs: usize,
     generated: usize,
     budget_hit: bool,
     started: Instant,
+    /// Try the roomy berth of every corner, not only where the tight one is degenerate.
+    roomy_everywhere: bool,
+    /// Footsteps of the trees of earlier, narrower searches (reported in the statistics).
+    earlier_steps: usize,
 }
 
 /// Runs the human-like planner. Called through [`crate::planner::plan`].
@@ -237,20 +273,52 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         groups: Vec::with_capacity(32),
         complete: Vec::with_capacity(64),
         merged: std::collections::HashMap::new(),
+        leg_memo: std::collections::HashMap::with_capacity(256),
+        memo_steps: Vec::with_capacity(1024),
         best: None,
         legs: 0,
         generated: 0,
         budget_hit: false,
         started,
+        roomy_everywhere: false,
+        earlier_steps: 0,
     };
-    s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
-    let goal = Target { point: s.goal, is_goal: true, id: u64::MAX };
-    s.reach(0, goal, NONE, Bound::Global, 0);
+    let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
+    // A roomy berth is tried where the tight one is degenerate (see `overcome`); when that
+    // finds no way at all, the search runs again with roomy berths everywhere.
+    for widen in [false, true] {
+        if widen {
+            if s.best.is_some() || s.budget_hit {
+                break;
+            }
+            s.earlier_steps += s.steps.len();
+            s.restart();
+        }
+        s.roomy_everywhere = widen;
+        s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
+        s.reach(0, goal, NONE, Bound::Global, 0);
+    }
+    // The pass is bounded by the path's length; it must not turn a finished search into an
+    // exhausted one.
+    let searched_out = s.budget_hit;
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
+    s.budget_hit = searched_out;
     s.finish(scene, start, started, shortcut)
 }
 
 impl Search<'_> {
+    /// Clears the tree for another search; the leg memo stays valid.
+    fn restart(&mut self) {
+        self.nodes.clear();
+        self.steps.clear();
+        self.hist.clear();
+        self.arrivals.clear();
+        self.groups.clear();
+        self.complete.clear();
+        self.merged.clear();
+        self.best = None;
+    }
+
     fn out_of_budget(&mut self) -> bool {
         if self.budget_hit {
             return true;
@@ -282,26 +350,31 @@ impl Search<'_> {
         (self.hist.len() - 1) as u32
     }
 
-    /// Admissible lower bound on the cost from `from` to `to`: each step costs at least 1 and
-    /// moves the body centre at most one maximum step length.
-    fn lower_bound(&self, from: &Pose2, to: &Point2<f64>) -> u32 {
-        let d = (to - from.position()).norm() - self.opts.goal_tolerance;
+    /// Admissible lower bound on the cost of walking `extra` metres beyond `from`–`to`: each
+    /// step costs at least 1 and moves the body centre at most one maximum step length.
+    fn lower_bound(&self, from: &Pose2, to: &Point2<f64>, extra: f64) -> u32 {
+        let d = (to - from.position()).norm() + extra - self.opts.goal_tolerance;
         if d <= 0.0 { 0 } else { (d / self.p.max_step_length).ceil().min(u32::MAX as f64 / 2.0) as u32 }
     }
 
-    fn pruned_by_bound(&self, node: &Node, bound: Bound) -> bool {
+    /// Branch and bound: a node is pruned when its cost plus the bound to the goal — through
+    /// every target still pending — cannot beat the best complete path, or, inside the search
+    /// for the cheapest way to a pivot, cannot beat the best arrival there.
+    fn pruned_by_bound(&self, node: &Node, target: &Target, bound: Bound) -> bool {
         if self.opts.search != SearchMode::BranchAndBound {
             return false;
         }
         let body = node.stance.body();
+        if let Some(b) = self.best
+            && node.cost + self.lower_bound(&body, &target.point, target.rest) >= self.nodes[b as usize].cost
+        {
+            return true;
+        }
         match bound {
-            Bound::Global => match self.best {
-                Some(b) => node.cost + self.lower_bound(&body, &self.goal) >= self.nodes[b as usize].cost,
-                None => false,
-            },
+            Bound::Global => false,
             Bound::Group(g) => {
-                let (target, best) = self.groups[g];
-                best != NONE && node.cost + self.lower_bound(&body, &target) >= best
+                let (point, best) = self.groups[g];
+                best != NONE && node.cost + self.lower_bound(&body, &point, 0.0) >= best
             }
         }
     }
@@ -312,7 +385,7 @@ impl Search<'_> {
             return;
         }
         let node = self.nodes[from as usize];
-        if self.pruned_by_bound(&node, bound) {
+        if self.pruned_by_bound(&node, &target, bound) {
             return;
         }
         let verdict = self.evaluate(&node.stance, target);
@@ -324,12 +397,35 @@ impl Search<'_> {
     /// next, since branching around an obstacle the robot merely turns into is pointless.
     fn evaluate(&mut self, stance: &Stance, target: Target) -> Verdict {
         self.legs += 1;
+        // Branches meet the same leg again (both berths of a corner, the shortcut pass
+        // re-walking the tree's legs): a leg depends only on where it starts and ends.
+        let key = LegKey::new(stance, &target);
+        if let Some(&(verdict, lo, hi)) = self.leg_memo.get(&key) {
+            self.scratch.clear();
+            self.scratch.extend_from_slice(&self.memo_steps[lo as usize..hi as usize]);
+            return verdict;
+        }
+        let verdict = self.evaluate_fresh(stance, target);
+        let lo = self.memo_steps.len() as u32;
+        if verdict == Verdict::Clear {
+            self.memo_steps.extend_from_slice(&self.scratch);
+        }
+        self.leg_memo.insert(key, (verdict, lo, self.memo_steps.len() as u32));
+        verdict
+    }
+
+    fn evaluate_fresh(&mut self, stance: &Stance, target: Target) -> Verdict {
         let mut turn_blocked = None;
         for turn in TURNS {
             self.scratch.clear();
             let Ok(leg) = self.build_leg(stance, target, turn) else { continue };
             self.generated += self.scratch.len();
             let (verdict, at) = self.first_hindrance(stance, &leg);
+            // Side-stepping is taken only when it clears the way: where it is blocked, the
+            // hindrance is judged on the leg the robot would walk after turning.
+            if turn == Turn::Drift && verdict != Verdict::Clear {
+                continue;
+            }
             if verdict != Verdict::Clear && at < leg.turned {
                 turn_blocked.get_or_insert(verdict);
                 continue;
@@ -387,11 +483,11 @@ impl Search<'_> {
     /// corner of the same obstacle, rounded on the same side toward the same target, that is
     /// not cheaper than an earlier one is pruned — the chapter's argument that converging
     /// paths have similar descendants, and what keeps large rooms from exploding.
-    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, hist: u32, depth: u32, key: PivotKey) -> Option<u32> {
+    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, then: &Target, hist: u32, depth: u32, key: PivotKey) -> Option<u32> {
         let mark = self.arrivals.len();
         self.groups.push((pivot, NONE));
         let g = self.groups.len() - 1;
-        self.reach(from, Target { point: pivot, is_goal: false, id: key.id() }, hist, Bound::Group(g), depth + 1);
+        self.reach(from, Target::via(pivot, key.id(), then, EARLY_CLOSE * self.p.max_step_length), hist, Bound::Group(g), depth + 1);
         self.groups.pop();
         let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
         self.arrivals.truncate(mark);
@@ -421,30 +517,66 @@ impl Search<'_> {
         }
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
-        // The chapter's order: right, left, then over.
-        for side in [Side::Right, Side::Left] {
-            let Some((chain, m)) = self.pivots(&here, o, side, &target.point) else { continue };
-            let key = |i: usize| PivotKey {
-                obstacle: o as u32,
-                side: side as u8,
-                corner: i as u8,
-                target: target.id,
-            };
-            let Some(mut a) = self.reach_best(from, chain[0], h, depth, key(0)) else { continue };
-            let mut next = 1;
-            loop {
-                let a_hist = self.nodes[a as usize].hist;
-                let a_stance = self.nodes[a as usize].stance;
-                let verdict = self.evaluate(&a_stance, target);
-                if verdict == Verdict::Blocked(o) && next < m {
-                    // Still in the way: round its next corner on this side first.
-                    let Some(b) = self.reach_best(a, chain[next], a_hist, depth, key(next)) else { break };
-                    a = b;
-                    next += 1;
-                    continue;
+        // Each side has a tight berth (`d` at its smallest) and, where that leaves no room to
+        // turn, a roomy one; both are tried, the roomy reusing what it shares with the tight.
+        let sides = [Side::Right, Side::Left].map(|side| {
+            let tight = self.pivots(&here, o, side, &target.point, false);
+            // A tight pivot less than a step from where the robot stands dodges nothing: the
+            // robot would turn on the spot beside the obstacle.
+            let degenerate = self.roomy_everywhere || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
+            let roomy = self.pivots(&here, o, side, &target.point, true).filter(|r| degenerate && tight.is_none_or(|t| t.0 != r.0));
+            (side, [tight, roomy])
+        });
+        // The side whose way round is shorter goes first, so a good path bounds the search
+        // early (ties keep the chapter's order: right, left, then over).
+        let way = |c: &Option<([Point2<f64>; 4], usize)>| {
+            c.map_or(f64::INFINITY, |(chain, _)| (chain[0] - here.position()).norm() + (target.point - chain[0]).norm())
+        };
+        let order = if way(&sides[1].1[0]) < way(&sides[0].1[0]) { [1, 0] } else { [0, 1] };
+        for (side, variants) in order.map(|i| sides[i]) {
+            // Arrivals of the first variant at each pivot of its chain.
+            let mut shared: Option<([Point2<f64>; 4], [u32; 4])> = None;
+            for (roomy, pivots) in variants.into_iter().enumerate() {
+                let Some((chain, m)) = pivots else { continue };
+                let key = |i: usize| PivotKey { obstacle: o as u32, side: side as u8 | ((roomy as u8) << 1), corner: i as u8, target: target.id };
+                let mut arrivals = [NONE; 4];
+                // True while every pivot so far is the first variant's, reached by its search.
+                let mut same = shared.is_some();
+                let step = |s: &mut Self, from: u32, hist: u32, j: usize, same: &mut bool| -> Option<u32> {
+                    if *same
+                        && let Some((c, arr)) = shared
+                        && c[j] == chain[j]
+                        && arr[j] != NONE
+                    {
+                        return Some(arr[j]);
+                    }
+                    *same = false;
+                    s.reach_best(from, chain[j], &target, hist, depth, key(j))
+                };
+                let Some(mut a) = step(self, from, h, 0, &mut same) else { continue };
+                arrivals[0] = a;
+                let mut next = 1;
+                loop {
+                    let a_hist = self.nodes[a as usize].hist;
+                    let a_stance = self.nodes[a as usize].stance;
+                    let verdict = self.evaluate(&a_stance, target);
+                    if verdict == Verdict::Blocked(o) && next < m {
+                        // Still in the way: round its next corner on this side first.
+                        let Some(b) = step(self, a, a_hist, next, &mut same) else { break };
+                        a = b;
+                        arrivals[next] = a;
+                        next += 1;
+                        continue;
+                    }
+                    // What follows the first variant's own pivots was explored with it.
+                    if !same {
+                        self.handle(a, target, a_hist, bound, depth + 1, verdict);
+                    }
+                    break;
                 }
-                self.handle(a, target, a_hist, bound, depth + 1, verdict);
-                break;
+                if shared.is_none() {
+                    shared = Some((chain, arrivals));
+                }
             }
         }
         if let Some(c) = self.step_over(from, o, &target, h) {
@@ -477,7 +609,7 @@ impl Search<'_> {
     /// half the diagonal of the double-support polygon (the arms' for type 3) plus the
     /// clearance, grown where the spot leaves no room to turn or the way there grazes the
     /// obstacle.
-    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>) -> Option<([Point2<f64>; 4], usize)> {
+    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>, roomy: bool) -> Option<([Point2<f64>; 4], usize)> {
         let (hull, n) = self.hull(o);
         if n < 3 {
             return None;
@@ -519,7 +651,7 @@ impl Search<'_> {
             }
             let mut rho = d0;
             let mut chosen = None;
-            while rho <= 3.0 * d0 {
+            while rho <= if roomy { 3.0 } else { 1.0 } * d0 {
                 let q = tangent_point(&from, &v, rho, sign, &dir);
                 chosen.get_or_insert(q);
                 if self.room_to_turn(&q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
@@ -549,13 +681,38 @@ impl Search<'_> {
             return Ok((line_through(st, target), Foot::Left));
         };
         match turn {
+            Turn::Drift => Err(LegFail::NotApplicable),
             Turn::Extended => {
                 let delta = wrap_angle(heading - st.foot(first).theta);
-                let line = Line { target: *target, heading };
+                let line = Line::new(*target, heading);
                 let u0 = line.u(&st.foot(first));
                 let s_e = p.extended_step_length.min(-u0);
                 if delta.signum() != first.side() || s_e < 0.5 * p.extended_step_length {
                     return Err(LegFail::NotApplicable);
+                }
+                // Up to two twists: two on-walk steps, each foot twisting half the turn. The
+                // second lands beside-ahead of the first, on a line through the target (the
+                // tangent from where it lands); the next straight step brings the first onto it.
+                if delta.abs() > p.max_twist && delta.abs() <= 2.0 * p.max_twist {
+                    let f = st.foot(first);
+                    let mid = wrap_angle(f.theta + delta / 2.0);
+                    let lead = Pose2::new(f.x + s_e * mid.cos(), f.y + s_e * mid.sin(), mid);
+                    let beside = lead.compose(&Pose2::new(s_e, first.other().side() * p.stance_width, 0.0));
+                    let other = st.foot(first.other());
+                    if let Some(h) = steps::tangent_heading(&beside.position(), first.other(), target, r) {
+                        let follow = Pose2::new(beside.x, beside.y, h);
+                        let line = Line::new(*target, h);
+                        let next = line.foot_at(first, line.u(&follow) + p.max_step_length, r);
+                        if wrap_angle(h - mid).abs() <= p.max_twist
+                            && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
+                            && self.model.is_usable_step(false, first, &lead.relative(&follow))
+                            && self.model.is_usable_step(false, first.other(), &follow.relative(&next))
+                        {
+                            steps::push(&mut self.scratch, st, first, lead, StepKind::Extended, p.normal_swing_height);
+                            steps::push(&mut self.scratch, st, first.other(), follow, StepKind::Extended, p.normal_swing_height);
+                            return Ok((line, first));
+                        }
+                    }
                 }
                 // Turn beyond one twist about the foot first; the last twist goes on-walk.
                 if delta.abs() > p.max_twist {
@@ -616,10 +773,60 @@ impl Search<'_> {
         clear
     }
 
+    /// The leg as a side-stepping walk, when the target is off the heading by less than a
+    /// twist and side-stepping costs no more than turning would.
+    fn drift_leg(&mut self, stance: &Stance, target: Target) -> Result<Leg, LegFail> {
+        let p = self.p;
+        let (turn, _) = steps::choose_turn(stance, &target.point, &p, self.opts.goal_tolerance)?;
+        let body = stance.body();
+        let d = target.point - body.position();
+        let dist = d.norm();
+        let bearing = d.y.atan2(d.x);
+        if turn.is_none() || wrap_angle(bearing - body.theta).abs() > p.max_twist {
+            return Err(LegFail::NotApplicable);
+        }
+        let from = Pose2::new(body.x, body.y, bearing);
+        let to = Pose2::new(target.point.x, target.point.y, bearing);
+        // Only a clear side-step is taken (see `evaluate`): a hit ends it here.
+        if self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines).is_some() {
+            return Err(LegFail::NotApplicable);
+        }
+        let hit = None;
+        let stop_at = f64::INFINITY;
+        let planned = dist / p.max_step_length * 2.0 + 4.0;
+        if let Some(max) = self.opts.max_nodes
+            && self.generated as f64 + planned > max as f64
+        {
+            self.budget_hit = true;
+            return Err(LegFail::NotApplicable);
+        }
+        // Turning on-walk costs an extended step's premium on a walk of ⌈dist/step⌉ + 1 steps.
+        let max_steps = (dist / p.max_step_length).ceil() as usize + 3;
+        let mut st = *stance;
+        let model = self.model;
+        let usable = |support: Foot, rel: &Pose2| model.is_usable_step(false, support, rel);
+        if !steps::drift_walk(&mut self.scratch, &mut st, &target.point, &p, usable, stop_at, max_steps) {
+            return Err(LegFail::NotApplicable);
+        }
+        if hit.is_none()
+            && target.is_goal
+            && let Some(theta) = self.goal_theta
+        {
+            steps::turn_in_place(&mut self.scratch, &mut st, theta, &p);
+            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
+                return Err(LegFail::GoalDrift);
+            }
+        }
+        Ok(Leg { from, turned: 0, hit })
+    }
+
     /// Generates the leg into `scratch` with turning technique `turn`: face `target`, walk
     /// there, and at the goal turn to its heading. Returns the body poses bounding the
     /// collision gallery and how many of the steps belong to the initial turn.
     fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<Leg, LegFail> {
+        if turn == Turn::Drift {
+            return self.drift_leg(stance, target);
+        }
         let p = self.p;
         let mut st = *stance;
         let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
@@ -640,7 +847,8 @@ impl Search<'_> {
             self.budget_hit = true;
             return Err(LegFail::NotApplicable);
         }
-        steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, stop_at);
+        let early = if target.is_goal { 0.0 } else { EARLY_CLOSE * p.max_step_length };
+        steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, steps::WalkEnds { stop_at, early });
         if hit.is_none()
             && target.is_goal
             && let Some(theta) = self.goal_theta
@@ -771,7 +979,7 @@ impl Search<'_> {
         }
         let turned = self.scratch.len();
         let after_turn = st;
-        let line = Line { target: target.point, heading };
+        let line = Line::new(target.point, heading);
         let e = line.dir();
         // Far side: the hull edge facing most along the line of motion.
         let (hull, n) = self.hull(o);
@@ -847,7 +1055,7 @@ impl Search<'_> {
             if !self.room_to_turn(&body.position()) {
                 let gap = distance_to_outline(&body.position(), &obs.corners);
                 let needed = p.support_half_diagonal() + self.opts.clearance - gap + 0.01;
-                let away = Line { target: body.position() + body.forward() * needed, heading: body.theta };
+                let away = Line::new(body.position() + body.forward() * needed, body.theta);
                 steps::walk(&mut self.scratch, &mut st, &away, 0.0, crossing, &p);
             }
             self.generated += self.scratch.len();
@@ -870,60 +1078,92 @@ impl Search<'_> {
         ids
     }
 
-    /// Walks the best path again, heading straight for the farthest of its waypoints that is
-    /// in clear view from each stance, as a person who can see past a corner would. Returns the
-    /// footsteps, cost and waypoints when that is cheaper, else `None`.
+    /// Walks the best path again as a person who can see past a corner would: from each of
+    /// its waypoints, straight for any later waypoint in clear view, keeping the cheapest way
+    /// to every waypoint (a shortest path over the waypoints, the tree's own legs included).
+    /// Returns the footsteps, cost and waypoints when that is cheaper, else `None`.
     fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
+        /// One way to stand at a waypoint: where, at what cost, by which steps and waypoints.
+        #[derive(Clone)]
+        struct Way {
+            stance: Stance,
+            cost: u32,
+            steps: Vec<Footstep>,
+            waypoints: Vec<[f64; 2]>,
+        }
         let ids = self.chain(best);
+        let k = ids.len();
         let original = self.nodes[best as usize].cost;
-        let mut st = self.nodes[0].stance;
-        let start = st.body();
-        let mut out = Vec::new();
-        let mut waypoints = vec![[start.x, start.y]];
-        let mut cost = 0;
-        // True while `st` is exactly the stance the tree reached at node `ids[i]`.
-        let mut in_sync = true;
-        let mut i = 1;
-        while i < ids.len() {
-            let mut advanced = false;
-            for j in (i..ids.len()).rev() {
-                if j == i && in_sync {
-                    let n = self.nodes[ids[j] as usize];
-                    out.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
-                    st = n.stance;
-                    cost = n.cost;
-                    advanced = true;
-                } else {
-                    let goal = j == ids.len() - 1;
+        let body = |st: &Stance| {
+            let b = st.body();
+            [b.x, b.y]
+        };
+        // Per waypoint: the tree's own arrival (whose next leg may be a step-over only the
+        // tree can replay) and the cheapest arrival by any other way.
+        let tree: Vec<Way> = ids
+            .iter()
+            .scan(Vec::new(), |steps: &mut Vec<Footstep>, &id| {
+                let n = self.nodes[id as usize];
+                steps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+                Some(Way { stance: n.stance, cost: n.cost, steps: steps.clone(), waypoints: Vec::new() })
+            })
+            .collect();
+        let mut other: Vec<Option<Way>> = vec![None; k];
+        let mut tree_way: Vec<Vec<[f64; 2]>> = Vec::with_capacity(k);
+        tree_way.push(vec![body(&tree[0].stance)]);
+        for i in 1..k {
+            let mut w = tree_way[i - 1].clone();
+            w.push(body(&tree[i].stance));
+            tree_way.push(w);
+        }
+        for i in 0..k - 1 {
+            // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
+            // leg is the tree's); another arrival may head for any later waypoint.
+            let sources: [(bool, Option<Way>); 2] = [(true, None), (false, other[i].clone())];
+            for (is_tree, way) in sources {
+                let (stance, cost, first) = match (&way, is_tree) {
+                    (_, true) => (tree[i].stance, tree[i].cost, i + 2),
+                    (Some(w), false) => (w.stance, w.cost, i + 1),
+                    (None, false) => continue,
+                };
+                for j in first..k.min(i + 1 + SHORTCUT_WINDOW) {
+                    let goal = j == k - 1;
                     let point = if goal { self.goal } else { self.nodes[ids[j] as usize].stance.body().position() };
-                    if self.evaluate(&st, Target { point, is_goal: goal, id: 0 }) != Verdict::Clear {
+                    if self.evaluate(&stance, Target { point, is_goal: goal, id: 0, rest: 0.0 }) != Verdict::Clear {
                         continue;
                     }
+                    let mut st = stance;
+                    let mut c = cost;
                     for f in &self.scratch {
                         st.set(f.foot, f.pose);
-                        cost += f.cost;
+                        c += f.cost;
                     }
-                    out.extend_from_slice(&self.scratch);
-                    in_sync = false;
-                    advanced = true;
+                    let better = other[j].as_ref().is_none_or(|o| c < o.cost) && c < tree[j].cost;
+                    if better {
+                        let (mut steps, mut waypoints) = match &way {
+                            Some(w) => (w.steps.clone(), w.waypoints.clone()),
+                            None => (tree[i].steps.clone(), tree_way[i].clone()),
+                        };
+                        steps.extend_from_slice(&self.scratch);
+                        waypoints.push(body(&st));
+                        other[j] = Some(Way { stance: st, cost: c, steps, waypoints });
+                    }
                 }
-                let b = st.body();
-                waypoints.push([b.x, b.y]);
-                i = j + 1;
-                break;
             }
-            if !advanced {
-                return None;
+            // Another arrival no cheaper than the tree's own is of no use.
+            if other[i + 1].as_ref().is_some_and(|o| o.cost >= tree[i + 1].cost) {
+                other[i + 1] = None;
             }
         }
-        (cost < original).then_some((out, cost, waypoints))
+        let done = other[k - 1].take()?;
+        (done.cost < original).then_some((done.steps, done.cost, done.waypoints))
     }
 
     fn finish(self, scene: &Scene, start: Stance, started: Instant, shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>) -> Plan {
         let p = self.p;
         let mut plan = Plan::empty("humanlike", &p, PlanStatus::NoPath);
         plan.stats = PlanStats {
-            nodes: self.steps.len(),
+            nodes: self.earlier_steps + self.steps.len(),
             expanded: self.legs,
             paths: self.complete.len(),
             mesh_lines: self.opts.mesh_lines,

@@ -101,14 +101,20 @@ pub(crate) enum LegFail {
 pub(crate) struct Line {
     pub target: Point2<f64>,
     pub heading: f64,
+    /// Unit vector along `heading`, computed once: every footstep on the line reads it.
+    dir: Vector2<f64>,
 }
 
 impl Line {
+    pub fn new(target: Point2<f64>, heading: f64) -> Self {
+        let (s, c) = heading.sin_cos();
+        Line { target, heading, dir: Vector2::new(c, s) }
+    }
     pub fn dir(&self) -> Vector2<f64> {
-        Vector2::new(self.heading.cos(), self.heading.sin())
+        self.dir
     }
     pub fn left(&self) -> Vector2<f64> {
-        Vector2::new(-self.heading.sin(), self.heading.cos())
+        Vector2::new(-self.dir.y, self.dir.x)
     }
     /// Coordinate of `p` along the line, 0 at the target.
     pub fn u(&self, p: &Pose2) -> f64 {
@@ -130,6 +136,15 @@ impl Line {
 pub(crate) const EPS: f64 = 1e-9;
 
 pub(crate) fn push(steps: &mut Vec<Footstep>, st: &mut Stance, foot: Foot, pose: Pose2, kind: StepKind, lift: f64) {
+    // One rule labels every normal-posture step, the baseline's: what a step does decides its
+    // Table 1 cost, not which technique produced it.
+    let kind = match kind {
+        StepKind::Enhanced | StepKind::Initial => kind,
+        _ => {
+            let rel = st.foot(foot.other()).relative(&pose);
+            crate::baseline::step_kind(&rel, wrap_angle(pose.theta - st.foot(foot).theta))
+        }
+    };
     st.set(foot, pose);
     steps.push(Footstep::new(foot, pose, kind, lift));
 }
@@ -196,12 +211,24 @@ pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot
 /// moves the trailing foot at most one maximum step ahead of the other, the last one
 /// shortened to land exactly. `prefer` moves first when the feet are level.
 pub(crate) fn walk(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams) {
-    walk_until(steps, st, line, u_end, prefer, p, f64::INFINITY);
+    walk_until(steps, st, line, u_end, prefer, p, WalkEnds { stop_at: f64::INFINITY, early: 0.0 });
+}
+
+/// Where [`walk_until`] may end short of its target coordinate.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WalkEnds {
+    /// Stop as soon as a foot has reached this coordinate.
+    pub stop_at: f64,
+    /// Close the stance where it is once the trailing foot is less than this short of the end.
+    pub early: f64,
 }
 
 /// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
-/// leg up to where the mesh found it blocked.
-pub(crate) fn walk_until(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams, stop_at: f64) {
+/// leg up to where the mesh found it blocked. When the trailing foot is less than `early`
+/// short of `u_end`, it closes beside the other there instead (0 walks all the way).
+pub(crate) fn walk_until(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams, ends: WalkEnds) {
+    let WalkEnds { stop_at, early } = ends;
+    let mut u_end = u_end;
     let r = p.turning_radius();
     let s = p.max_step_length;
     let mut last: Option<Foot> = None;
@@ -229,6 +256,14 @@ pub(crate) fn walk_until(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line
             last.map_or(prefer, Foot::other)
         };
         let u_other = line.u(&st.foot(mover.other()));
+        // Within `early` of the end, the trailing foot closes beside the other instead of
+        // taking a short step past it and needing another to close.
+        if u_other < u_end && u_end - u_other < early && on_line(mover.other()) {
+            if on_line(mover) && (line.u(&st.foot(mover)) - u_other).abs() < 1e-9 {
+                return;
+            }
+            u_end = u_other;
+        }
         let u_new = (u_other + s).min(u_end);
         push(steps, st, mover, line.foot_at(mover, u_new, r), StepKind::Straight, p.normal_swing_height);
         last = Some(mover);
@@ -257,6 +292,83 @@ pub(crate) fn turn_in_place(steps: &mut Vec<Footstep>, st: &mut Stance, heading:
             pivot_turn(steps, st, pivot, target, p);
         }
     }
+}
+
+/// Side-stepping walk (an addition to the chapter): from the parallel normal stance, walk to
+/// the stance centred on `target` without turning, the body keeping its heading. The foot on
+/// the side of the drift steps forward and outward, the other steps straight forward beside
+/// it, so every placement stays forward and outward of the stance foot; the last step closes
+/// the stance on the target. `usable(support, rel)` is the stepping-area test. Stops early
+/// once a foot passes `stop_at` metres along the way. Returns false, pushing nothing, when the
+/// stance is not parallel, the target lies behind, or no gait of at most `max_steps` steps fits
+/// the stepping area.
+pub(crate) fn drift_walk(
+    steps: &mut Vec<Footstep>,
+    st: &mut Stance,
+    target: &Point2<f64>,
+    p: &WalkingParams,
+    usable: impl Fn(Foot, &Pose2) -> bool,
+    stop_at: f64,
+    max_steps: usize,
+) -> bool {
+    let w = p.stance_width;
+    let body = st.body();
+    let rel = st.left.relative(&st.right);
+    if rel.x.abs() > 1e-9 || (rel.y + w).abs() > 1e-9 || wrap_angle(rel.theta).abs() > 1e-9 {
+        return false;
+    }
+    let d = target - body.position();
+    let (x, y) = (d.dot(&body.forward()), d.dot(&body.left()));
+    if x < 0.0 || y.abs() < 1e-9 {
+        return false;
+    }
+    let drift = if y > 0.0 { Foot::Left } else { Foot::Right };
+    let other = drift.other();
+    let s = p.max_step_length;
+    let m_min = ((y.abs() / p.lateral_range.max(1e-6)).ceil() as usize).max(1);
+    // The fewest drifting steps whose forward reach (the disc of the step length) covers the
+    // way; the model's stepping area may then shrink them a little, never more.
+    let Some((m, out, disc)) = (m_min..=max_steps / 2).find_map(|m| {
+        let out = y.abs() / m as f64;
+        let a = (s * s - out * out).max(0.0).sqrt();
+        (m as f64 * a + (m - 1) as f64 * s >= x - 1e-12).then_some((m, out, a))
+    }) else {
+        return false;
+    };
+    let mut fit = None;
+    let mut a_max = disc;
+    for _ in 0..3 {
+        let capacity = m as f64 * a_max + (m - 1) as f64 * s;
+        if capacity < x - 1e-12 {
+            break;
+        }
+        let k = if capacity > 0.0 { x / capacity } else { 0.0 };
+        if usable(other, &Pose2::new(k * a_max, drift.side() * (w + out), 0.0))
+            && (m == 1 || usable(drift, &Pose2::new(k * s, other.side() * w, 0.0)))
+        {
+            fit = Some((k * a_max, k * s));
+            break;
+        }
+        a_max *= 0.85;
+    }
+    let Some((a, b)) = fit else { return false };
+    let e = d / d.norm();
+    let origin = body.position();
+    for j in 1..=m {
+        let support = st.foot(other);
+        let pose = support.compose(&Pose2::new(a, drift.side() * (w + out), 0.0));
+        push(steps, st, drift, pose, StepKind::Straight, p.normal_swing_height);
+        if (pose.position() - origin).dot(&e) >= stop_at {
+            return true;
+        }
+        let fwd = if j == m { 0.0 } else { b };
+        let pose = st.foot(drift).compose(&Pose2::new(fwd, other.side() * w, 0.0));
+        push(steps, st, other, pose, StepKind::Straight, p.normal_swing_height);
+        if (pose.position() - origin).dot(&e) >= stop_at {
+            return true;
+        }
+    }
+    true
 }
 
 #[cfg(test)]
@@ -288,7 +400,7 @@ mod tests {
     fn walk_reaches_target_with_bounded_steps() {
         let params = p();
         let mut st = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
-        let line = Line { target: Point2::new(1.0, 0.0), heading: 0.0 };
+        let line = Line::new(Point2::new(1.0, 0.0), 0.0);
         let mut steps = vec![];
         walk(&mut steps, &mut st, &line, 0.0, Foot::Left, &params);
         assert!((st.body().x - 1.0).abs() < 1e-9);
@@ -315,5 +427,65 @@ mod tests {
             assert!(b.position().coords.norm() < 0.01, "drift {} for {delta}", b.position().coords.norm());
             assert!(wrap_angle(b.theta - delta).abs() < 1e-9);
         }
+    }
+
+    /// Every step of `steps` from `start` lies in the model's normal usable area.
+    fn all_usable(start: &Stance, steps: &[Footstep], params: &WalkingParams) -> bool {
+        use crate::planner::StepModel;
+        let mut st = *start;
+        steps.iter().all(|s| {
+            let rel = st.foot(s.foot.other()).relative(&s.pose);
+            st.set(s.foot, s.pose);
+            params.is_usable_step(false, s.foot.other(), &rel)
+        })
+    }
+
+    #[test]
+    fn early_close_saves_the_short_step() {
+        let params = p();
+        let start = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+        // 0.36 m is two full steps and a short one of 0.02 m: closing early drops it.
+        let line = Line::new(Point2::new(0.36, 0.0), 0.0);
+        let ends = |early| WalkEnds { stop_at: f64::INFINITY, early };
+        let (mut full, mut short) = (vec![], vec![]);
+        let (mut a, mut b) = (start, start);
+        walk_until(&mut full, &mut a, &line, 0.0, Foot::Left, &params, ends(0.0));
+        walk_until(&mut short, &mut b, &line, 0.0, Foot::Left, &params, ends(0.5 * params.max_step_length));
+        assert!((a.body().x - 0.36).abs() < 1e-9);
+        assert_eq!(short.len() + 1, full.len());
+        assert!(0.36 - b.body().x < 0.5 * params.max_step_length);
+        assert!(all_usable(&start, &short, &params));
+        // Within the early distance from the start the stance does not move at all.
+        let mut c = start;
+        let mut none = vec![];
+        walk_until(&mut none, &mut c, &Line::new(Point2::new(0.02, 0.0), 0.0), 0.0, Foot::Left, &params, ends(0.05));
+        assert!(none.is_empty());
+    }
+
+    #[test]
+    fn drift_walk_side_steps_onto_the_target() {
+        let params = p();
+        let usable = |support: Foot, rel: &Pose2| {
+            use crate::planner::StepModel;
+            params.is_usable_step(false, support, rel)
+        };
+        for (x, y) in [(1.0, 0.2), (0.8, -0.3), (0.1, 0.25), (1.5, 0.02)] {
+            let start = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+            let mut st = start;
+            let mut steps = vec![];
+            let target = Point2::new(x, y);
+            assert!(drift_walk(&mut steps, &mut st, &target, &params, usable, f64::INFINITY, 40), "({x}, {y})");
+            assert!((st.body().position() - target).norm() < 1e-9, "ends at {:?}", st.body());
+            assert!(steps.iter().all(|s| s.kind == StepKind::Straight && s.pose.theta == 0.0));
+            assert!(all_usable(&start, &steps, &params), "({x}, {y})");
+            let closed = st.left.relative(&st.right);
+            assert!(closed.x.abs() < 1e-9 && (closed.y + params.stance_width).abs() < 1e-9);
+        }
+        // Behind, or more steps than allowed: no side-step, nothing pushed.
+        let mut st = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
+        let mut steps = vec![];
+        assert!(!drift_walk(&mut steps, &mut st, &Point2::new(-0.5, 0.2), &params, usable, f64::INFINITY, 40));
+        assert!(!drift_walk(&mut steps, &mut st, &Point2::new(2.0, 0.5), &params, usable, f64::INFINITY, 4));
+        assert!(steps.is_empty());
     }
 }
