@@ -21,9 +21,9 @@ use footplan::planner::{Plan, PlanOptions, PlannerKind, SearchMode, StepKind, pl
 use footplan::robot::Robot;
 use footplan::scene::Scene;
 
-/// Budget of the A* and greedy baselines: enough for A* to finish room20 (≈3.4 M states).
-const BASELINE_NODES: usize = 4_000_000;
-const BASELINE_MS: f64 = 60_000.0;
+/// Budget of the A* and greedy baselines: enough for A* to finish room20 (≈9 M states).
+const BASELINE_NODES: usize = 12_000_000;
+const BASELINE_MS: f64 = 180_000.0;
 
 /// One planner configuration of the comparison.
 #[derive(Clone)]
