@@ -258,79 +258,28 @@ impl CollisionWorld {
         let arm_half = p.arm_span / 2.0;
         let arm_lines = if arm_half > feet_half + 1e-9 { ((arm_half - feet_half) / spacing).ceil().max(1.0) as usize } else { 0 };
         let outer = feet_half.max(arm_half);
-        let gallery = [start - n * outer, start + dir - n * outer, start + dir + n * outer, start + n * outer];
-        // The edge BVH yields the few obstacle edges inside the gallery; nearest first, so the
-        // scan stops as soon as no remaining edge can be hit before the best hit so far.
+        // The gallery is scanned in pieces, nearest first: a long one (a leg toward a far goal)
+        // usually ends at its first piece's hit, and the BVH never visits the rest.
+        let piece = MESH_PIECE_STEPS * p.max_step_length;
+        let frame = MeshFrame { start, e, n, dir, len, lines, spacing, feet_half, arm_half, arm_lines };
         CANDIDATES.with(|cell| {
             let mut cand = cell.borrow_mut();
-            cand.clear();
-            for leaf in self.edge_bvh.leaves(|node| aabb_meets_rect(&node.aabb(), &gallery)) {
-                let seg = &self.edges[leaf as usize].seg;
-                let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y)
-                    .min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
-                cand.push((near, leaf));
-            }
-            cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut best: Option<MeshHit> = None;
-            for &(near, leaf) in cand.iter() {
-                if best.is_some_and(|h| near > h.distance) {
+            let mut c0 = 0.0;
+            while c0 < len {
+                let c1 = if len - c0 < 1.5 * piece { len } else { c0 + piece };
+                let (a, b) = (start + e * c0, start + e * c1);
+                let gallery = [a - n * outer, b - n * outer, b + n * outer, a + n * outer];
+                frame.scan(self, &gallery, &mut cand, &mut best);
+                if best.is_some_and(|h| h.distance <= c1) {
                     break;
                 }
-                let edge = &self.edges[leaf as usize];
-                let seg = &edge.seg;
-                let i = edge.obstacle as usize;
-                let tall = self.types[i] == ObstacleType::Tall;
-                let total = lines + if tall { 2 * arm_lines } else { 0 };
-                let offset_of = |line: usize| {
-                    if line < lines {
-                        -feet_half + spacing * line as f64
-                    } else {
-                        let k = (line - lines) / 2 + 1;
-                        let off = feet_half + (arm_half - feet_half) * k as f64 / arm_lines as f64;
-                        if (line - lines).is_multiple_of(2) { -off } else { off }
-                    }
-                };
-                // Along a straight edge the hit distance is linear in the line's offset, so the
-                // nearest hit is on one of the two outermost lines that reach the edge — unless
-                // the edge starts behind the gallery, where a middle line may hit first.
-                let (sa, sb) = (Point2::new(seg.a.x, seg.a.y), Point2::new(seg.b.x, seg.b.y));
-                let (la, lb) = ((sa - start).dot(&n), (sb - start).dot(&n));
-                let (lo, hi) = (la.min(lb) - 1e-9, la.max(lb) + 1e-9);
-                let behind = (sa - start).dot(&e).min((sb - start).dot(&e)) < 0.0;
-                let mut outer = [usize::MAX; 2];
-                if !behind {
-                    for line in 0..total {
-                        let o = offset_of(line);
-                        if o < lo || o > hi {
-                            continue;
-                        }
-                        if outer[0] == usize::MAX || o < offset_of(outer[0]) {
-                            outer[0] = line;
-                        }
-                        if outer[1] == usize::MAX || o > offset_of(outer[1]) {
-                            outer[1] = line;
-                        }
-                    }
-                }
-                for line in 0..total {
-                    if !behind && line != outer[0] && line != outer[1] {
-                        continue;
-                    }
-                    let offset = offset_of(line);
-                    let a = start + n * offset;
-                    let ray = Ray::new(pv(&a), PVec::new(dir.x, dir.y));
-                    let max_toi = best.map_or(1.0, |h| (h.distance / len).min(1.0));
-                    if let Some(toi) = edge.seg.cast_local_ray(&ray, max_toi, true) {
-                        let d = toi * len;
-                        if best.is_none_or(|h| d < h.distance || (d == h.distance && i < h.obstacle)) {
-                            best = Some(MeshHit { obstacle: i, edge: leaf as usize % 4, distance: d, point: a + dir * toi, line });
-                        }
-                    }
-                }
+                c0 = c1;
             }
             best
         })
     }
+
 
     /// The hindering obstacle of a leg, described as in section 5.2: the nearest mesh hit, the
     /// obstacle's near side (the edge hit), its far side (the edge facing most along the line of
@@ -506,6 +455,96 @@ impl CollisionWorld {
     pub fn arms_overlap(&self, left: &Pose2, right: &Pose2) -> Option<usize> {
         let arms = self.arm_box(left, right);
         self.first_overlap(&arms, |i| self.types[i] == ObstacleType::Tall)
+    }
+}
+
+/// How many longest steps of gallery [`CollisionWorld::mesh_first_hit`] scans at a time.
+const MESH_PIECE_STEPS: f64 = 12.0;
+
+/// The mesh lines of one gallery: where they start, their direction and lateral offsets.
+struct MeshFrame {
+    start: Point2<f64>,
+    e: Vector2<f64>,
+    n: Vector2<f64>,
+    dir: Vector2<f64>,
+    len: f64,
+    lines: usize,
+    spacing: f64,
+    feet_half: f64,
+    arm_half: f64,
+    arm_lines: usize,
+}
+
+impl MeshFrame {
+    /// Lateral offset of mesh line `line`: foot lines first, then arm lines alternating sides.
+    fn offset(&self, line: usize) -> f64 {
+        if line < self.lines {
+            -self.feet_half + self.spacing * line as f64
+        } else {
+            let k = (line - self.lines) / 2 + 1;
+            let off = self.feet_half + (self.arm_half - self.feet_half) * k as f64 / self.arm_lines as f64;
+            if (line - self.lines).is_multiple_of(2) { -off } else { off }
+        }
+    }
+
+    /// Casts the mesh lines against the obstacle edges inside `gallery` (part of the frame's
+    /// gallery), nearest first, improving `best`. The edge BVH yields the few edges inside;
+    /// the scan stops as soon as no remaining edge can be hit before the best hit so far.
+    fn scan(&self, world: &CollisionWorld, gallery: &[Point2<f64>; 4], cand: &mut Vec<(f64, u32)>, best: &mut Option<MeshHit>) {
+        let (start, e, n) = (self.start, self.e, self.n);
+        cand.clear();
+        for leaf in world.edge_bvh.leaves(|node| aabb_meets_rect(&node.aabb(), gallery)) {
+            let seg = &world.edges[leaf as usize].seg;
+            let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y).min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
+            cand.push((near, leaf));
+        }
+        cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for &(near, leaf) in cand.iter() {
+            if best.is_some_and(|h| near > h.distance) {
+                break;
+            }
+            let edge = &world.edges[leaf as usize];
+            let seg = &edge.seg;
+            let i = edge.obstacle as usize;
+            let tall = world.types[i] == ObstacleType::Tall;
+            let total = self.lines + if tall { 2 * self.arm_lines } else { 0 };
+            // Along a straight edge the hit distance is linear in the line's offset, so the
+            // nearest hit is on one of the two outermost lines that reach the edge — unless the
+            // edge starts behind the gallery, where a middle line may hit first.
+            let (sa, sb) = (Point2::new(seg.a.x, seg.a.y), Point2::new(seg.b.x, seg.b.y));
+            let (la, lb) = ((sa - start).dot(&n), (sb - start).dot(&n));
+            let (lo, hi) = (la.min(lb) - 1e-9, la.max(lb) + 1e-9);
+            let behind = (sa - start).dot(&e).min((sb - start).dot(&e)) < 0.0;
+            let mut outer = [usize::MAX; 2];
+            if !behind {
+                for line in 0..total {
+                    let o = self.offset(line);
+                    if o < lo || o > hi {
+                        continue;
+                    }
+                    if outer[0] == usize::MAX || o < self.offset(outer[0]) {
+                        outer[0] = line;
+                    }
+                    if outer[1] == usize::MAX || o > self.offset(outer[1]) {
+                        outer[1] = line;
+                    }
+                }
+            }
+            for line in 0..total {
+                if !behind && line != outer[0] && line != outer[1] {
+                    continue;
+                }
+                let a = start + n * self.offset(line);
+                let ray = Ray::new(pv(&a), PVec::new(self.dir.x, self.dir.y));
+                let max_toi = best.map_or(1.0, |h| (h.distance / self.len).min(1.0));
+                if let Some(toi) = seg.cast_local_ray(&ray, max_toi, true) {
+                    let d = toi * self.len;
+                    if best.is_none_or(|h| d < h.distance || (d == h.distance && i < h.obstacle)) {
+                        *best = Some(MeshHit { obstacle: i, edge: leaf as usize % 4, distance: d, point: a + self.dir * toi, line });
+                    }
+                }
+            }
+        }
     }
 }
 

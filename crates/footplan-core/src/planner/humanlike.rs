@@ -524,7 +524,7 @@ impl Search<'_> {
             // A tight pivot less than a step from where the robot stands dodges nothing: the
             // robot would turn on the spot beside the obstacle.
             let degenerate = self.roomy_everywhere || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
-            let roomy = self.pivots(&here, o, side, &target.point, true).filter(|r| degenerate && tight.is_none_or(|t| t.0 != r.0));
+            let roomy = if degenerate { self.pivots(&here, o, side, &target.point, true).filter(|r| tight.is_none_or(|t| t.0 != r.0)) } else { None };
             (side, [tight, roomy])
         });
         // The side whose way round is shorter goes first, so a good path bounds the search
