@@ -46,6 +46,10 @@ fn fixed_trip(room: &Scene, params: &footplan::robot::WalkingParams) -> Scene {
     panic!("no clear {TRIP_M} m trip found in the room");
 }
 
+/// The human-like planner stopped after this long: the anytime use, best plan found so far.
+const ANYTIME_MS: f64 = 20.0;
+const ANYTIME: &str = "humanlike 27 lines bnb, 20 ms budget";
+
 /// Budgets: the human-like planner and A* both stop here at the latest.
 const MAX_NODES: usize = 2_000_000;
 const TIMEOUT_MS: f64 = 20_000.0;
@@ -61,6 +65,10 @@ fn configs() -> Vec<(&'static str, PlanOptions)> {
                 timeout_ms: Some(TIMEOUT_MS),
                 ..PlanOptions::default()
             },
+        ),
+        (
+            ANYTIME,
+            PlanOptions { mesh_lines: 27, search: SearchMode::BranchAndBound, timeout_ms: Some(ANYTIME_MS), ..PlanOptions::default() },
         ),
         (
             "astar",
@@ -96,7 +104,9 @@ fn table(rows: &[Row]) -> String {
         md,
         "Two trips per room: *{CORNER}* (the path, and the obstacles in its way, grow with √n) and *{FIXED}* \
          (a {TRIP_M} m walk through the same room: the obstacles in the way stay about the same while the \
-         room fills up — the human-like planner's cost should not grow with n).\n"
+         room fills up — the human-like planner's cost should not grow with n). The row *{ANYTIME}* is the \
+         same search stopped after {ANYTIME_MS} ms: branch and bound is anytime, and this is the plan a \
+         controller with that budget gets.\n"
     );
     let _ = writeln!(md, "| trip | obstacles | room side m | generate ms | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | µs per node |");
     let _ = writeln!(md, "|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|");
@@ -187,6 +197,9 @@ fn scaling(c: &mut Criterion) {
     group.bench_function("random_room generate 20000", |b| b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params).expect("valid room")));
     for (n, scene) in &scenes {
         for (label, opts) in configs() {
+            if label == ANYTIME {
+                continue;
+            }
             let slow = rows.iter().any(|r| r.trip == FIXED && r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);
             if slow {
                 eprintln!("scaling/{label}/{n}: skipped in criterion (> 1.5 s a run; see the table)");
