@@ -237,3 +237,18 @@ fn regression_low_bar_box_and_tall_post_is_solved() {
         check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
     }
 }
+
+#[test]
+fn goal_beside_a_tall_post_is_approached_from_another_side() {
+    // From a 200-obstacle room: a low box in the way and a tall post just right of the goal.
+    // Arriving along the box's sides, the arms would hit the post; the goal is reached along
+    // a heading where they clear it.
+    let box_ = Obstacle::new(83, [[2.6061, -0.199], [2.6474, -0.0354], [2.1808, 0.0825], [2.1394, -0.0811]], 0.31).expect("box");
+    let post = Obstacle::new(157, [[3.2979, -0.2446], [3.1471, -0.0709], [2.9717, -0.2231], [3.1225, -0.3969]], 0.97).expect("post");
+    let s = scene((3.0, 0.0), vec![box_, post]);
+    for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
+        let p = plan(&s, robot(), &opts(search)).expect("plans");
+        assert!(p.found, "{search:?}: {:?}", p.status);
+        check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+    }
+}

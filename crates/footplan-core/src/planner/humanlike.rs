@@ -579,9 +579,56 @@ impl Search<'_> {
                 }
             }
         }
+        if target.is_goal {
+            self.approach_goal(from, o, &target, h, bound, depth);
+        }
         if let Some(c) = self.step_over(from, o, &target, h) {
             let c_hist = self.nodes[c as usize].hist;
             self.reach(c, target, c_hist, bound, depth + 1);
+        }
+    }
+
+    /// An obstacle beside the goal may block the stance there for the heading the robot
+    /// arrives with, but not for others: a person would then come in from another side. When
+    /// the goal has no heading of its own and `o` is within reach of its stance, the goal is
+    /// also approached along the clear headings nearest the current bearing on either side,
+    /// through a point two steps short of it.
+    fn approach_goal(&mut self, from: u32, o: usize, target: &Target, hist: u32, bound: Bound, depth: u32) {
+        const HEADINGS: usize = 32;
+        let p = self.p;
+        if self.goal_theta.is_some()
+            || distance_to_outline(&self.goal, &self.world.obstacles()[o].corners) > p.arm_half_diagonal() + p.foot_length + self.opts.clearance
+        {
+            return;
+        }
+        let here = self.nodes[from as usize].stance.body();
+        let bearing = bearing(&here.position(), &self.goal);
+        // The clear heading nearest the bearing turning left, and turning right.
+        let mut nearest: [Option<(f64, usize)>; 2] = [None, None];
+        for k in 0..HEADINGS {
+            let psi = k as f64 * std::f64::consts::TAU / HEADINGS as f64;
+            let st = Stance::from_body(&Pose2::new(self.goal.x, self.goal.y, psi), p.stance_width);
+            if self.world.sole_overlap(&st.left).is_some() || self.world.sole_overlap(&st.right).is_some() || self.world.arms_overlap(&st.left, &st.right).is_some() {
+                continue;
+            }
+            let d = wrap_angle(psi - bearing);
+            let slot = &mut nearest[usize::from(d < 0.0)];
+            if slot.is_none_or(|(best, _)| d.abs() < best) {
+                *slot = Some((d.abs(), k));
+            }
+        }
+        for (k, (_, idx)) in nearest.into_iter().flatten().enumerate() {
+            if k == 1 && nearest[0].is_some_and(|(_, i)| i == idx) {
+                continue;
+            }
+            let psi = idx as f64 * std::f64::consts::TAU / HEADINGS as f64;
+            let point = self.goal - Vector2::new(psi.cos(), psi.sin()) * (2.0 * p.max_step_length);
+            let key = PivotKey { obstacle: o as u32, side: 4, corner: idx as u8, target: target.id };
+            let Some(a) = self.reach_best(from, point, target, hist, depth, key) else { continue };
+            let a_hist = self.nodes[a as usize].hist;
+            let a_stance = self.nodes[a as usize].stance;
+            let verdict = self.evaluate(&a_stance, *target);
+            self.handle(a, *target, a_hist, bound, depth + 1, verdict);
         }
     }
 

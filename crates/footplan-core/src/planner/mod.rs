@@ -127,8 +127,9 @@ pub struct PlanOptions {
     pub clearance: f64,
     /// How close the final body centre must be to the goal, metres.
     pub goal_tolerance: f64,
-    /// After the search, walk the best path again heading for the farthest waypoint in clear
-    /// view (human-like look-ahead); off reproduces the chapter's paths exactly.
+    /// After the search, walk the best path again, heading straight for later waypoints in
+    /// clear view where that is cheaper (human-like look-ahead); off, the plan is the tree's
+    /// best path as the search found it.
     pub shortcut: bool,
     /// Keep only the cheapest of the alternatives that reach the same pivot (same corner,
     /// side and target) anywhere in the tree — section 5.6 applied globally. Off, only
