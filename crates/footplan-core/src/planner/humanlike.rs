@@ -26,7 +26,8 @@ const MAX_DEPTH: u32 = 192;
 /// Most alternatives reported in `Plan::paths` (all are counted in the stats).
 const MAX_REPORTED_PATHS: usize = 4096;
 /// A leg to a pivot that would end on a step shorter than this fraction of the longest step
-/// closes the stance where it is instead: the pivot is a berth around a corner, not a mark.
+/// closes the stance where it is instead: the pivot is a berth around a corner, not a mark
+/// (first search; see `plan`).
 const EARLY_CLOSE: f64 = 0.5;
 /// How many waypoints ahead the shortcut pass looks from each waypoint.
 const SHORTCUT_WINDOW: usize = 8;
@@ -248,6 +249,9 @@ struct Search<'a> {
     started: Instant,
     /// Try the roomy berth of every corner, not only where the tight one is degenerate.
     roomy_everywhere: bool,
+    /// Fraction of a step short of a pivot within which a leg closes the stance (`EARLY_CLOSE`
+    /// in the first search, 0 in the later ones).
+    early_close: f64,
     /// Footsteps of the trees of earlier, narrower searches (reported in the statistics).
     earlier_steps: usize,
 }
@@ -281,20 +285,24 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         budget_hit: false,
         started,
         roomy_everywhere: false,
+        early_close: EARLY_CLOSE,
         earlier_steps: 0,
     };
     let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
-    // A roomy berth is tried where the tight one is degenerate (see `overcome`); when that
-    // finds no way at all, the search runs again with roomy berths everywhere.
-    for widen in [false, true] {
-        if widen {
+    // The first search closes legs early at pivots and tries a roomy berth only where the
+    // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
+    // alternatives, shape the tree; when it holds no way at all, the search runs again with
+    // pivots reached exactly, then also with roomy berths everywhere.
+    for (k, (early, roomy)) in [(EARLY_CLOSE, false), (0.0, false), (0.0, true)].into_iter().enumerate() {
+        if k > 0 {
             if s.best.is_some() || s.budget_hit {
                 break;
             }
             s.earlier_steps += s.steps.len();
             s.restart();
         }
-        s.roomy_everywhere = widen;
+        s.early_close = early;
+        s.roomy_everywhere = roomy;
         s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
         s.reach(0, goal, NONE, Bound::Global, 0);
     }
@@ -307,8 +315,11 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
 }
 
 impl Search<'_> {
-    /// Clears the tree for another search; the leg memo stays valid.
+    /// Clears the tree for another search. The legs change with `early_close`, so the memo
+    /// goes too.
     fn restart(&mut self) {
+        self.leg_memo.clear();
+        self.memo_steps.clear();
         self.nodes.clear();
         self.steps.clear();
         self.hist.clear();
@@ -487,7 +498,7 @@ impl Search<'_> {
         let mark = self.arrivals.len();
         self.groups.push((pivot, NONE));
         let g = self.groups.len() - 1;
-        self.reach(from, Target::via(pivot, key.id(), then, EARLY_CLOSE * self.p.max_step_length), hist, Bound::Group(g), depth + 1);
+        self.reach(from, Target::via(pivot, key.id(), then, self.early_close * self.p.max_step_length), hist, Bound::Group(g), depth + 1);
         self.groups.pop();
         let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
         self.arrivals.truncate(mark);
@@ -894,7 +905,7 @@ impl Search<'_> {
             self.budget_hit = true;
             return Err(LegFail::NotApplicable);
         }
-        let early = if target.is_goal { 0.0 } else { EARLY_CLOSE * p.max_step_length };
+        let early = if target.is_goal { 0.0 } else { self.early_close * p.max_step_length };
         steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, steps::WalkEnds { stop_at, early });
         if hit.is_none()
             && target.is_goal
