@@ -412,6 +412,8 @@ impl Search<'_> {
         // re-walking the tree's legs): a leg depends only on where it starts and ends.
         let key = LegKey::new(stance, &target);
         if let Some(&(verdict, lo, hi)) = self.leg_memo.get(&key) {
+            // Reused footsteps still count against the node budget: they enter the tree.
+            self.generated += (hi - lo) as usize;
             self.scratch.clear();
             self.scratch.extend_from_slice(&self.memo_steps[lo as usize..hi as usize]);
             return verdict;
@@ -528,8 +530,8 @@ impl Search<'_> {
         }
         let h = self.push_hist(hist, o);
         let here = self.nodes[from as usize].stance.body();
-        // Each side has a tight berth (`d` at its smallest) and, where that leaves no room to
-        // turn, a roomy one; both are tried, the roomy reusing what it shares with the tight.
+        // Each side has a tight berth (`d` at its smallest) and, where that is degenerate, a
+        // roomy one (grown until there is room to turn); the roomy reuses what it shares.
         let sides = [Side::Right, Side::Left].map(|side| {
             let tight = self.pivots(&here, o, side, &target.point, false);
             // A tight pivot less than a step from where the robot stands dodges nothing: the
