@@ -833,6 +833,29 @@ impl Search<'_> {
         clear
     }
 
+    /// Ends the search instead of generating a leg of `planned` footsteps that the node budget
+    /// cannot hold (a goal kilometres away), rather than filling memory with them.
+    fn reserve(&mut self, planned: f64) -> Result<(), LegFail> {
+        if let Some(max) = self.opts.max_nodes
+            && self.generated as f64 + planned > max as f64
+        {
+            self.budget_hit = true;
+            return Err(LegFail::NotApplicable);
+        }
+        Ok(())
+    }
+
+    /// At the goal, turns in place to its heading, if it has one.
+    fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), LegFail> {
+        if let Some(theta) = self.goal_theta {
+            steps::turn_in_place(&mut self.scratch, st, theta, &self.p);
+            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
+                return Err(LegFail::GoalDrift);
+            }
+        }
+        Ok(())
+    }
+
     /// The leg as a side-stepping walk, when the target is off the heading by less than a
     /// twist and side-stepping costs no more than turning would.
     fn drift_leg(&mut self, stance: &Stance, target: Target) -> Result<Leg, LegFail> {
@@ -853,13 +876,7 @@ impl Search<'_> {
         }
         let hit = None;
         let stop_at = f64::INFINITY;
-        let planned = dist / p.max_step_length * 2.0 + 4.0;
-        if let Some(max) = self.opts.max_nodes
-            && self.generated as f64 + planned > max as f64
-        {
-            self.budget_hit = true;
-            return Err(LegFail::NotApplicable);
-        }
+        self.reserve(dist / p.max_step_length * 2.0 + 4.0)?;
         // Turning on-walk costs an extended step's premium on a walk of ⌈dist/step⌉ + 1 steps.
         let max_steps = (dist / p.max_step_length).ceil() as usize + 3;
         let mut st = *stance;
@@ -868,14 +885,8 @@ impl Search<'_> {
         if !steps::drift_walk(&mut self.scratch, &mut st, &target.point, &p, usable, stop_at, max_steps) {
             return Err(LegFail::NotApplicable);
         }
-        if hit.is_none()
-            && target.is_goal
-            && let Some(theta) = self.goal_theta
-        {
-            steps::turn_in_place(&mut self.scratch, &mut st, theta, &p);
-            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
-                return Err(LegFail::GoalDrift);
-            }
+        if hit.is_none() && target.is_goal {
+            self.face_goal_heading(&mut st)?;
         }
         Ok(Leg { from, turned: 0, hit })
     }
@@ -898,25 +909,11 @@ impl Search<'_> {
         let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
         // A blocked leg is only checked up to a sole's length past the hit: generate no more.
         let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
-        // A leg longer than the node budget allows (a goal kilometres away) ends the search
-        // instead of filling memory with footsteps.
-        let planned = (stop_at.min(0.0) - u_start) / p.max_step_length + 4.0;
-        if let Some(max) = self.opts.max_nodes
-            && self.generated as f64 + planned > max as f64
-        {
-            self.budget_hit = true;
-            return Err(LegFail::NotApplicable);
-        }
+        self.reserve((stop_at.min(0.0) - u_start) / p.max_step_length + 4.0)?;
         let early = if target.is_goal { 0.0 } else { self.early_close * p.max_step_length };
         steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, steps::WalkEnds { stop_at, early });
-        if hit.is_none()
-            && target.is_goal
-            && let Some(theta) = self.goal_theta
-        {
-            steps::turn_in_place(&mut self.scratch, &mut st, theta, &p);
-            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
-                return Err(LegFail::GoalDrift);
-            }
+        if hit.is_none() && target.is_goal {
+            self.face_goal_heading(&mut st)?;
         }
         Ok(Leg { from, turned, hit })
     }
