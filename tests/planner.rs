@@ -150,6 +150,32 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Robots other than the bundled one: every plan is checked against that robot's own
+    /// stepping areas, and the steps are labelled as the baseline labels them.
+    #[test]
+    fn other_robots_plan_valid_paths(
+        obs in prop::collection::vec(arb_obstacle(), 0..9),
+        gx in 1.0f64..4.0, gy in -1.5f64..1.5, theta in -3.1f64..3.1, goal_theta in prop::option::of(-3.1f64..3.1),
+    ) {
+        let obstacles: Vec<Obstacle> = obs.iter().enumerate()
+            .map(|(i, &(x, y, l, w, r, h))| rect(i as u32 + 1, x, y, l, w, r, h)).collect();
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, goal_theta), obstacles).expect("scene");
+        for (name, r) in common::other_robots() {
+            let model = footplan::planner::RobotStepModel::new(r).expect("walking parameters");
+            let params = r.walking_params().expect("params");
+            if s.validate_for(&params).is_err() {
+                continue;
+            }
+            let p = plan(&s, r, &PlanOptions { max_nodes: Some(400_000), ..PlanOptions::default() }).expect("plans");
+            check_plan(&p, &s, &model, 0.02).map_err(|e| TestCaseError::fail(format!("{name}: {e}")))?;
+            kinds_as_the_baseline_counts_them(&p).map_err(|e| TestCaseError::fail(format!("{name}: {e}")))?;
+        }
+    }
+}
+
 #[test]
 fn far_goal_ends_on_the_budget_not_in_memory() {
     let s = scene((900_000.0, 0.0), vec![]);

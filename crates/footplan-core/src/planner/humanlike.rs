@@ -762,11 +762,15 @@ impl Search<'_> {
                     if let Some(h) = steps::tangent_heading(&beside.position(), first.other(), target, r) {
                         let follow = Pose2::new(beside.x, beside.y, h);
                         let line = Line::new(*target, h);
-                        let next = line.foot_at(first, line.u(&follow) + p.max_step_length, r);
+                        // The walk then moves the first foot onto the line: a full step, a
+                        // shortened one, or a closing one beside the second.
+                        let u = line.u(&follow);
+                        let nexts = [u + p.max_step_length, 0.0f64.max(u), u].map(|v| line.foot_at(first, v.min(u + p.max_step_length), r));
                         if wrap_angle(h - mid).abs() <= p.max_twist
+                            && line.u(&lead) < u - steps::EPS
                             && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
                             && self.model.is_usable_step(false, first, &lead.relative(&follow))
-                            && self.model.is_usable_step(false, first.other(), &follow.relative(&next))
+                            && nexts.iter().all(|n| self.model.is_usable_step(false, first.other(), &follow.relative(n)))
                         {
                             steps::push(&mut self.scratch, st, first, lead, StepKind::Extended, p.normal_swing_height);
                             steps::push(&mut self.scratch, st, first.other(), follow, StepKind::Extended, p.normal_swing_height);
