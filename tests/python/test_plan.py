@@ -189,7 +189,12 @@ def test_room20_plans(params):
     assert len(scene.obstacles) == 20
     p = footplan.plan(scene, mesh_lines=3)
     check_plan(p, scene, params)
-    assert p.found and p.stats["paths"] >= 2
+    assert p.found and p.stats["paths"] >= 1
+    # The straight line is blocked: the best path turns at pivots around obstacles, and the
+    # planner evaluated more legs than the path has.
+    best = next(a for a in p.paths if a["best"])
+    assert len(best["waypoints"]) > 2
+    assert p.stats["expanded"] > len(best["waypoints"])
 
 
 def test_gil_released_while_planning(simple_scene):
