@@ -278,3 +278,26 @@ fn goal_beside_a_tall_post_is_approached_from_another_side() {
         check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
     }
 }
+
+#[test]
+fn a_goal_slightly_off_the_heading_is_reached_by_side_stepping() {
+    // 0.2 m to the left over 1.5 m: well inside a twist of the heading.
+    let s = scene((1.5, 0.2), vec![]);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+    assert!(p.footsteps[2..].iter().all(|f| f.kind == StepKind::Straight && f.pose.theta == 0.0), "{:?}", p.footsteps);
+}
+
+#[test]
+fn a_turn_of_up_to_two_twists_is_made_on_walk() {
+    // The goal 0.8 rad to the left: two extended steps, each foot twisting half of it, and no
+    // turning on the spot.
+    let s = scene((2.0 * 0.8f64.cos(), 2.0 * 0.8f64.sin()), vec![]);
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    check_plan(&p, &s, robot_model(), 0.02).expect("invariants");
+    let kinds: Vec<StepKind> = p.footsteps[2..].iter().map(|f| f.kind).collect();
+    assert_eq!(&kinds[..2], &[StepKind::Extended, StepKind::Extended], "{kinds:?}");
+    assert!(kinds[2..].iter().all(|k| *k == StepKind::Straight), "{kinds:?}");
+}

@@ -326,32 +326,28 @@ pub(crate) fn drift_walk(
     let other = drift.other();
     let s = p.max_step_length;
     let m_min = ((y.abs() / p.lateral_range.max(1e-6)).ceil() as usize).max(1);
-    // The fewest drifting steps whose forward reach (the disc of the step length) covers the
-    // way; the model's stepping area may then shrink them a little, never more.
-    let Some((m, out, disc)) = (m_min..=max_steps / 2).find_map(|m| {
-        let out = y.abs() / m as f64;
-        let a = (s * s - out * out).max(0.0).sqrt();
-        (m as f64 * a + (m - 1) as f64 * s >= x - 1e-12).then_some((m, out, a))
-    }) else {
-        return false;
-    };
+    // The fewest drifting steps that cover the way: forward reach from the disc of the step
+    // length, shrunk while the model's stepping area says otherwise, then more steps.
     let mut fit = None;
-    let mut a_max = disc;
-    for _ in 0..3 {
-        let capacity = m as f64 * a_max + (m - 1) as f64 * s;
-        if capacity < x - 1e-12 {
-            break;
+    'counts: for m in m_min..=max_steps / 2 {
+        let out = y.abs() / m as f64;
+        let mut a_max = (s * s - out * out).max(0.0).sqrt();
+        for _ in 0..3 {
+            let capacity = m as f64 * a_max + (m - 1) as f64 * s;
+            if capacity < x - 1e-12 {
+                continue 'counts;
+            }
+            let k = if capacity > 0.0 { x / capacity } else { 0.0 };
+            if usable(other, &Pose2::new(k * a_max, drift.side() * (w + out), 0.0))
+                && (m == 1 || usable(drift, &Pose2::new(k * s, other.side() * w, 0.0)))
+            {
+                fit = Some((m, out, k * a_max, k * s));
+                break 'counts;
+            }
+            a_max *= 0.85;
         }
-        let k = if capacity > 0.0 { x / capacity } else { 0.0 };
-        if usable(other, &Pose2::new(k * a_max, drift.side() * (w + out), 0.0))
-            && (m == 1 || usable(drift, &Pose2::new(k * s, other.side() * w, 0.0)))
-        {
-            fit = Some((k * a_max, k * s));
-            break;
-        }
-        a_max *= 0.85;
     }
-    let Some((a, b)) = fit else { return false };
+    let Some((m, out, a, b)) = fit else { return false };
     let e = d / d.norm();
     let origin = body.position();
     for j in 1..=m {
