@@ -202,7 +202,9 @@ struct Leg {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 struct PivotKey {
     obstacle: u32,
+    /// 0 right, 1 left, plus 2 for the roomy berth; 4 for an approach to the goal.
     side: u8,
+    /// Index along the pivot chain (the heading index for a goal approach).
     corner: u8,
     target: u64,
 }
