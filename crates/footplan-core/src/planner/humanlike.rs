@@ -1180,6 +1180,10 @@ impl Search<'_> {
             tree_way.push(w);
         }
         for i in 0..k - 1 {
+            // The time budget covers the whole call: past it, the tree's own path stands.
+            if self.opts.timeout_ms.is_some_and(|t| self.started.elapsed().as_secs_f64() * 1e3 > t) {
+                return None;
+            }
             // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
             // leg is the tree's); another arrival may head for any later waypoint.
             let sources: [(bool, Option<Way>); 2] = [(true, None), (false, other[i].clone())];
