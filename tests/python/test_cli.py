@@ -174,3 +174,20 @@ def test_main_in_process(scene_file, capsys):
     assert main(["plan", str(scene_file), "--mesh-lines", "4"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("footplan: error: ") and err.count("\n") == 1 and "mesh_lines" in err
+
+
+def test_closed_pipe_is_not_an_error(scene_file, capsys, monkeypatch):
+    # `footplan plan ... | head`: the reader closes the pipe early. No error line, the
+    # conventional SIGPIPE status.
+    from footplan import cli
+
+    class ClosedPipe:
+        def write(self, _text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def flush(self):
+            raise BrokenPipeError(32, "Broken pipe")
+
+    monkeypatch.setattr(sys, "stdout", ClosedPipe())
+    assert cli.main(["plan", str(scene_file), "--json"]) == 141
+    assert capsys.readouterr().err == ""

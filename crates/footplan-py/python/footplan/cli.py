@@ -5,12 +5,14 @@ JSON with ``--json``); ``footplan area`` analyses the robot's stepping area. ``-
 draws the result.
 
 Exit status: 0 when a plan was found (or the area was computed), 1 when the planner found
-no plan, 2 on invalid input, with exactly one line ``footplan: error: <message>`` on stderr.
+no plan, 2 on invalid input, with exactly one line ``footplan: error: <message>`` on stderr;
+141, silently, when whatever reads the output closes it early (``footplan plan ... | head``).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import List, NoReturn, Optional, Sequence
 
@@ -151,15 +153,29 @@ def _one_line(message: object) -> str:
     return text or type(message).__name__
 
 
+def _silence_stdout() -> None:
+    """Points stdout at /dev/null so that flushing it at exit does not fail again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
     arguments: List[str] = list(sys.argv[1:] if argv is None else argv)
     try:
         args = parser.parse_args(arguments)
-        if args.command == "plan":
-            return _cmd_plan(args)
-        return _cmd_area(args)
+        status = _cmd_plan(args) if args.command == "plan" else _cmd_area(args)
+        # A reader that went away is noticed here, not at interpreter exit.
+        sys.stdout.flush()
+        return status
+    except BrokenPipeError:
+        # `footplan plan ... | head`: the reader has all it wanted; nothing to report.
+        _silence_stdout()
+        return 141
     except _UsageError as e:
         message = _one_line(e)
     except OSError as e:  # unreadable or unwritable files
