@@ -609,7 +609,8 @@ impl Search<'_> {
     /// also approached along the clear headings nearest the current bearing on either side,
     /// through a point two steps short of it.
     fn approach_goal(&mut self, from: u32, o: usize, target: &Target, hist: u32, bound: Bound, depth: u32) {
-        const HEADINGS: usize = 32;
+        // The headings the scene's validation tries for a goal without one.
+        const HEADINGS: usize = crate::scene::GOAL_HEADINGS;
         let p = self.p;
         if self.goal_theta.is_some()
             || distance_to_outline(&self.goal, &self.world.obstacles()[o].corners) > p.arm_half_diagonal() + p.foot_length + self.opts.clearance
@@ -767,7 +768,7 @@ impl Search<'_> {
                         // The walk then moves the first foot onto the line: a full step, a
                         // shortened one, or a closing one beside the second.
                         let u = line.u(&follow);
-                        let nexts = [u + p.max_step_length, 0.0f64.max(u), u].map(|v| line.foot_at(first, v.min(u + p.max_step_length), r));
+                        let nexts = [u + p.max_step_length, 0.0f64.clamp(u, u + p.max_step_length), u].map(|v| line.foot_at(first, v, r));
                         if wrap_angle(h - mid).abs() <= p.max_twist
                             && line.u(&lead) < u - steps::EPS
                             && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
@@ -1146,39 +1147,24 @@ impl Search<'_> {
     /// to every waypoint (a shortest path over the waypoints, the tree's own legs included).
     /// Returns the footsteps, cost and waypoints when that is cheaper, else `None`.
     fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
-        /// One way to stand at a waypoint: where, at what cost, by which steps and waypoints.
-        #[derive(Clone)]
+        /// One way to stand at a waypoint other than the tree's own: where, at what cost, and
+        /// how — the tree's path up to waypoint `left`, then `steps` through `waypoints`.
         struct Way {
             stance: Stance,
             cost: u32,
+            left: usize,
             steps: Vec<Footstep>,
             waypoints: Vec<[f64; 2]>,
         }
         let ids = self.chain(best);
         let k = ids.len();
-        let original = self.nodes[best as usize].cost;
         let body = |st: &Stance| {
             let b = st.body();
             [b.x, b.y]
         };
-        // Per waypoint: the tree's own arrival (whose next leg may be a step-over only the
-        // tree can replay) and the cheapest arrival by any other way.
-        let tree: Vec<Way> = ids
-            .iter()
-            .scan(Vec::new(), |steps: &mut Vec<Footstep>, &id| {
-                let n = self.nodes[id as usize];
-                steps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
-                Some(Way { stance: n.stance, cost: n.cost, steps: steps.clone(), waypoints: Vec::new() })
-            })
-            .collect();
-        let mut other: Vec<Option<Way>> = vec![None; k];
-        let mut tree_way: Vec<Vec<[f64; 2]>> = Vec::with_capacity(k);
-        tree_way.push(vec![body(&tree[0].stance)]);
-        for i in 1..k {
-            let mut w = tree_way[i - 1].clone();
-            w.push(body(&tree[i].stance));
-            tree_way.push(w);
-        }
+        // Per waypoint: the tree's own arrival (node `ids[i]`, whose next leg may be a
+        // step-over only the tree can replay) and the cheapest arrival by any other way.
+        let mut other: Vec<Option<Way>> = (0..k).map(|_| None).collect();
         for i in 0..k - 1 {
             // The time budget covers the whole call: past it, the tree's own path stands.
             if self.opts.timeout_ms.is_some_and(|t| self.started.elapsed().as_secs_f64() * 1e3 > t) {
@@ -1186,13 +1172,9 @@ impl Search<'_> {
             }
             // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
             // leg is the tree's); another arrival may head for any later waypoint.
-            let sources: [(bool, Option<Way>); 2] = [(true, None), (false, other[i].clone())];
-            for (is_tree, way) in sources {
-                let (stance, cost, first) = match (&way, is_tree) {
-                    (_, true) => (tree[i].stance, tree[i].cost, i + 2),
-                    (Some(w), false) => (w.stance, w.cost, i + 1),
-                    (None, false) => continue,
-                };
+            let node = self.nodes[ids[i] as usize];
+            let sources = [Some((node.stance, node.cost, i + 2, false)), other[i].as_ref().map(|w| (w.stance, w.cost, i + 1, true))];
+            for (stance, cost, first, via_other) in sources.into_iter().flatten() {
                 for j in first..k.min(i + 1 + SHORTCUT_WINDOW) {
                     let goal = j == k - 1;
                     let point = if goal { self.goal } else { self.nodes[ids[j] as usize].stance.body().position() };
@@ -1205,25 +1187,35 @@ impl Search<'_> {
                         st.set(f.foot, f.pose);
                         c += f.cost;
                     }
-                    let better = other[j].as_ref().is_none_or(|o| c < o.cost) && c < tree[j].cost;
+                    let better = other[j].as_ref().is_none_or(|o| c < o.cost) && c < self.nodes[ids[j] as usize].cost;
                     if better {
-                        let (mut steps, mut waypoints) = match &way {
-                            Some(w) => (w.steps.clone(), w.waypoints.clone()),
-                            None => (tree[i].steps.clone(), tree_way[i].clone()),
+                        let (left, mut steps, mut waypoints) = match other[i].as_ref().filter(|_| via_other) {
+                            Some(w) => (w.left, w.steps.clone(), w.waypoints.clone()),
+                            None => (i, Vec::new(), Vec::new()),
                         };
                         steps.extend_from_slice(&self.scratch);
                         waypoints.push(body(&st));
-                        other[j] = Some(Way { stance: st, cost: c, steps, waypoints });
+                        other[j] = Some(Way { stance: st, cost: c, left, steps, waypoints });
                     }
                 }
             }
             // Another arrival no cheaper than the tree's own is of no use.
-            if other[i + 1].as_ref().is_some_and(|o| o.cost >= tree[i + 1].cost) {
+            if other[i + 1].as_ref().is_some_and(|o| o.cost >= self.nodes[ids[i + 1] as usize].cost) {
                 other[i + 1] = None;
             }
         }
         let done = other[k - 1].take()?;
-        (done.cost < original).then_some((done.steps, done.cost, done.waypoints))
+        // The tree's path up to where the way left it, then the way.
+        let mut steps = Vec::new();
+        let mut waypoints = Vec::new();
+        for &id in &ids[..=done.left] {
+            let n = self.nodes[id as usize];
+            steps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+            waypoints.push(body(&n.stance));
+        }
+        steps.extend(done.steps);
+        waypoints.extend(done.waypoints);
+        (done.cost < self.nodes[best as usize].cost).then_some((steps, done.cost, waypoints))
     }
 
     fn finish(self, scene: &Scene, start: Stance, started: Instant, shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>) -> Plan {
