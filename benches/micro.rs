@@ -126,7 +126,11 @@ fn micro(c: &mut Criterion) {
     let _ = writeln!(md, "| operation | time per call |");
     let _ = writeln!(md, "|---|---:|");
     let _ = writeln!(md, "| `CollisionWorld::mesh_first_hit`, 27 lines, 2,000 obstacles | {} |", fmt_ns(mesh_ns));
-    let _ = writeln!(md, "| `CollisionWorld::mesh_first_hit`, 27 lines, 5 m gallery, 2,000 obstacles | {} |", fmt_ns(long_ns));
+    let _ = writeln!(
+        md,
+        "| `CollisionWorld::mesh_first_hit`, 27 lines, 5 m gallery, 2,000 obstacles | {} |",
+        fmt_ns(long_ns)
+    );
     let _ = writeln!(md, "| `CollisionWorld::sole_overlap`, 2,000 obstacles | {} |", fmt_ns(sole_ns));
     let _ = writeln!(md, "| `CollisionWorld::new`, 2,000 obstacles (8,000 edges) | {} |", fmt_ns(build_ns));
     let _ = writeln!(
@@ -169,7 +173,9 @@ fn micro(c: &mut Criterion) {
     });
     group.bench_function("plan humanlike 3 obstacles", |b| b.iter(|| plan(black_box(&small), &robot, &opts)));
     group.sample_size(20);
-    group.bench_function("CollisionWorld::new 2000 obstacles", |b| b.iter(|| CollisionWorld::new(black_box(&room), &params)));
+    group.bench_function("CollisionWorld::new 2000 obstacles", |b| {
+        b.iter(|| CollisionWorld::new(black_box(&room), &params))
+    });
     group.finish();
 }
 

@@ -125,7 +125,10 @@ fn table(rows: &[Row]) -> String {
         thousands(BASELINE_NODES),
         BASELINE_MS / 1e3
     );
-    let _ = writeln!(md, "| scene | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | chapter / Kuffner |");
+    let _ = writeln!(
+        md,
+        "| scene | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | chapter / Kuffner |"
+    );
     let _ = writeln!(md, "|---|---|---|---:|---:|---:|---:|---:|---:|---|");
     for r in rows {
         let s = &r.plan.stats;
@@ -159,7 +162,10 @@ fn table(rows: &[Row]) -> String {
          cost ratio = human-like cost / A* cost. When A* ran out of budget its time and nodes are lower \
          bounds and there is no cost to compare.\n"
     );
-    let _ = writeln!(md, "| scene | human-like config | HL ms | A* ms | A* status | speed-up | node ratio | cost ratio | ≥20× faster | ≥100× fewer nodes | cost ≤1.25× |");
+    let _ = writeln!(
+        md,
+        "| scene | human-like config | HL ms | A* ms | A* status | speed-up | node ratio | cost ratio | ≥20× faster | ≥100× fewer nodes | cost ≤1.25× |"
+    );
     let _ = writeln!(md, "|---|---|---:|---:|---|---:|---:|---:|---|---|---|");
     let mut all_met = [true; 3];
     let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene.as_str()).collect();

@@ -68,11 +68,21 @@ fn configs() -> Vec<(&'static str, PlanOptions)> {
         ),
         (
             ANYTIME,
-            PlanOptions { mesh_lines: 27, search: SearchMode::BranchAndBound, timeout_ms: Some(ANYTIME_MS), ..PlanOptions::default() },
+            PlanOptions {
+                mesh_lines: 27,
+                search: SearchMode::BranchAndBound,
+                timeout_ms: Some(ANYTIME_MS),
+                ..PlanOptions::default()
+            },
         ),
         (
             "astar",
-            PlanOptions { planner: PlannerKind::AStar, max_nodes: Some(MAX_NODES), timeout_ms: Some(TIMEOUT_MS), ..PlanOptions::default() },
+            PlanOptions {
+                planner: PlannerKind::AStar,
+                max_nodes: Some(MAX_NODES),
+                timeout_ms: Some(TIMEOUT_MS),
+                ..PlanOptions::default()
+            },
         ),
     ]
 }
@@ -108,7 +118,10 @@ fn table(rows: &[Row]) -> String {
          same search stopped after {ANYTIME_MS} ms: branch and bound is anytime, and this is the plan a \
          controller with that budget gets.\n"
     );
-    let _ = writeln!(md, "| trip | obstacles | room side m | generate ms | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | µs per node |");
+    let _ = writeln!(
+        md,
+        "| trip | obstacles | room side m | generate ms | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | µs per node |"
+    );
     let _ = writeln!(md, "|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|");
     for r in rows {
         let s = &r.plan.stats;
@@ -133,7 +146,8 @@ fn table(rows: &[Row]) -> String {
         );
     }
     let _ = writeln!(md, "\n### Human-like vs A* by obstacle count\n");
-    let _ = writeln!(md, "| trip | obstacles | speed-up (A* ms / HL ms) | node ratio (A* / HL) | cost ratio (HL / A*) |");
+    let _ =
+        writeln!(md, "| trip | obstacles | speed-up (A* ms / HL ms) | node ratio (A* / HL) | cost ratio (HL / A*) |");
     let _ = writeln!(md, "|---|---:|---:|---:|---:|");
     for (trip, n) in [CORNER, FIXED].into_iter().flat_map(|t| COUNTS.map(|n| (t, n))) {
         let h = rows.iter().find(|r| r.trip == trip && r.obstacles == n && r.config.starts_with("humanlike"));
@@ -177,7 +191,16 @@ fn scaling(c: &mut Criterion) {
                     median_ms,
                     p.cost
                 );
-                rows.push(Row { trip, obstacles: n, side: room_side(n, DENSITY), gen_ms, config: label, plan: p, median_ms, runs });
+                rows.push(Row {
+                    trip,
+                    obstacles: n,
+                    side: room_side(n, DENSITY),
+                    gen_ms,
+                    config: label,
+                    plan: p,
+                    median_ms,
+                    runs,
+                });
             }
         }
         scenes.push((n, fixed));
@@ -185,7 +208,8 @@ fn scaling(c: &mut Criterion) {
     let md = table(&rows);
     let target = target_dir();
     let _ = std::fs::create_dir_all(&target);
-    std::fs::write(target.join("scaling-table.md"), &md).unwrap_or_else(|e| panic!("cannot write scaling-table.md: {e}"));
+    std::fs::write(target.join("scaling-table.md"), &md)
+        .unwrap_or_else(|e| panic!("cannot write scaling-table.md: {e}"));
     write_section(&root().join("benches").join("RESULTS.md"), "scaling", &md);
     eprintln!("wrote {} and benches/RESULTS.md", target.join("scaling-table.md").display());
     if table_only {
@@ -194,18 +218,23 @@ fn scaling(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("scaling");
     group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
-    group.bench_function("random_room generate 20000", |b| b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params).expect("valid room")));
+    group.bench_function("random_room generate 20000", |b| {
+        b.iter(|| random_room(black_box(20_000), SEED, DENSITY, &params).expect("valid room"))
+    });
     for (n, scene) in &scenes {
         for (label, opts) in configs() {
             if label == ANYTIME {
                 continue;
             }
-            let slow = rows.iter().any(|r| r.trip == FIXED && r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);
+            let slow =
+                rows.iter().any(|r| r.trip == FIXED && r.obstacles == *n && r.config == label && r.median_ms > 1_500.0);
             if slow {
                 eprintln!("scaling/{label}/{n}: skipped in criterion (> 1.5 s a run; see the table)");
                 continue;
             }
-            group.bench_with_input(BenchmarkId::new(label, n), scene, |b, s| b.iter(|| plan(black_box(s), &robot, &opts)));
+            group.bench_with_input(BenchmarkId::new(label, n), scene, |b, s| {
+                b.iter(|| plan(black_box(s), &robot, &opts))
+            });
         }
     }
     group.finish();

@@ -10,27 +10,13 @@ fn rasters(c: &mut Criterion) {
         Err(e) => panic!("bundled model must load: {e}"),
     };
     let normal = SteppingAreaOptions::default();
-    let enhanced = SteppingAreaOptions {
-        posture: Posture::Enhanced,
-        ..Default::default()
-    };
-    c.bench_function("stepping_area normal 41x41", |b| {
-        b.iter(|| robot.stepping_area(black_box(&normal)))
-    });
-    c.bench_function("stepping_area enhanced 41x41", |b| {
-        b.iter(|| robot.stepping_area(black_box(&enhanced)))
-    });
+    let enhanced = SteppingAreaOptions { posture: Posture::Enhanced, ..Default::default() };
+    c.bench_function("stepping_area normal 41x41", |b| b.iter(|| robot.stepping_area(black_box(&normal))));
+    c.bench_function("stepping_area enhanced 41x41", |b| b.iter(|| robot.stepping_area(black_box(&enhanced))));
     c.bench_function("stepping_area both 41x41", |b| {
-        b.iter(|| {
-            (
-                robot.stepping_area(black_box(&normal)),
-                robot.stepping_area(black_box(&enhanced)),
-            )
-        })
+        b.iter(|| (robot.stepping_area(black_box(&normal)), robot.stepping_area(black_box(&enhanced))))
     });
-    c.bench_function("load saika3 (incl. walking params)", |b| {
-        b.iter(Robot::saika3)
-    });
+    c.bench_function("load saika3 (incl. walking params)", |b| b.iter(Robot::saika3));
 }
 
 criterion_group!(benches, rasters);

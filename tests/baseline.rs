@@ -4,9 +4,9 @@
 mod common;
 use common::{rect, robot_model};
 
-use footplan::baseline::{self, default_set, plan_with_set, FootstepSet, DEFAULT_SET_SIZE};
+use footplan::baseline::{self, DEFAULT_SET_SIZE, FootstepSet, default_set, plan_with_set};
 use footplan::geometry::{Foot, Pose2};
-use footplan::planner::{check_plan, PlanOptions, PlanStatus, StepKind, StepModel};
+use footplan::planner::{PlanOptions, PlanStatus, StepKind, StepModel, check_plan};
 use footplan::robot::WalkingParams;
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
@@ -29,12 +29,15 @@ fn opts() -> PlanOptions {
     PlanOptions { max_nodes: Some(400_000), ..Default::default() }
 }
 
-
 /// A low thin bar across a corridor of tall walls (the human-like planner steps over it).
 fn corridor_with_bar() -> Scene {
     scene(
         Goal::new(2.0, 0.0, None),
-        vec![rect(1, 1.0, 0.0, 0.05, 1.0, 0.0, 0.05), rect(2, 1.0, 0.8, 2.0, 0.6, 0.0, 1.0), rect(3, 1.0, -0.8, 2.0, 0.6, 0.0, 1.0)],
+        vec![
+            rect(1, 1.0, 0.0, 0.05, 1.0, 0.0, 0.05),
+            rect(2, 1.0, 0.8, 2.0, 0.6, 0.0, 1.0),
+            rect(3, 1.0, -0.8, 2.0, 0.6, 0.0, 1.0),
+        ],
     )
 }
 
@@ -45,7 +48,10 @@ fn small_scenes() -> Vec<Scene> {
         scene(Goal::new(1.0, 0.3, None), vec![]),
         scene(Goal::new(1.0, 0.0, Some(0.4)), vec![]),
         scene(Goal::new(1.4, 0.0, None), vec![rect(1, 0.7, 0.35, 0.3, 0.3, 0.0, 0.3)]),
-        scene(Goal::new(1.4, 0.1, None), vec![rect(1, 0.8, -0.45, 0.4, 0.3, 0.2, 1.0), rect(2, 0.6, 0.5, 0.2, 0.2, 0.0, 0.3)]),
+        scene(
+            Goal::new(1.4, 0.1, None),
+            vec![rect(1, 0.8, -0.45, 0.4, 0.3, 0.2, 1.0), rect(2, 0.6, 0.5, 0.2, 0.2, 0.0, 0.3)],
+        ),
     ]
 }
 
@@ -188,7 +194,12 @@ fn budgets_are_honoured() {
     assert_eq!(p.status, PlanStatus::BudgetExhausted);
     assert!(!p.found && p.footsteps.is_empty());
     assert!(p.stats.nodes >= 50 && p.stats.nodes < 50 + DEFAULT_SET_SIZE, "{}", p.stats.nodes);
-    let t = baseline::plan(&corridor_with_bar(), example(), &PlanOptions { max_nodes: None, timeout_ms: Some(30.0), ..Default::default() }, false);
+    let t = baseline::plan(
+        &corridor_with_bar(),
+        example(),
+        &PlanOptions { max_nodes: None, timeout_ms: Some(30.0), ..Default::default() },
+        false,
+    );
     assert_eq!(t.status, PlanStatus::BudgetExhausted);
     assert!(t.stats.planning_time_ms < 3_000.0, "{}", t.stats.planning_time_ms);
 }
@@ -230,7 +241,10 @@ fn a_step_over_a_low_bar_is_enhanced() {
 #[test]
 fn custom_set_without_turns_cannot_meet_a_turned_goal_heading() {
     let p = example();
-    let straight = FootstepSet::new(vec![Pose2::new(p.max_step_length, -p.stance_width, 0.0), Pose2::new(0.0, -p.stance_width, 0.0)]);
+    let straight = FootstepSet::new(vec![
+        Pose2::new(p.max_step_length, -p.stance_width, 0.0),
+        Pose2::new(0.0, -p.stance_width, 0.0),
+    ]);
     let s = scene(Goal::new(1.0, 0.0, Some(1.5)), vec![]);
     let plan = plan_with_set(&s, p, &PlanOptions::default(), false, &straight);
     assert!(!plan.found);
@@ -247,7 +261,10 @@ fn arms_keep_the_robot_out_of_a_door_only_its_feet_fit() {
     let p = example();
     assert!(p.stance_width + p.foot_width < 0.4 - 0.05 && p.arm_span > 0.4);
     let door = |h: f64| {
-        scene(Goal::new(1.4, 0.0, None), vec![rect(1, 0.7, 1.6, 0.1, 2.8, 0.0, h), rect(2, 0.7, -1.6, 0.1, 2.8, 0.0, h)])
+        scene(
+            Goal::new(1.4, 0.0, None),
+            vec![rect(1, 0.7, 1.6, 0.1, 2.8, 0.0, h), rect(2, 0.7, -1.6, 0.1, 2.8, 0.0, h)],
+        )
     };
     let o = PlanOptions { max_nodes: Some(30_000), ..Default::default() };
     // Low walls: the feet walk through the door.
@@ -270,7 +287,14 @@ fn arms_keep_the_robot_out_of_a_door_only_its_feet_fit() {
 }
 
 fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
-    (0.3f64..1.5, -0.8f64..0.8, 0.03f64..0.4, 0.03f64..0.4, 0.0f64..std::f64::consts::PI, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
+    (
+        0.3f64..1.5,
+        -0.8f64..0.8,
+        0.03f64..0.4,
+        0.03f64..0.4,
+        0.0f64..std::f64::consts::PI,
+        prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5],
+    )
 }
 
 proptest! {
@@ -304,7 +328,10 @@ proptest! {
 fn profile_box() {
     let s = scene(Goal::new(3.0, 0.0, None), vec![rect(1, 1.5, 0.0, 0.3, 0.6, 0.0, 0.3)]);
     let p = baseline::plan(&s, robot_model(), &PlanOptions { max_nodes: Some(5_000_000), ..Default::default() }, false);
-    eprintln!("box astar cost={} nodes={} exp={} t={:.1}ms", p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
+    eprintln!(
+        "box astar cost={} nodes={} exp={} t={:.1}ms",
+        p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms
+    );
 }
 
 /// The human-like planner on the same scenes, for comparison (`--ignored --nocapture`).
@@ -318,7 +345,10 @@ fn measure_humanlike() {
     ];
     for (name, s) in &scenes {
         let p = footplan::planner::plan_with_model(s, robot_model(), &PlanOptions::default()).expect("plans");
-        eprintln!("{name} humanlike found={} cost={} nodes={} exp={} t={:.1}ms", p.found, p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
+        eprintln!(
+            "{name} humanlike found={} cost={} nodes={} exp={} t={:.1}ms",
+            p.found, p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms
+        );
     }
 }
 
@@ -338,7 +368,10 @@ fn measure() {
         for m in models() {
             for greedy in [false, true] {
                 let p = baseline::plan(s, m, &PlanOptions { max_nodes: Some(5_000_000), ..Default::default() }, greedy);
-                eprintln!("{name} {} found={} {:?} cost={} nodes={} exp={} t={:.1}ms", p.planner, p.found, p.status, p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms);
+                eprintln!(
+                    "{name} {} found={} {:?} cost={} nodes={} exp={} t={:.1}ms",
+                    p.planner, p.found, p.status, p.cost, p.stats.nodes, p.stats.expanded, p.stats.planning_time_ms
+                );
                 check_plan(&p, s, m, 0.02).expect("invariants");
             }
         }

@@ -9,7 +9,13 @@ use footplan::scene::{ObstacleType, generate::random_room};
 use proptest::prelude::*;
 
 /// Nearest (distance, obstacle) over every mesh line and every edge, by plain geometry.
-fn brute_force(world: &CollisionWorld, p: &WalkingParams, from: &Pose2, to: &Pose2, lines: usize) -> Option<(f64, usize)> {
+fn brute_force(
+    world: &CollisionWorld,
+    p: &WalkingParams,
+    from: &Pose2,
+    to: &Pose2,
+    lines: usize,
+) -> Option<(f64, usize)> {
     let e = from.forward();
     let n = from.left();
     let start = from.position() - e * (p.foot_length / 2.0);
@@ -45,7 +51,10 @@ fn brute_force(world: &CollisionWorld, p: &WalkingParams, from: &Pose2, to: &Pos
                 }
                 let t = cross(&(a - q), &ab) / denom;
                 let s = cross(&(a - q), &e) / denom;
-                if (-1e-12..=1.0 + 1e-12).contains(&s) && (0.0..=len).contains(&t) && best.is_none_or(|(d, j)| t < d || (t == d && i < j)) {
+                if (-1e-12..=1.0 + 1e-12).contains(&s)
+                    && (0.0..=len).contains(&t)
+                    && best.is_none_or(|(d, j)| t < d || (t == d && i < j))
+                {
                     best = Some((t, i));
                 }
             }

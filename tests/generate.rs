@@ -1,10 +1,10 @@
 //! Seeded random rooms: determinism, density, validity, spacing and generation speed.
 
 use footplan::geometry::convex_overlap;
-use nalgebra::Point2;
 use footplan::robot::{Robot, WalkingParams};
 use footplan::scene::ObstacleType;
 use footplan::scene::generate::{MIN_GAP, random_room, room_side};
+use nalgebra::Point2;
 
 fn params() -> WalkingParams {
     Robot::saika3().expect("bundled model").walking_params().expect("walking params")

@@ -4,7 +4,7 @@ mod common;
 use common::{rect, robot, robot_model};
 
 use footplan::geometry::Pose2;
-use footplan::planner::{check_plan, plan, PlanOptions, PlanStatus, SearchMode, StepKind};
+use footplan::planner::{PlanOptions, PlanStatus, SearchMode, StepKind, check_plan, plan};
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
 
@@ -105,7 +105,8 @@ fn kinds_as_the_baseline_counts_them(p: &footplan::planner::Plan) -> Result<(), 
         let (support, old) = if a.foot == s.foot { (b, a) } else { (a, b) };
         if s.kind != StepKind::Enhanced {
             let rel = support.pose.relative(&s.pose);
-            let want = footplan::baseline::step_kind(&rel, footplan::geometry::wrap_angle(s.pose.theta - old.pose.theta));
+            let want =
+                footplan::baseline::step_kind(&rel, footplan::geometry::wrap_angle(s.pose.theta - old.pose.theta));
             if want != s.kind {
                 return Err(format!("footstep {k} is {:?}, the baseline counts it {want:?} ({rel:?})", s.kind));
             }
@@ -116,7 +117,14 @@ fn kinds_as_the_baseline_counts_them(p: &footplan::planner::Plan) -> Result<(), 
 }
 
 fn arb_obstacle() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
-    (0.4f64..3.6, -1.5f64..1.5, 0.03f64..0.8, 0.03f64..0.8, 0.0f64..3.14, prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5])
+    (
+        0.4f64..3.6,
+        -1.5f64..1.5,
+        0.03f64..0.8,
+        0.03f64..0.8,
+        0.0f64..std::f64::consts::PI,
+        prop_oneof![0.02f64..0.1, 0.15f64..0.55, 0.7f64..1.5],
+    )
 }
 
 proptest! {
@@ -132,10 +140,10 @@ proptest! {
         let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, None), obstacles).expect("scene");
         prop_assume!(s.validate_for(&robot().walking_params().expect("params")).is_ok());
         let bnb = plan(&s, robot(), &opts(SearchMode::BranchAndBound)).expect("plans");
-        check_plan(&bnb, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
+        check_plan(&bnb, &s, robot_model(), 0.02).map_err(TestCaseError::fail)?;
         kinds_as_the_baseline_counts_them(&bnb).map_err(TestCaseError::fail)?;
         let ex = plan(&s, robot(), &PlanOptions { max_nodes: Some(2_000_000), ..opts(SearchMode::Exhaustive) }).expect("plans");
-        check_plan(&ex, &s, robot_model(), 0.02).map_err(|e| TestCaseError::fail(e))?;
+        check_plan(&ex, &s, robot_model(), 0.02).map_err(TestCaseError::fail)?;
         prop_assume!(ex.status != PlanStatus::BudgetExhausted);
         prop_assert_eq!(bnb.found, ex.found);
         prop_assert_eq!(bnb.cost, ex.cost);
@@ -269,8 +277,10 @@ fn goal_beside_a_tall_post_is_approached_from_another_side() {
     // From a 200-obstacle room: a low box in the way and a tall post just right of the goal.
     // Arriving along the box's sides, the arms would hit the post; the goal is reached along
     // a heading where they clear it.
-    let box_ = Obstacle::new(83, [[2.6061, -0.199], [2.6474, -0.0354], [2.1808, 0.0825], [2.1394, -0.0811]], 0.31).expect("box");
-    let post = Obstacle::new(157, [[3.2979, -0.2446], [3.1471, -0.0709], [2.9717, -0.2231], [3.1225, -0.3969]], 0.97).expect("post");
+    let box_ = Obstacle::new(83, [[2.6061, -0.199], [2.6474, -0.0354], [2.1808, 0.0825], [2.1394, -0.0811]], 0.31)
+        .expect("box");
+    let post = Obstacle::new(157, [[3.2979, -0.2446], [3.1471, -0.0709], [2.9717, -0.2231], [3.1225, -0.3969]], 0.97)
+        .expect("post");
     let s = scene((3.0, 0.0), vec![box_, post]);
     for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
         let p = plan(&s, robot(), &opts(search)).expect("plans");

@@ -3,8 +3,7 @@
 
 use footplan::geometry::{Foot, Pose2};
 use footplan::robot::{
-    CellClass, KinematicModel, Posture, Robot, RobotError, SteppingAreaOptions,
-    is_statically_stable, support_polygon,
+    CellClass, KinematicModel, Posture, Robot, RobotError, SteppingAreaOptions, is_statically_stable, support_polygon,
 };
 use nalgebra::Point2;
 use proptest::prelude::*;
@@ -12,8 +11,7 @@ use proptest::prelude::*;
 const SAIKA_URDF: &str = include_str!("../assets/saika3.urdf");
 const SAIKA_SIDECAR: &str = include_str!("../assets/saika3.footplan.json");
 
-static SAIKA: std::sync::LazyLock<Robot> =
-    std::sync::LazyLock::new(|| Robot::saika3().expect("bundled model loads"));
+static SAIKA: std::sync::LazyLock<Robot> = std::sync::LazyLock::new(|| Robot::saika3().expect("bundled model loads"));
 
 fn saika() -> Robot {
     SAIKA.clone()
@@ -44,9 +42,7 @@ fn cog_of_small_hand_made_urdf_matches_hand_computation() {
     assert_eq!(m.mass(), 6.0);
     assert_eq!(m.joint_names(), ["turn".to_string()]);
     // q = π/2: arm com (0.2,0,0) → (0.5, 0.2, 0); tip com (0,0.1,0) at (0.5,0,0.3) → (0.4, 0, 0.3).
-    let c = m
-        .center_of_mass(&[std::f64::consts::FRAC_PI_2])
-        .expect("com");
+    let c = m.center_of_mass(&[std::f64::consts::FRAC_PI_2]).expect("com");
     let want = [(0.5 + 1.2) / 6.0, 0.2 / 6.0, (0.2 + 0.9) / 6.0];
     for (got, want) in [c.x, c.y, c.z].iter().zip(want) {
         assert!((got - want).abs() < 1e-12, "{c:?} vs {want:?}");
@@ -54,14 +50,8 @@ fn cog_of_small_hand_made_urdf_matches_hand_computation() {
     // q = 0: arm com (0.7,0,0); tip com (0.5,0.1,0.3).
     let c0 = m.center_of_mass(&[0.0]).expect("com");
     assert!((c0.x - (0.7 + 1.5) / 6.0).abs() < 1e-12 && (c0.y - 0.3 / 6.0).abs() < 1e-12);
-    assert!(matches!(
-        m.center_of_mass(&[]),
-        Err(RobotError::BadJointVector { .. })
-    ));
-    assert!(matches!(
-        m.center_of_mass(&[f64::NAN]),
-        Err(RobotError::BadJointVector { .. })
-    ));
+    assert!(matches!(m.center_of_mass(&[]), Err(RobotError::BadJointVector { .. })));
+    assert!(matches!(m.center_of_mass(&[f64::NAN]), Err(RobotError::BadJointVector { .. })));
 }
 
 #[test]
@@ -70,20 +60,12 @@ fn stability_of_chosen_zmps() {
     assert!(is_statically_stable(&Point2::new(0.0, 0.0), &single));
     assert!(is_statically_stable(&Point2::new(0.09, 0.05), &single));
     assert!(!is_statically_stable(&Point2::new(0.0, 0.051), &single));
-    let double = support_polygon(
-        &[Pose2::new(0.0, 0.08, 0.0), Pose2::new(0.0, -0.08, 0.0)],
-        0.18,
-        0.10,
-    );
+    let double = support_polygon(&[Pose2::new(0.0, 0.08, 0.0), Pose2::new(0.0, -0.08, 0.0)], 0.18, 0.10);
     assert!(is_statically_stable(&Point2::new(0.0, 0.0), &double));
     assert!(is_statically_stable(&Point2::new(0.08, -0.12), &double));
     assert!(!is_statically_stable(&Point2::new(0.1, 0.0), &double));
     // Staggered feet: the hull contains the diagonal between them but not the far corner.
-    let stag = support_polygon(
-        &[Pose2::new(0.0, 0.08, 0.0), Pose2::new(0.3, -0.08, 0.0)],
-        0.18,
-        0.10,
-    );
+    let stag = support_polygon(&[Pose2::new(0.0, 0.08, 0.0), Pose2::new(0.3, -0.08, 0.0)], 0.18, 0.10);
     assert!(is_statically_stable(&Point2::new(0.15, 0.0), &stag));
     assert!(!is_statically_stable(&Point2::new(0.35, 0.1), &stag));
 
@@ -95,14 +77,8 @@ fn stability_of_chosen_zmps() {
         let s = r.sole_pose(support, &q).expect("sole");
         assert!((z.x - s.x).abs() < 1e-9 && (z.y - s.y).abs() < 1e-9);
         assert!(r.is_statically_stable(&q, &[support]).expect("stable"));
-        assert!(
-            !r.is_statically_stable(&q, &[support.other()])
-                .expect("stable")
-        );
-        assert!(
-            r.is_statically_stable(&q, &[Foot::Left, Foot::Right])
-                .expect("stable")
-        );
+        assert!(!r.is_statically_stable(&q, &[support.other()]).expect("stable"));
+        assert!(r.is_statically_stable(&q, &[Foot::Left, Foot::Right]).expect("stable"));
     }
 }
 
@@ -121,19 +97,12 @@ fn ik_round_trip_over_usable_cells() {
         for support in [Foot::Left, Foot::Right] {
             for foot_turn in [0.0, 0.3 * -support.side()] {
                 let a = r
-                    .stepping_area(&SteppingAreaOptions {
-                        posture,
-                        support,
-                        foot_turn,
-                        ..Default::default()
-                    })
+                    .stepping_area(&SteppingAreaOptions { posture, support, foot_turn, ..Default::default() })
                     .expect("area");
                 let n = a.xs.len();
                 for (k, _) in a.usable.iter().enumerate().filter(|(_, u)| **u).step_by(3) {
                     let target = Pose2::new(a.xs[k % n], a.ys[k / n], foot_turn);
-                    let q = r
-                        .leg_ik(posture, support, target)
-                        .expect("usable cells are reachable");
+                    let q = r.leg_ik(posture, support, target).expect("usable cells are reachable");
                     let got = relative_sole(&r, &q, support);
                     assert!(
                         (got.x - target.x).abs() < 1e-6
@@ -143,19 +112,11 @@ fn ik_round_trip_over_usable_cells() {
                     );
                     // The support foot stays flat on the floor under the posture's pelvis.
                     let q0 = r.posture_q(posture, support).expect("posture");
-                    let sup = r
-                        .model()
-                        .link_index(if support == Foot::Left {
-                            "l_foot"
-                        } else {
-                            "r_foot"
-                        })
-                        .expect("foot");
+                    let sup =
+                        r.model().link_index(if support == Foot::Left { "l_foot" } else { "r_foot" }).expect("foot");
                     let t = r.forward_kinematics(&q).expect("fk");
                     let t0 = r.forward_kinematics(&q0).expect("fk");
-                    assert!(
-                        (t[sup].translation.vector - t0[sup].translation.vector).norm() < 1e-12
-                    );
+                    assert!((t[sup].translation.vector - t0[sup].translation.vector).norm() < 1e-12);
                     checked += 1;
                 }
             }
@@ -170,14 +131,8 @@ fn unreachable_poses_are_errors() {
     let w = r.stance_width();
     for support in [Foot::Left, Foot::Right] {
         let far = Pose2::new(0.6, -support.side() * w, 0.0);
-        assert!(matches!(
-            r.leg_ik(Posture::Normal, support, far),
-            Err(RobotError::Unreachable { .. })
-        ));
-        assert_eq!(
-            r.classify_step(Posture::Normal, support, far),
-            CellClass::Unstable
-        );
+        assert!(matches!(r.leg_ik(Posture::Normal, support, far), Err(RobotError::Unreachable { .. })));
+        assert_eq!(r.classify_step(Posture::Normal, support, far), CellClass::Unstable);
         // Twist beyond the hip-yaw limit: reachable position, but the leg cannot turn that far.
         let twisted = Pose2::new(0.05, -support.side() * w, 1.2);
         match r.leg_ik(Posture::Normal, support, twisted) {
@@ -186,10 +141,7 @@ fn unreachable_poses_are_errors() {
             }
             other => panic!("expected a joint-limit error, got {other:?}"),
         }
-        assert_eq!(
-            r.classify_step(Posture::Normal, support, twisted),
-            CellClass::JointLimited
-        );
+        assert_eq!(r.classify_step(Posture::Normal, support, twisted), CellClass::JointLimited);
         assert!(matches!(
             r.leg_ik(Posture::Normal, support, Pose2::new(f64::NAN, 0.0, 0.0)),
             Err(RobotError::InvalidArgument(_))
@@ -206,87 +158,36 @@ fn bundled_model_figures() {
     let r = saika();
     let p = r.walking_params().expect("params");
     p.validate().expect("valid");
-    assert!(
-        (p.max_step_length - 0.17).abs() <= 0.01,
-        "step {}",
-        p.max_step_length
-    );
-    assert!(
-        (p.step_over_width - 0.09).abs() <= 0.01,
-        "gap {}",
-        p.step_over_width
-    );
+    assert!((p.max_step_length - 0.17).abs() <= 0.01, "step {}", p.max_step_length);
+    assert!((p.step_over_width - 0.09).abs() <= 0.01, "gap {}", p.step_over_width);
     assert!((p.step_over_height - 0.106).abs() < 1e-9);
-    assert!(
-        (p.arm_height - 0.6).abs() < 0.01,
-        "arm height {}",
-        p.arm_height
-    );
-    assert!(
-        p.arm_span > p.stance_width + p.foot_width,
-        "arms stick out wider than the feet"
-    );
+    assert!((p.arm_height - 0.6).abs() < 0.01, "arm height {}", p.arm_height);
+    assert!(p.arm_span > p.stance_width + p.foot_width, "arms stick out wider than the feet");
     assert!(
         p.enhanced_reach > p.foot_length && p.max_step_length < p.foot_length,
         "only the enhanced posture clears the current placement"
     );
-    assert!(
-        p.max_twist > 0.2
-            && p.extended_step_length > 0.0
-            && p.extended_step_length < p.max_step_length
-    );
-    assert_eq!(
-        (p.normal_swing_height, p.enhanced_swing_height),
-        (0.05, 0.12)
-    );
-    let normal = r
-        .stepping_area(&SteppingAreaOptions::default())
-        .expect("area");
-    let enhanced = r
-        .stepping_area(&SteppingAreaOptions {
-            posture: Posture::Enhanced,
-            ..Default::default()
-        })
-        .expect("area");
-    assert_eq!(
-        (normal.xs.len(), normal.ys.len(), normal.classes.len()),
-        (41, 41, 41 * 41)
-    );
+    assert!(p.max_twist > 0.2 && p.extended_step_length > 0.0 && p.extended_step_length < p.max_step_length);
+    assert_eq!((p.normal_swing_height, p.enhanced_swing_height), (0.05, 0.12));
+    let normal = r.stepping_area(&SteppingAreaOptions::default()).expect("area");
+    let enhanced =
+        r.stepping_area(&SteppingAreaOptions { posture: Posture::Enhanced, ..Default::default() }).expect("area");
+    assert_eq!((normal.xs.len(), normal.ys.len(), normal.classes.len()), (41, 41, 41 * 41));
     let ratio = enhanced.usable_area / normal.usable_area;
     assert!((2.5..=3.5).contains(&ratio), "area ratio {ratio}");
-    assert!(
-        normal.gap < 0.0,
-        "normal posture cannot clear its own placement (section 4.3.1)"
-    );
+    assert!(normal.gap < 0.0, "normal posture cannot clear its own placement (section 4.3.1)");
     assert!((enhanced.gap - p.step_over_width).abs() < 1e-9);
     // All four classes occur in the normal raster (Fig. 2) or at least three.
-    let kinds = [
-        CellClass::StableReachable,
-        CellClass::JointLimited,
-        CellClass::OnOtherFoot,
-        CellClass::Unstable,
-    ];
+    let kinds = [CellClass::StableReachable, CellClass::JointLimited, CellClass::OnOtherFoot, CellClass::Unstable];
     let present = kinds.iter().filter(|k| normal.classes.contains(k)).count();
     assert!(present >= 3);
     // The normal side-by-side stance is usable; a backward step and an inner placement are not.
     let w = r.stance_width();
     assert!(r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(0.0, -w, 0.0)));
     assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(-0.03, -w, 0.0)));
-    assert!(!r.is_usable_step(
-        Posture::Normal,
-        Foot::Left,
-        Pose2::new(0.05, -w + 0.02, 0.0)
-    ));
-    assert!(!r.is_usable_step(
-        Posture::Normal,
-        Foot::Left,
-        Pose2::new(p.max_step_length + 0.005, -w, 0.0)
-    ));
-    assert!(r.is_usable_step(
-        Posture::Normal,
-        Foot::Left,
-        Pose2::new(p.max_step_length - 0.005, -w, 0.0)
-    ));
+    assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(0.05, -w + 0.02, 0.0)));
+    assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(p.max_step_length + 0.005, -w, 0.0)));
+    assert!(r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(p.max_step_length - 0.005, -w, 0.0)));
 }
 
 #[test]
@@ -340,25 +241,11 @@ fn figures_follow_the_model_dimensions() {
     );
     assert_ne!(longer, SAIKA_URDF, "test edit must apply");
     let a = saika().walking_params().expect("p");
-    let b = Robot::from_urdf_str(&longer, Some(SAIKA_SIDECAR))
-        .expect("loads")
-        .walking_params()
-        .expect("p");
-    assert!(
-        b.max_step_length > a.max_step_length + 0.01,
-        "{} vs {}",
-        b.max_step_length,
-        a.max_step_length
-    );
+    let b = Robot::from_urdf_str(&longer, Some(SAIKA_SIDECAR)).expect("loads").walking_params().expect("p");
+    assert!(b.max_step_length > a.max_step_length + 0.01, "{} vs {}", b.max_step_length, a.max_step_length);
     // A tighter hip-yaw limit reduces the max twist.
-    let tight = SAIKA_URDF.replace(
-        r#"<limit lower="-0.5" upper="0.5""#,
-        r#"<limit lower="-0.3" upper="0.3""#,
-    );
-    let c = Robot::from_urdf_str(&tight, Some(SAIKA_SIDECAR))
-        .expect("loads")
-        .walking_params()
-        .expect("p");
+    let tight = SAIKA_URDF.replace(r#"<limit lower="-0.5" upper="0.5""#, r#"<limit lower="-0.3" upper="0.3""#);
+    let c = Robot::from_urdf_str(&tight, Some(SAIKA_SIDECAR)).expect("loads").walking_params().expect("p");
     assert!((c.max_twist - 0.3).abs() < 0.02, "twist {}", c.max_twist);
 }
 
@@ -366,19 +253,13 @@ fn figures_follow_the_model_dimensions() {
 fn file_loading_reads_the_sidecar_and_inference_works_without_it() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/saika3.urdf");
     let f = Robot::from_urdf_file(path).expect("file loads");
-    assert_eq!(
-        f.walking_params().expect("p"),
-        saika().walking_params().expect("p")
-    );
+    assert_eq!(f.walking_params().expect("p"), saika().walking_params().expect("p"));
     // No sidecar: feet inferred from the foot links' collision boxes, default postures.
     let bare = Robot::from_urdf_str(SAIKA_URDF, None).expect("infers");
     assert_eq!(bare.stance_width(), f.stance_width());
     assert!(bare.walking_params().is_ok());
     assert_eq!(f.joint_names().len(), 12);
-    assert_eq!(
-        f.link_names().len(),
-        f.forward_kinematics(&vec![0.0; 12]).expect("fk").len()
-    );
+    assert_eq!(f.link_names().len(), f.forward_kinematics(&[0.0; 12]).expect("fk").len());
     assert!(f.has_closed_form_ik());
 }
 
@@ -397,14 +278,8 @@ fn expect_err(urdf: &str, sidecar: Option<&str>) -> RobotError {
 fn bad_inputs_give_typed_errors() {
     let missing = Robot::from_urdf_file("/definitely/not/here.urdf");
     assert!(matches!(&missing, Err(RobotError::Io { path, .. }) if path.contains("here.urdf")));
-    assert!(matches!(
-        expect_err("<robot name='x'><link name='a'>", None),
-        RobotError::Xml { .. }
-    ));
-    assert!(matches!(
-        expect_err("\u{0}\u{1}garbage", None),
-        RobotError::Xml { .. }
-    ));
+    assert!(matches!(expect_err("<robot name='x'><link name='a'>", None), RobotError::Xml { .. }));
+    assert!(matches!(expect_err("\u{0}\u{1}garbage", None), RobotError::Xml { .. }));
 
     // A sidecar naming a foot link that does not exist.
     let bad_foot = SAIKA_SIDECAR.replace("\"r_foot\"", "\"r_toe\"");
@@ -414,10 +289,7 @@ fn bad_inputs_give_typed_errors() {
     }
     // No sidecar and no foot-like links.
     let no_feet = SAIKA_URDF.replace("_foot", "_paw");
-    assert!(matches!(
-        expect_err(&no_feet, None),
-        RobotError::Feet { .. }
-    ));
+    assert!(matches!(expect_err(&no_feet, None), RobotError::Feet { .. }));
 
     // Zero mass on a moving link.
     let zero = SAIKA_URDF.replacen(r#"<mass value="1.2"/>"#, r#"<mass value="0"/>"#, 1);
@@ -429,14 +301,10 @@ fn bad_inputs_give_typed_errors() {
     // Missing inertial altogether on a link hung on a revolute joint.
     let no_inertial = r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><link name="b"/>
         <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
-    assert!(matches!(
-        expect_err(no_inertial, None),
-        RobotError::BadMass { .. }
-    ));
+    assert!(matches!(expect_err(no_inertial, None), RobotError::BadMass { .. }));
 
     // A joint referencing a missing link.
-    let dangling =
-        SAIKA_URDF.replacen(r#"<child link="l_shank"/>"#, r#"<child link="l_shin"/>"#, 1);
+    let dangling = SAIKA_URDF.replacen(r#"<child link="l_shank"/>"#, r#"<child link="l_shin"/>"#, 1);
     match expect_err(&dangling, Some(SAIKA_SIDECAR)) {
         RobotError::MissingLink { joint, link } => {
             assert_eq!((joint.as_str(), link.as_str()), ("l_knee", "l_shin"))
@@ -444,64 +312,35 @@ fn bad_inputs_give_typed_errors() {
         e => panic!("wrong error {e:?}"),
     }
     // A loop: the pelvis becomes the child of the head.
-    let looped = SAIKA_URDF.replace("</robot>", r#"<joint name="loop" type="fixed"><parent link="head"/><child link="pelvis"/></joint></robot>"#);
-    assert!(matches!(
-        expect_err(&looped, Some(SAIKA_SIDECAR)),
-        RobotError::NotATree { .. }
-    ));
-    // Several parents.
-    let two_parents = SAIKA_URDF.replace("</robot>", r#"<joint name="extra" type="fixed"><parent link="torso"/><child link="l_foot"/></joint></robot>"#);
-    assert!(matches!(
-        expect_err(&two_parents, Some(SAIKA_SIDECAR)),
-        RobotError::NotATree { .. }
-    ));
-    // Several roots.
-    let two_roots = SAIKA_URDF.replace(
+    let looped = SAIKA_URDF.replace(
         "</robot>",
-        &format!(
-            r#"<link name="stray">{}</link></robot>"#,
-            inertial(1.0, "0 0 0")
-        ),
+        r#"<joint name="loop" type="fixed"><parent link="head"/><child link="pelvis"/></joint></robot>"#,
     );
-    assert!(matches!(
-        expect_err(&two_roots, Some(SAIKA_SIDECAR)),
-        RobotError::NotATree { .. }
-    ));
+    assert!(matches!(expect_err(&looped, Some(SAIKA_SIDECAR)), RobotError::NotATree { .. }));
+    // Several parents.
+    let two_parents = SAIKA_URDF.replace(
+        "</robot>",
+        r#"<joint name="extra" type="fixed"><parent link="torso"/><child link="l_foot"/></joint></robot>"#,
+    );
+    assert!(matches!(expect_err(&two_parents, Some(SAIKA_SIDECAR)), RobotError::NotATree { .. }));
+    // Several roots.
+    let two_roots =
+        SAIKA_URDF.replace("</robot>", &format!(r#"<link name="stray">{}</link></robot>"#, inertial(1.0, "0 0 0")));
+    assert!(matches!(expect_err(&two_roots, Some(SAIKA_SIDECAR)), RobotError::NotATree { .. }));
     // Sidecar errors.
-    assert!(matches!(
-        expect_err(SAIKA_URDF, Some("{")),
-        RobotError::Sidecar { .. }
-    ));
-    assert!(matches!(
-        expect_err(SAIKA_URDF, Some(r#"{"unknown": 1}"#)),
-        RobotError::Sidecar { .. }
-    ));
-    let wrong_joints = SAIKA_SIDECAR.replace(
-        "\"l_knee\", \"l_ankle_pitch\"",
-        "\"l_ankle_pitch\", \"l_knee\"",
-    );
-    assert!(matches!(
-        expect_err(SAIKA_URDF, Some(&wrong_joints)),
-        RobotError::Leg { .. }
-    ));
+    assert!(matches!(expect_err(SAIKA_URDF, Some("{")), RobotError::Sidecar { .. }));
+    assert!(matches!(expect_err(SAIKA_URDF, Some(r#"{"unknown": 1}"#)), RobotError::Sidecar { .. }));
+    let wrong_joints = SAIKA_SIDECAR.replace("\"l_knee\", \"l_ankle_pitch\"", "\"l_ankle_pitch\", \"l_knee\"");
+    assert!(matches!(expect_err(SAIKA_URDF, Some(&wrong_joints)), RobotError::Leg { .. }));
     let bad_knee = SAIKA_SIDECAR.replace("\"knee\": 1.58", "\"knee\": 0.1");
-    assert!(matches!(
-        expect_err(SAIKA_URDF, Some(&bad_knee)),
-        RobotError::Sidecar { .. }
-    ));
+    assert!(matches!(expect_err(SAIKA_URDF, Some(&bad_knee)), RobotError::Sidecar { .. }));
     // Bad raster options.
     let r = saika();
     assert!(matches!(
-        r.stepping_area(&SteppingAreaOptions {
-            resolution: 0.0,
-            ..Default::default()
-        }),
+        r.stepping_area(&SteppingAreaOptions { resolution: 0.0, ..Default::default() }),
         Err(RobotError::InvalidArgument(_))
     ));
-    assert!(matches!(
-        r.link_pose("nope", &vec![0.0; 12]),
-        Err(RobotError::UnknownLink(_))
-    ));
+    assert!(matches!(r.link_pose("nope", &[0.0; 12]), Err(RobotError::UnknownLink(_))));
 }
 
 proptest! {
@@ -565,46 +404,24 @@ fn heavy_feet_on_small_soles_make_reachable_steps_unstable() {
     for foot in ["<link name=\"l_foot\">", "<link name=\"r_foot\">"] {
         let at = urdf.find(foot).expect("foot link");
         let (head, tail) = urdf.split_at(at);
-        urdf = format!(
-            "{head}{}",
-            tail.replacen(r#"<mass value="0.6"/>"#, r#"<mass value="3"/>"#, 1)
-        );
+        urdf = format!("{head}{}", tail.replacen(r#"<mass value="0.6"/>"#, r#"<mass value="3"/>"#, 1));
     }
     let mut side: serde_json::Value = serde_json::from_str(SAIKA_SIDECAR).expect("json");
-    side["sole"] =
-        serde_json::json!({"length": 0.04, "width": 0.04, "offset": [0.0, 0.015, -0.106]});
+    side["sole"] = serde_json::json!({"length": 0.04, "width": 0.04, "offset": [0.0, 0.015, -0.106]});
     let r = Robot::from_urdf_str(&urdf, Some(&side.to_string())).expect("loads");
     assert_eq!((r.foot_length(), r.foot_width()), (0.04, 0.04));
     let w = r.stance_width();
     let far = Pose2::new(0.15, -w, 0.0);
-    assert!(
-        r.leg_ik(Posture::Normal, Foot::Left, far).is_ok(),
-        "kinematically reachable"
-    );
-    assert_eq!(
-        r.classify_step(Posture::Normal, Foot::Left, far),
-        CellClass::Unstable
-    );
+    assert!(r.leg_ik(Posture::Normal, Foot::Left, far).is_ok(), "kinematically reachable");
+    assert_eq!(r.classify_step(Posture::Normal, Foot::Left, far), CellClass::Unstable);
     let q = r.leg_ik(Posture::Normal, Foot::Left, far).expect("ik");
     assert!(!r.is_statically_stable(&q, &[Foot::Left]).expect("stable"));
     // Double support over both soles would still hold it.
-    assert!(
-        r.is_statically_stable(&q, &[Foot::Left, Foot::Right])
-            .expect("stable")
-    );
+    assert!(r.is_statically_stable(&q, &[Foot::Left, Foot::Right]).expect("stable"));
     let p = r.walking_params().expect("params");
-    assert!(
-        p.max_step_length < 0.15,
-        "stability-bounded step {}",
-        p.max_step_length
-    );
+    assert!(p.max_step_length < 0.15, "stability-bounded step {}", p.max_step_length);
     // And the mirrored sole offset keeps the model symmetric.
     let lf = r.stepping_area(&SteppingAreaOptions::default()).expect("a");
-    let rf = r
-        .stepping_area(&SteppingAreaOptions {
-            support: Foot::Right,
-            ..Default::default()
-        })
-        .expect("a");
+    let rf = r.stepping_area(&SteppingAreaOptions { support: Foot::Right, ..Default::default() }).expect("a");
     assert!((lf.usable_area - rf.usable_area).abs() < 1e-12);
 }

@@ -71,8 +71,10 @@ fn optional_fields_default() {
 
 #[test]
 fn start_equal_to_goal_is_allowed() {
-    let s = Scene::from_json(r#"{"start": {"x": 1, "y": 1, "theta": 0.5}, "goal": {"x": 1, "y": 1, "theta": 0.5}, "obstacles": []}"#)
-        .unwrap();
+    let s = Scene::from_json(
+        r#"{"start": {"x": 1, "y": 1, "theta": 0.5}, "goal": {"x": 1, "y": 1, "theta": 0.5}, "obstacles": []}"#,
+    )
+    .unwrap();
     s.validate_for(&WalkingParams::example()).unwrap();
 }
 
@@ -87,7 +89,10 @@ fn utf8_bom_is_tolerated() {
 #[test]
 fn rejects_wrong_corner_count() {
     let three = "[[1.0, 0.2], [1.3, 0.2], [1.3, 0.5]]";
-    assert_eq!(err(&one(r#""id": 7, "#, three, "0.1")), "invalid scene: obstacles[0] (id 7).corners: expected 4 corners, got 3");
+    assert_eq!(
+        err(&one(r#""id": 7, "#, three, "0.1")),
+        "invalid scene: obstacles[0] (id 7).corners: expected 4 corners, got 3"
+    );
     let five = "[[1.0, 0.2], [1.3, 0.2], [1.3, 0.5], [1.0, 0.5], [0.9, 0.3]]";
     assert_names(&err(&one(r#""id": 7, "#, five, "0.1")), &["id 7", "corners", "got 5"]);
     assert_names(&err(&one("", "[]", "0.1")), &["obstacles[0]", "corners", "got 0"]);
@@ -167,7 +172,14 @@ fn rejects_duplicate_ids() {
 
 #[test]
 fn rejects_bad_ids() {
-    for (id, what) in [("0", "number 0"), ("-3", "number -3"), ("1.5", "number 1.5"), ("2.0", "number 2.0"), ("\"1\"", "a string"), ("null", "null")] {
+    for (id, what) in [
+        ("0", "number 0"),
+        ("-3", "number -3"),
+        ("1.5", "number 1.5"),
+        ("2.0", "number 2.0"),
+        ("\"1\"", "a string"),
+        ("null", "null"),
+    ] {
         let m = err(&one(&format!(r#""id": {id}, "#), SQUARE, "0.1"));
         assert_names(&m, &["obstacles[0].id", "positive integer", what]);
     }
@@ -192,11 +204,26 @@ fn rejects_unknown_fields_everywhere() {
 
 #[test]
 fn rejects_wrong_types() {
-    assert_names(&err(r#"{"start": [0, 0], "goal": {"x": 4, "y": 2}, "obstacles": []}"#), &["start", "expected an object"]);
-    assert_names(&err(r#"{"start": {"x": 0, "y": true}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#), &["start.y", "expected a number"]);
-    assert_names(&err(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": null, "y": 2}, "obstacles": []}"#), &["goal.x", "got null"]);
-    assert_names(&err(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": {}}"#), &["obstacles", "expected an array"]);
-    assert_names(&err(r#"{"name": 3, "start": {"x": 0, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#), &["name", "expected a string"]);
+    assert_names(
+        &err(r#"{"start": [0, 0], "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
+        &["start", "expected an object"],
+    );
+    assert_names(
+        &err(r#"{"start": {"x": 0, "y": true}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
+        &["start.y", "expected a number"],
+    );
+    assert_names(
+        &err(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": null, "y": 2}, "obstacles": []}"#),
+        &["goal.x", "got null"],
+    );
+    assert_names(
+        &err(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": {}}"#),
+        &["obstacles", "expected an array"],
+    );
+    assert_names(
+        &err(r#"{"name": 3, "start": {"x": 0, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
+        &["name", "expected a string"],
+    );
     assert_names(&err(&with_obstacles("[1, 2]")), &["obstacles[0]", "expected an object"]);
     assert_names(&err("42"), &["scene", "expected an object"]);
     assert_names(&err("null"), &["scene", "expected an object"]);
@@ -229,7 +256,10 @@ fn rejects_missing_required_fields() {
     assert_names(&err(r#"{"start": {"y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#), &["start.x", "missing"]);
     assert_names(&err(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 4}, "obstacles": []}"#), &["goal.y", "missing"]);
     assert_names(&err(&with_obstacles(r#"{"id": 6, "height": 0.1}"#)), &["obstacles[0] (id 6).corners", "missing"]);
-    assert_names(&err(&with_obstacles(&format!(r#"{{"id": 6, "corners": {SQUARE}}}"#))), &["obstacles[0] (id 6).height", "missing"]);
+    assert_names(
+        &err(&with_obstacles(&format!(r#"{{"id": 6, "corners": {SQUARE}}}"#))),
+        &["obstacles[0] (id 6).height", "missing"],
+    );
 }
 
 #[test]
@@ -438,7 +468,10 @@ fn start_overlap_is_rejected_naming_the_obstacle() {
     assert_eq!(e.to_string(), "start: the left sole of the start stance overlaps obstacle 6");
     // Under the right sole only.
     let s = scene((0.0, 0.0, 0.0), goal, vec![rect(3, -0.05, -0.2, 0.05, -0.1)]);
-    assert_eq!(s.validate_for(&p).unwrap_err(), SceneError::StanceOverlap { stance: "start", foot: Foot::Right, obstacle: 3 });
+    assert_eq!(
+        s.validate_for(&p).unwrap_err(),
+        SceneError::StanceOverlap { stance: "start", foot: Foot::Right, obstacle: 3 }
+    );
     // Between the feet: fine.
     let s = scene((0.0, 0.0, 0.0), goal, vec![rect(3, -0.05, -0.02, 0.05, 0.02)]);
     s.validate_for(&p).unwrap();
@@ -454,7 +487,10 @@ fn goal_overlap_with_theta() {
     let p = WalkingParams::example();
     let post = rect(4, 2.98, -0.12, 3.02, -0.04);
     let s = scene((0.0, 0.0, 0.0), Goal::new(3.0, 0.0, Some(0.0)), vec![post]);
-    assert_eq!(s.validate_for(&p).unwrap_err().to_string(), "goal: the right sole of the goal stance overlaps obstacle 4");
+    assert_eq!(
+        s.validate_for(&p).unwrap_err().to_string(),
+        "goal: the right sole of the goal stance overlaps obstacle 4"
+    );
     let s = scene((0.0, 0.0, 0.0), Goal::new(3.0, 0.0, Some(std::f64::consts::FRAC_PI_2)), vec![post]);
     s.validate_for(&p).unwrap();
 }
@@ -469,7 +505,10 @@ fn goal_without_theta_rejected_only_when_every_heading_overlaps() {
     let s = scene((0.0, 0.0, 0.0), Goal::new(3.0, 0.0, None), ring);
     let e = s.validate_for(&p).unwrap_err();
     assert_eq!(e, SceneError::GoalBlocked { headings: 32, obstacles: vec![2, 9] });
-    assert_eq!(e.to_string(), "goal: the goal stance overlaps an obstacle at every one of 32 headings (obstacles 2, 9)");
+    assert_eq!(
+        e.to_string(),
+        "goal: the goal stance overlaps an obstacle at every one of 32 headings (obstacles 2, 9)"
+    );
 }
 
 #[test]
@@ -533,13 +572,24 @@ fn json_value() -> impl Strategy<Value = serde_json::Value> {
         (-1e7f64..1e7).prop_map(Value::from),
         prop_oneof![Just(0.0), Just(-1.0), Just(1e-300), Just(1e300)].prop_map(|f: f64| Value::from(f)),
         "[a-z]{0,6}".prop_map(Value::String),
-        prop_oneof![Just("id"), Just("corners"), Just("height"), Just("x"), Just("theta")].prop_map(|s| Value::String(s.into())),
+        prop_oneof![Just("id"), Just("corners"), Just("height"), Just("x"), Just("theta")]
+            .prop_map(|s| Value::String(s.into())),
     ];
     leaf.prop_recursive(4, 32, 6, |inner| {
         prop_oneof![
             prop::collection::vec(inner.clone(), 0..6).prop_map(serde_json::Value::Array),
             prop::collection::vec(
-                (prop_oneof![Just("id".to_string()), Just("corners".to_string()), Just("height".to_string()), Just("x".to_string()), Just("y".to_string()), "[a-z]{1,4}"], inner),
+                (
+                    prop_oneof![
+                        Just("id".to_string()),
+                        Just("corners".to_string()),
+                        Just("height".to_string()),
+                        Just("x".to_string()),
+                        Just("y".to_string()),
+                        "[a-z]{1,4}"
+                    ],
+                    inner
+                ),
                 0..5
             )
             .prop_map(|kv| serde_json::Value::Object(kv.into_iter().collect())),
@@ -581,10 +631,11 @@ fn point() -> impl Strategy<Value = [f64; 2]> {
 
 fn obstacle_strategy() -> impl Strategy<Value = Obstacle> {
     let random_quad = prop::array::uniform4(point()).prop_filter_map("no simple order", quad_from);
-    let rectangle = (-1.0f64..1.0, -1.0f64..1.0, -4.0f64..4.0, 0.01f64..1.0, 0.01f64..1.0).prop_map(|(x, y, t, l, w)| {
-        let c = sole_corners(&Pose2::new(x, y, t), l, w).map(|p| [p.x, p.y]);
-        Obstacle::new(1, c, 0.2).unwrap()
-    });
+    let rectangle =
+        (-1.0f64..1.0, -1.0f64..1.0, -4.0f64..4.0, 0.01f64..1.0, 0.01f64..1.0).prop_map(|(x, y, t, l, w)| {
+            let c = sole_corners(&Pose2::new(x, y, t), l, w).map(|p| [p.x, p.y]);
+            Obstacle::new(1, c, 0.2).unwrap()
+        });
     prop_oneof![random_quad, rectangle]
 }
 
@@ -645,7 +696,10 @@ fn scene_strategy() -> impl Strategy<Value = Scene> {
         prop::option::of(any::<String>()),
         (coord.clone(), coord.clone(), -1e6f64..1e6),
         (coord.clone(), coord, prop::option::of(-7.0f64..7.0)),
-        prop::collection::vec((obstacle_strategy(), -100.0f64..100.0, -100.0f64..100.0, 1e-6f64..1e3, any::<bool>()), 0..6),
+        prop::collection::vec(
+            (obstacle_strategy(), -100.0f64..100.0, -100.0f64..100.0, 1e-6f64..1e3, any::<bool>()),
+            0..6,
+        ),
     )
         .prop_map(|(name, (sx, sy, st), (gx, gy, gt), obs)| {
             let obstacles = obs

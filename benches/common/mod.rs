@@ -36,11 +36,14 @@ pub fn provenance() -> String {
         .lines()
         .filter_map(|l| l.get(3..).map(|p| format!("`{p}`")))
         .collect();
-    let dirty = if dirty.is_empty() { String::new() } else { format!(" with uncommitted changes in {}", dirty.join(", ")) };
+    let dirty =
+        if dirty.is_empty() { String::new() } else { format!(" with uncommitted changes in {}", dirty.join(", ")) };
     let load = std::fs::read_to_string("/proc/loadavg")
         .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
         .unwrap_or_else(|_| "unknown".into());
-    format!("Measured on commit `{head}`{dirty}; load average (1, 5, 15 min) when the table was written {load} (2 cores shared with other work, so times are noisy).")
+    format!(
+        "Measured on commit `{head}`{dirty}; load average (1, 5, 15 min) when the table was written {load} (2 cores shared with other work, so times are noisy)."
+    )
 }
 
 pub fn run_once(scene: &Scene, robot: &Robot, opts: &PlanOptions) -> (Plan, f64) {

@@ -29,7 +29,9 @@ fn main() {
                 cost += u64::from(p.cost);
             }
         }
-        println!("{rooms} rooms of {n} obstacles at {density}/m²: {found} found, total cost {cost}, {nodes} footsteps, {ms:.1} ms, {invalid} invalid");
+        println!(
+            "{rooms} rooms of {n} obstacles at {density}/m²: {found} found, total cost {cost}, {nodes} footsteps, {ms:.1} ms, {invalid} invalid"
+        );
         Ok(invalid)
     };
     match run() {

@@ -19,30 +19,10 @@ use footplan_core::planner::{Footstep, Plan, PlanOptions, PlannerKind, SearchMod
 use footplan_core::robot::{CellClass, Posture, Robot, SteppingArea, SteppingAreaOptions};
 use footplan_core::scene::Scene;
 
-create_exception!(
-    footplan,
-    FootplanError,
-    PyValueError,
-    "Base class of every footplan error (a ValueError)."
-);
-create_exception!(
-    footplan,
-    RobotError,
-    FootplanError,
-    "The robot model could not be loaded or analysed."
-);
-create_exception!(
-    footplan,
-    SceneError,
-    FootplanError,
-    "The scene is malformed or inconsistent with the robot."
-);
-create_exception!(
-    footplan,
-    PlanError,
-    FootplanError,
-    "The planner was given an invalid configuration."
-);
+create_exception!(footplan, FootplanError, PyValueError, "Base class of every footplan error (a ValueError).");
+create_exception!(footplan, RobotError, FootplanError, "The robot model could not be loaded or analysed.");
+create_exception!(footplan, SceneError, FootplanError, "The scene is malformed or inconsistent with the robot.");
+create_exception!(footplan, PlanError, FootplanError, "The planner was given an invalid configuration.");
 
 /// Maps a core error to the matching Python exception, keeping the Display text.
 trait ToPyErr {
@@ -136,19 +116,13 @@ fn to_py_value<'py, T: serde::Serialize>(py: Python<'py>, v: &T) -> PyResult<Bou
 /// The bundled Saika-3, loaded once per process.
 fn saika3() -> PyResult<Arc<Robot>> {
     static SAIKA3: OnceLock<Result<Arc<Robot>, footplan_core::robot::RobotError>> = OnceLock::new();
-    SAIKA3
-        .get_or_init(|| Robot::saika3().map(Arc::new))
-        .clone()
-        .py()
+    SAIKA3.get_or_init(|| Robot::saika3().map(Arc::new)).clone().py()
 }
 
 /// A 4x4 homogeneous transform as a numpy array.
 fn homogeneous<'py>(py: Python<'py>, t: &Isometry3<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let m = t.to_homogeneous();
-    let flat: Vec<f64> = (0..4)
-        .flat_map(|r| (0..4).map(move |c| (r, c)))
-        .map(|(r, c)| m[(r, c)])
-        .collect();
+    let flat: Vec<f64> = (0..4).flat_map(|r| (0..4).map(move |c| (r, c))).map(|(r, c)| m[(r, c)]).collect();
     PyArray1::from_vec(py, flat).reshape([4, 4])
 }
 
@@ -169,18 +143,14 @@ impl PyRobot {
     /// Loads a URDF file (and the sidecar `<stem>.footplan.json` beside it, if any).
     #[staticmethod]
     fn from_urdf(path: std::path::PathBuf) -> PyResult<Self> {
-        Ok(Self {
-            inner: Arc::new(Robot::from_urdf_file(&path).py()?),
-        })
+        Ok(Self { inner: Arc::new(Robot::from_urdf_file(&path).py()?) })
     }
 
     /// Loads URDF text, with optional sidecar JSON text.
     #[staticmethod]
     #[pyo3(signature = (urdf, sidecar = None))]
     fn from_urdf_str(urdf: &str, sidecar: Option<&str>) -> PyResult<Self> {
-        Ok(Self {
-            inner: Arc::new(Robot::from_urdf_str(urdf, sidecar).py()?),
-        })
+        Ok(Self { inner: Arc::new(Robot::from_urdf_str(urdf, sidecar).py()?) })
     }
 
     /// The bundled Saika-3-like robot (loaded once and shared).
@@ -278,9 +248,7 @@ fn parse_posture(s: &str) -> PyResult<Posture> {
     match s {
         "normal" => Ok(Posture::Normal),
         "enhanced" => Ok(Posture::Enhanced),
-        other => Err(RobotError::new_err(format!(
-            "unknown posture '{other}' (expected 'normal' or 'enhanced')"
-        ))),
+        other => Err(RobotError::new_err(format!("unknown posture '{other}' (expected 'normal' or 'enhanced')"))),
     }
 }
 
@@ -288,9 +256,7 @@ fn parse_foot(s: &str) -> PyResult<Foot> {
     match s {
         "left" => Ok(Foot::Left),
         "right" => Ok(Foot::Right),
-        other => Err(RobotError::new_err(format!(
-            "unknown foot '{other}' (expected 'left' or 'right')"
-        ))),
+        other => Err(RobotError::new_err(format!("unknown foot '{other}' (expected 'left' or 'right')"))),
     }
 }
 
@@ -332,8 +298,7 @@ impl PySteppingArea {
     /// Cells the planner may use, bool of shape (len(ys), len(xs)).
     #[getter]
     fn usable<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<bool>>> {
-        PyArray1::from_slice(py, &self.inner.usable)
-            .reshape([self.inner.ys.len(), self.inner.xs.len()])
+        PyArray1::from_slice(py, &self.inner.usable).reshape([self.inner.ys.len(), self.inner.xs.len()])
     }
     /// Longest straight forward step within the usable region, metres.
     #[getter]
@@ -417,13 +382,7 @@ fn stepping_area(
 fn py_to_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Value> {
     use serde_json::Value;
     let invalid = |message: String| {
-        SceneError::new_err(
-            footplan_core::scene::SceneError::Invalid {
-                path: path.to_string(),
-                message,
-            }
-            .to_string(),
-        )
+        SceneError::new_err(footplan_core::scene::SceneError::Invalid { path: path.to_string(), message }.to_string())
     };
     if obj.is_none() {
         return Ok(Value::Null);
@@ -459,11 +418,7 @@ fn py_to_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Value
                     k.repr().map(|r| r.to_string()).unwrap_or_default()
                 ))
             })?;
-            let sub = if path.is_empty() {
-                key.clone()
-            } else {
-                format!("{path}.{key}")
-            };
+            let sub = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
             map.insert(key, py_to_value(&v, &sub)?);
         }
         return Ok(Value::Object(map));
@@ -484,14 +439,8 @@ fn py_to_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Value
             .map(Value::Number)
             .ok_or_else(|| invalid(format!("expected a finite number, got {v}")));
     }
-    let type_name = obj
-        .get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "?".into());
-    Err(invalid(format!(
-        "cannot convert a Python {type_name} to a scene value"
-    )))
+    let type_name = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+    Err(invalid(format!("cannot convert a Python {type_name} to a scene value")))
 }
 
 /// True for Python lists and tuples.
@@ -501,18 +450,11 @@ fn is_sequence(obj: &Bound<'_, PyAny>) -> bool {
 
 /// Builds a JSON object from positional items named by `keys`, converting each under its
 /// field path (`start.x`, `obstacles[2].height`). `None` items are left out.
-fn named_items(
-    items: Vec<Bound<'_, PyAny>>,
-    keys: &[&str],
-    path: &str,
-) -> PyResult<serde_json::Value> {
+fn named_items(items: Vec<Bound<'_, PyAny>>, keys: &[&str], path: &str) -> PyResult<serde_json::Value> {
     let mut map = serde_json::Map::new();
     for (k, item) in keys.iter().zip(items) {
         if !item.is_none() {
-            map.insert(
-                (*k).to_string(),
-                py_to_value(&item, &format!("{path}.{k}"))?,
-            );
+            map.insert((*k).to_string(), py_to_value(&item, &format!("{path}.{k}"))?);
         }
     }
     Ok(serde_json::Value::Object(map))
@@ -593,25 +535,19 @@ impl PyScene {
         }
         map.insert("obstacles".into(), serde_json::Value::Array(list));
         let text = serde_json::Value::Object(map).to_string();
-        Ok(Self {
-            inner: Scene::from_json(&text).py()?,
-        })
+        Ok(Self { inner: Scene::from_json(&text).py()? })
     }
 
     /// Parses scene JSON text.
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
-        Ok(Self {
-            inner: Scene::from_json(text).py()?,
-        })
+        Ok(Self { inner: Scene::from_json(text).py()? })
     }
 
     /// Reads a scene JSON file.
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> PyResult<Self> {
-        Ok(Self {
-            inner: Scene::load(&path).py()?,
-        })
+        Ok(Self { inner: Scene::load(&path).py()? })
     }
 
     /// The scene as JSON text that `from_json` reads back to an equal scene.
@@ -665,12 +601,7 @@ impl PyScene {
     #[pyo3(signature = (robot = None))]
     fn obstacle_types(&self, robot: Option<&Bound<'_, PyRobot>>) -> PyResult<Vec<u32>> {
         let params = robot_or_default(robot)?.walking_params().py()?;
-        Ok(self
-            .inner
-            .obstacles
-            .iter()
-            .map(|o| u32::from(o.classify(&params).number()))
-            .collect())
+        Ok(self.inner.obstacles.iter().map(|o| u32::from(o.classify(&params).number())).collect())
     }
 
     /// Checks the scene against `robot` (default Saika-3): the start and goal stances must be
@@ -701,11 +632,7 @@ impl PyScene {
             self.inner.start.theta,
             self.inner.goal.x,
             self.inner.goal.y,
-            self.inner
-                .goal
-                .theta
-                .map(|t| t.to_string())
-                .unwrap_or_else(|| "None".into()),
+            self.inner.goal.theta.map(|t| t.to_string()).unwrap_or_else(|| "None".into()),
             self.inner.obstacles.len()
         )
     }
@@ -803,20 +730,11 @@ impl PyPlan {
     /// The two initial feet, then every placement in order.
     #[getter]
     fn footsteps(&self) -> Vec<PyFootstep> {
-        self.inner
-            .footsteps
-            .iter()
-            .map(|f| PyFootstep { inner: *f })
-            .collect()
+        self.inner.footsteps.iter().map(|f| PyFootstep { inner: *f }).collect()
     }
     /// Footstep poses as a float64 array of shape (N, 3): x, y, theta.
     fn footsteps_array<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let flat: Vec<f64> = self
-            .inner
-            .footsteps
-            .iter()
-            .flat_map(|f| [f.pose.x, f.pose.y, f.pose.theta])
-            .collect();
+        let flat: Vec<f64> = self.inner.footsteps.iter().flat_map(|f| [f.pose.x, f.pose.y, f.pose.theta]).collect();
         PyArray1::from_vec(py, flat).reshape([self.inner.footsteps.len(), 3])
     }
     /// Counters: nodes, expanded, paths, mesh_lines, planning_time_ms.
@@ -886,9 +804,7 @@ fn plan(
         opts.timeout_ms = timeout_ms;
     }
     let scene: &Scene = &scene.get().inner;
-    let result = py
-        .detach(|| footplan_core::planner::plan(scene, &robot, &opts))
-        .py()?;
+    let result = py.detach(|| footplan_core::planner::plan(scene, &robot, &opts)).py()?;
     Ok(PyPlan { inner: result })
 }
 

@@ -30,7 +30,7 @@ use std::time::Instant;
 use nalgebra::Point2;
 
 use crate::collision::CollisionWorld;
-use crate::geometry::{convex_overlap, sole_corners, wrap_angle, Foot, Pose2};
+use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
 use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, PlanStatus, Stance, StepKind, StepModel};
 use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
@@ -260,7 +260,10 @@ pub fn default_set(model: &dyn StepModel) -> FootstepSet {
         for k in [1.0, 0.75, 0.5, 0.25] {
             let q = Pose2::new(c.x * k, -w + (c.y + w) * k, c.theta * k);
             if accepts(model, &q) {
-                if !out.iter().any(|o| (o.x - q.x).abs() < EPS && (o.y - q.y).abs() < EPS && (o.theta - q.theta).abs() < EPS) {
+                if !out
+                    .iter()
+                    .any(|o| (o.x - q.x).abs() < EPS && (o.y - q.y).abs() < EPS && (o.theta - q.theta).abs() < EPS)
+                {
                     out.push(q);
                 }
                 break;
@@ -331,7 +334,13 @@ pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, greedy: bo
 /// let plan = plan_with_set(&scene, &p, &PlanOptions::default(), false, &set);
 /// assert!(plan.found);
 /// ```
-pub fn plan_with_set(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, greedy: bool, set: &FootstepSet) -> Plan {
+pub fn plan_with_set(
+    scene: &Scene,
+    model: &dyn StepModel,
+    opts: &PlanOptions,
+    greedy: bool,
+    set: &FootstepSet,
+) -> Plan {
     let started = Instant::now();
     let p = *model.params();
     let world = CollisionWorld::new(scene, &p);
@@ -475,7 +484,9 @@ impl<'a> Search<'a> {
             set.placements
                 .iter()
                 .map(|q| mirror(q, support))
-                .filter(|q| q.is_finite() && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0))
+                .filter(|q| {
+                    q.is_finite() && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0)
+                })
                 .filter_map(|q| {
                     if model.is_usable_step(false, support, &q) {
                         Some((q, false))
@@ -586,14 +597,30 @@ impl<'a> Search<'a> {
         let start = Stance::from_body(&self.start, self.p.stance_width);
         // Already there: a plan of the two initial feet.
         if self.is_goal_stance(&start) {
-            self.nodes.push(Node { stance: start, support: Foot::Left, g: 0, parent: NONE, state: State::Terminal, kind: StepKind::Initial, extra: NONE });
+            self.nodes.push(Node {
+                stance: start,
+                support: Foot::Left,
+                g: 0,
+                parent: NONE,
+                state: State::Terminal,
+                kind: StepKind::Initial,
+                extra: NONE,
+            });
             self.solution = Some(0);
             return;
         }
         // Either foot may swing first: one root per stance foot.
         for support in [Foot::Left, Foot::Right] {
             let idx = self.nodes.len() as u32;
-            self.nodes.push(Node { stance: start, support, g: 0, parent: NONE, state: State::Open, kind: StepKind::Initial, extra: NONE });
+            self.nodes.push(Node {
+                stance: start,
+                support,
+                g: 0,
+                parent: NONE,
+                state: State::Open,
+                kind: StepKind::Initial,
+                extra: NONE,
+            });
             if let Some(k) = self.key(&start.foot(support), support) {
                 self.table.insert(k, Cell { idx, g: 0, closed: false });
             }
@@ -629,7 +656,6 @@ impl<'a> Search<'a> {
         }
     }
 
-
     /// The end condition of `check_plan`, slightly tightened: right foot exactly beside the
     /// left, body within the goal tolerance, heading exact when the goal has one.
     fn is_goal_stance(&self, st: &Stance) -> bool {
@@ -644,7 +670,14 @@ impl<'a> Search<'a> {
     /// frame), cheapest test first; returns its kind and swing height. `general` steps (not
     /// from the pre-filtered set) are also checked against the stance sole and the usable
     /// area of the normal posture.
-    fn check_step(&self, stance: &Stance, foot: Foot, new: Pose2, rel: Pose2, general: bool) -> Option<(StepKind, f64)> {
+    fn check_step(
+        &self,
+        stance: &Stance,
+        foot: Foot,
+        new: Pose2,
+        rel: Pose2,
+        general: bool,
+    ) -> Option<(StepKind, f64)> {
         let p = &self.p;
         if general {
             let support = stance.foot(foot.other());
@@ -674,7 +707,9 @@ impl<'a> Search<'a> {
         let hull = self.world.swing_hull(&old, &new);
         let (mut crosses, mut blocked) = (false, false);
         self.world.for_each_overlap(&hull, |i| {
-            if self.world.obstacle_type(i) == ObstacleType::StepOver && self.world.obstacles()[i].height < p.enhanced_swing_height {
+            if self.world.obstacle_type(i) == ObstacleType::StepOver
+                && self.world.obstacles()[i].height < p.enhanced_swing_height
+            {
                 crosses = true;
             } else {
                 blocked = true;
@@ -684,7 +719,10 @@ impl<'a> Search<'a> {
             return None;
         }
         if crosses {
-            return self.model.is_usable_step(true, foot.other(), &rel).then_some((StepKind::Enhanced, p.enhanced_swing_height));
+            return self
+                .model
+                .is_usable_step(true, foot.other(), &rel)
+                .then_some((StepKind::Enhanced, p.enhanced_swing_height));
         }
         if general && !self.model.is_usable_step(false, foot.other(), &rel) {
             return None;
@@ -764,7 +802,9 @@ impl<'a> Search<'a> {
         {
             return;
         }
-        let same = |u: &Pose2, v: &Pose2| (u.position() - v.position()).norm() < EPS && wrap_angle(u.theta - v.theta).abs() < EPS;
+        let same = |u: &Pose2, v: &Pose2| {
+            (u.position() - v.position()).norm() < EPS && wrap_angle(u.theta - v.theta).abs() < EPS
+        };
         let blank = Footstep::new(Foot::Left, Pose2::default(), StepKind::Initial, 0.0);
         let (mut steps, mut k, mut cost) = ([blank; 2], 0, 0u32);
         let mut st = n.stance;
@@ -795,7 +835,15 @@ impl<'a> Search<'a> {
         let child = self.nodes.len() as u32;
         let extra = self.closings.len() as u32;
         self.closings.push((steps, k as u8));
-        self.nodes.push(Node { stance: st, support, g, parent: idx, state: State::Terminal, kind: StepKind::Initial, extra });
+        self.nodes.push(Node {
+            stance: st,
+            support,
+            g,
+            parent: idx,
+            state: State::Terminal,
+            kind: StepKind::Initial,
+            extra,
+        });
         let f = self.f_of(g, 0.0);
         self.open.push(Open { f, g, idx: child });
     }
@@ -823,7 +871,11 @@ impl<'a> Search<'a> {
                         plan.footsteps.extend_from_slice(&steps[..usize::from(*k)]);
                     }
                 } else if n.parent != NONE {
-                    let lift = if n.kind == StepKind::Enhanced { self.p.enhanced_swing_height } else { self.p.normal_swing_height };
+                    let lift = if n.kind == StepKind::Enhanced {
+                        self.p.enhanced_swing_height
+                    } else {
+                        self.p.normal_swing_height
+                    };
                     plan.footsteps.push(Footstep::new(n.support, n.stance.foot(n.support), n.kind, lift));
                 }
                 if plan.footsteps.len() > before {

@@ -19,7 +19,11 @@ fn default_set_is_usable_from_both_feet() {
         for f in [Foot::Left, Foot::Right] {
             let q = set.placement(f, i).expect("in range");
             // Placement 0 is the high step: enhanced area only.
-            let ok = if i == 0 { !p.is_usable_step(false, f, &q) && p.is_usable_step(true, f, &q) } else { p.is_usable_step(false, f, &q) };
+            let ok = if i == 0 {
+                !p.is_usable_step(false, f, &q) && p.is_usable_step(true, f, &q)
+            } else {
+                p.is_usable_step(false, f, &q)
+            };
             assert!(ok, "placement {i} from {f:?}");
         }
     }
@@ -29,7 +33,8 @@ fn default_set_is_usable_from_both_feet() {
 fn body_displacement_bound_covers_straight_walking() {
     let p = params();
     let set = default_set(&p);
-    let moves = [Foot::Left, Foot::Right].map(|f| set.placements_for(f).map(|q| (q, !p.is_usable_step(false, f, &q))).collect());
+    let moves = [Foot::Left, Foot::Right]
+        .map(|f| set.placements_for(f).map(|q| (q, !p.is_usable_step(false, f, &q))).collect());
     let (d, turn) = max_displacement(&moves, p.stance_width);
     assert!((turn - p.max_twist).abs() < 1e-9, "{turn}");
     // Alternating full steps move the body one step length per step.
@@ -69,7 +74,10 @@ fn astar_matches_dijkstra() {
         scene(Goal::new(0.6, 0.0, None), vec![]),
         scene(Goal::new(0.5, 0.25, None), vec![]),
         scene(Goal::new(0.4, 0.1, Some(0.6)), vec![]),
-        scene(Goal::new(0.7, 0.0, None), vec![Obstacle::new(1, [[0.3, -0.02], [0.45, -0.02], [0.45, 0.3], [0.3, 0.3]], 0.3).expect("box")]),
+        scene(
+            Goal::new(0.7, 0.0, None),
+            vec![Obstacle::new(1, [[0.3, -0.02], [0.45, -0.02], [0.45, 0.3], [0.3, 0.3]], 0.3).expect("box")],
+        ),
     ];
     let set = default_set(&p);
     for s in &scenes {

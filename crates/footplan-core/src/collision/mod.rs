@@ -13,7 +13,7 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry2d_f64::query::{Ray, RayCast};
 use parry2d_f64::shape::Segment;
 
-use crate::geometry::{sole_corners, Pose2};
+use crate::geometry::{Pose2, sole_corners};
 use crate::robot::WalkingParams;
 use crate::scene::{Obstacle, ObstacleType, Scene};
 
@@ -256,7 +256,8 @@ impl CollisionWorld {
         let feet_half = (p.stance_width + p.foot_width) / 2.0;
         let spacing = 2.0 * feet_half / (lines - 1) as f64;
         let arm_half = p.arm_span / 2.0;
-        let arm_lines = if arm_half > feet_half + 1e-9 { ((arm_half - feet_half) / spacing).ceil().max(1.0) as usize } else { 0 };
+        let arm_lines =
+            if arm_half > feet_half + 1e-9 { ((arm_half - feet_half) / spacing).ceil().max(1.0) as usize } else { 0 };
         let outer = feet_half.max(arm_half);
         // The gallery is scanned in pieces, nearest first: a long one (a leg toward a far goal)
         // usually ends at its first piece's hit, and the BVH never visits the rest.
@@ -279,7 +280,6 @@ impl CollisionWorld {
             best
         })
     }
-
 
     /// The hindering obstacle of a leg, described as in section 5.2: the nearest mesh hit, the
     /// obstacle's near side (the edge hit), its far side (the edge facing most along the line of
@@ -490,12 +490,19 @@ impl MeshFrame {
     /// Casts the mesh lines against the obstacle edges inside `gallery` (part of the frame's
     /// gallery), nearest first, improving `best`. The edge BVH yields the few edges inside;
     /// the scan stops as soon as no remaining edge can be hit before the best hit so far.
-    fn scan(&self, world: &CollisionWorld, gallery: &[Point2<f64>; 4], cand: &mut Vec<(f64, u32)>, best: &mut Option<MeshHit>) {
+    fn scan(
+        &self,
+        world: &CollisionWorld,
+        gallery: &[Point2<f64>; 4],
+        cand: &mut Vec<(f64, u32)>,
+        best: &mut Option<MeshHit>,
+    ) {
         let (start, e, n) = (self.start, self.e, self.n);
         cand.clear();
         for leaf in world.edge_bvh.leaves(|node| aabb_meets_rect(&node.aabb(), gallery)) {
             let seg = &world.edges[leaf as usize].seg;
-            let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y).min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
+            let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y)
+                .min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
             cand.push((near, leaf));
         }
         cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -540,7 +547,13 @@ impl MeshFrame {
                 if let Some(toi) = seg.cast_local_ray(&ray, max_toi, true) {
                     let d = toi * self.len;
                     if best.is_none_or(|h| d < h.distance || (d == h.distance && i < h.obstacle)) {
-                        *best = Some(MeshHit { obstacle: i, edge: leaf as usize % 4, distance: d, point: a + self.dir * toi, line });
+                        *best = Some(MeshHit {
+                            obstacle: i,
+                            edge: leaf as usize % 4,
+                            distance: d,
+                            point: a + self.dir * toi,
+                            line,
+                        });
                     }
                 }
             }
@@ -558,11 +571,7 @@ impl MeshFrame {
 /// ```
 pub fn stance_body(left: &Pose2, right: &Pose2) -> Pose2 {
     let d = crate::geometry::wrap_angle(left.theta - right.theta);
-    Pose2::new(
-        (left.x + right.x) / 2.0,
-        (left.y + right.y) / 2.0,
-        crate::geometry::wrap_angle(right.theta + d / 2.0),
-    )
+    Pose2::new((left.x + right.x) / 2.0, (left.y + right.y) / 2.0, crate::geometry::wrap_angle(right.theta + d / 2.0))
 }
 
 /// A convex hull of at most eight points (two soles), stored inline so the search never
@@ -659,7 +668,11 @@ mod tests {
         let p = WalkingParams::example();
         let y = (p.stance_width + p.foot_width) / 2.0 + 0.03;
         for (height, expect) in [(0.3, None), (1.0, Some(0))] {
-            let s = scene(&format!(r#"{{"id":1,"corners":[[1,{y}],[1.1,{y}],[1.1,{}],[1,{}]],"height":{height}}}"#, y + 0.5, y + 0.5));
+            let s = scene(&format!(
+                r#"{{"id":1,"corners":[[1,{y}],[1.1,{y}],[1.1,{}],[1,{}]],"height":{height}}}"#,
+                y + 0.5,
+                y + 0.5
+            ));
             let w = CollisionWorld::new(&s, &p);
             let h = w.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(3.0, 0.0, 0.0), 27);
             assert_eq!(h.map(|h| h.obstacle), expect, "height {height}");

@@ -11,7 +11,7 @@ use std::time::Instant;
 use nalgebra::{Point2, Vector2};
 
 use crate::collision::CollisionWorld;
-use crate::geometry::{convex_overlap, cross, sole_corners, wrap_angle, Foot, Pose2};
+use crate::geometry::{Foot, Pose2, convex_overlap, cross, sole_corners, wrap_angle};
 use crate::planner::steps::{self, LegFail, Line, Stance};
 use crate::planner::{
     AlternativePath, Footstep, Plan, PlanOptions, PlanStats, PlanStatus, SearchMode, StepKind, StepModel,
@@ -185,7 +185,16 @@ struct LegKey([u64; 8], bool);
 
 impl LegKey {
     fn new(st: &Stance, target: &Target) -> Self {
-        let v = [st.left.x, st.left.y, st.left.theta, st.right.x, st.right.y, st.right.theta, target.point.x, target.point.y];
+        let v = [
+            st.left.x,
+            st.left.y,
+            st.left.theta,
+            st.right.x,
+            st.right.y,
+            st.right.theta,
+            target.point.x,
+            target.point.y,
+        ];
         LegKey(v.map(f64::to_bits), target.is_goal)
     }
 }
@@ -498,11 +507,25 @@ impl Search<'_> {
     /// corner of the same obstacle, rounded on the same side toward the same target, that is
     /// not cheaper than an earlier one is pruned — the chapter's argument that converging
     /// paths have similar descendants, and what keeps large rooms from exploding.
-    fn reach_best(&mut self, from: u32, pivot: Point2<f64>, then: &Target, hist: u32, depth: u32, key: PivotKey) -> Option<u32> {
+    fn reach_best(
+        &mut self,
+        from: u32,
+        pivot: Point2<f64>,
+        then: &Target,
+        hist: u32,
+        depth: u32,
+        key: PivotKey,
+    ) -> Option<u32> {
         let mark = self.arrivals.len();
         self.groups.push((pivot, NONE));
         let g = self.groups.len() - 1;
-        self.reach(from, Target::via(pivot, key.id(), then, self.early_close * self.p.max_step_length), hist, Bound::Group(g), depth + 1);
+        self.reach(
+            from,
+            Target::via(pivot, key.id(), then, self.early_close * self.p.max_step_length),
+            hist,
+            Bound::Group(g),
+            depth + 1,
+        );
         self.groups.pop();
         let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
         self.arrivals.truncate(mark);
@@ -538,8 +561,13 @@ impl Search<'_> {
             let tight = self.pivots(&here, o, side, &target.point, false);
             // A tight pivot less than a step from where the robot stands dodges nothing: the
             // robot would turn on the spot beside the obstacle.
-            let degenerate = self.roomy_everywhere || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
-            let roomy = if degenerate { self.pivots(&here, o, side, &target.point, true).filter(|r| tight.is_none_or(|t| t.0 != r.0)) } else { None };
+            let degenerate = self.roomy_everywhere
+                || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
+            let roomy = if degenerate {
+                self.pivots(&here, o, side, &target.point, true).filter(|r| tight.is_none_or(|t| t.0 != r.0))
+            } else {
+                None
+            };
             (side, [tight, roomy])
         });
         // The side whose way round is shorter goes first, so a good path bounds the search
@@ -553,7 +581,12 @@ impl Search<'_> {
             let mut shared: Option<([Point2<f64>; 4], [u32; 4])> = None;
             for (roomy, pivots) in variants.into_iter().enumerate() {
                 let Some((chain, m)) = pivots else { continue };
-                let key = |i: usize| PivotKey { obstacle: o as u32, side: side as u8 | ((roomy as u8) << 1), corner: i as u8, target: target.id };
+                let key = |i: usize| PivotKey {
+                    obstacle: o as u32,
+                    side: side as u8 | ((roomy as u8) << 1),
+                    corner: i as u8,
+                    target: target.id,
+                };
                 let mut arrivals = [NONE; 4];
                 // True while every pivot so far is the first variant's, reached by its search.
                 let mut same = shared.is_some();
@@ -613,7 +646,8 @@ impl Search<'_> {
         const HEADINGS: usize = crate::scene::GOAL_HEADINGS;
         let p = self.p;
         if self.goal_theta.is_some()
-            || distance_to_outline(&self.goal, &self.world.obstacles()[o].corners) > p.arm_half_diagonal() + p.foot_length + self.opts.clearance
+            || distance_to_outline(&self.goal, &self.world.obstacles()[o].corners)
+                > p.arm_half_diagonal() + p.foot_length + self.opts.clearance
         {
             return;
         }
@@ -624,7 +658,10 @@ impl Search<'_> {
         for k in 0..HEADINGS {
             let psi = k as f64 * std::f64::consts::TAU / HEADINGS as f64;
             let st = Stance::from_body(&Pose2::new(self.goal.x, self.goal.y, psi), p.stance_width);
-            if self.world.sole_overlap(&st.left).is_some() || self.world.sole_overlap(&st.right).is_some() || self.world.arms_overlap(&st.left, &st.right).is_some() {
+            if self.world.sole_overlap(&st.left).is_some()
+                || self.world.sole_overlap(&st.right).is_some()
+                || self.world.arms_overlap(&st.left, &st.right).is_some()
+            {
                 continue;
             }
             let d = wrap_angle(psi - bearing);
@@ -672,7 +709,14 @@ impl Search<'_> {
     /// half the diagonal of the double-support polygon (the arms' for type 3) plus the
     /// clearance, grown where the spot leaves no room to turn or the way there grazes the
     /// obstacle.
-    fn pivots(&self, here: &Pose2, o: usize, side: Side, target: &Point2<f64>, roomy: bool) -> Option<([Point2<f64>; 4], usize)> {
+    fn pivots(
+        &self,
+        here: &Pose2,
+        o: usize,
+        side: Side,
+        target: &Point2<f64>,
+        roomy: bool,
+    ) -> Option<([Point2<f64>; 4], usize)> {
         let (hull, n) = self.hull(o);
         if n < 3 {
             return None;
@@ -768,15 +812,25 @@ impl Search<'_> {
                         // The walk then moves the first foot onto the line: a full step, a
                         // shortened one, or a closing one beside the second.
                         let u = line.u(&follow);
-                        let nexts = [u + p.max_step_length, 0.0f64.clamp(u, u + p.max_step_length), u].map(|v| line.foot_at(first, v, r));
+                        let nexts = [u + p.max_step_length, 0.0f64.clamp(u, u + p.max_step_length), u]
+                            .map(|v| line.foot_at(first, v, r));
                         if wrap_angle(h - mid).abs() <= p.max_twist
                             && line.u(&lead) < u - steps::EPS
                             && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
                             && self.model.is_usable_step(false, first, &lead.relative(&follow))
-                            && nexts.iter().all(|n| self.model.is_usable_step(false, first.other(), &follow.relative(n)))
+                            && nexts
+                                .iter()
+                                .all(|n| self.model.is_usable_step(false, first.other(), &follow.relative(n)))
                         {
                             steps::push(&mut self.scratch, st, first, lead, StepKind::Extended, p.normal_swing_height);
-                            steps::push(&mut self.scratch, st, first.other(), follow, StepKind::Extended, p.normal_swing_height);
+                            steps::push(
+                                &mut self.scratch,
+                                st,
+                                first.other(),
+                                follow,
+                                StepKind::Extended,
+                                p.normal_swing_height,
+                            );
                             return Ok((line, first));
                         }
                     }
@@ -799,7 +853,8 @@ impl Search<'_> {
                 let h = if use_first {
                     heading
                 } else {
-                    steps::tangent_heading(&st.foot(pivot).position(), pivot, target, r).ok_or(LegFail::TargetTooClose)?
+                    steps::tangent_heading(&st.foot(pivot).position(), pivot, target, r)
+                        .ok_or(LegFail::TargetTooClose)?
                 };
                 steps::pivot_turn(&mut self.scratch, st, pivot, h, &p);
                 Ok((line_through(st, target), pivot))
@@ -942,7 +997,14 @@ impl Search<'_> {
     /// Checks `scratch[lo..hi]` from `stance`: soles on the floor, swing sweeps clear (enhanced
     /// steps may pass over `allowed`), soles apart, arms clear of type-3 obstacles. Stops at the
     /// first step for which `keep_going` is false.
-    fn verify(&self, stance: &Stance, lo: usize, hi: usize, allowed: Option<usize>, keep_going: impl Fn(&Footstep) -> bool) -> (Verdict, usize) {
+    fn verify(
+        &self,
+        stance: &Stance,
+        lo: usize,
+        hi: usize,
+        allowed: Option<usize>,
+        keep_going: impl Fn(&Footstep) -> bool,
+    ) -> (Verdict, usize) {
         let p = &self.p;
         let mut st = *stance;
         for (k, s) in self.scratch[lo..hi].iter().enumerate() {
@@ -1173,7 +1235,10 @@ impl Search<'_> {
             // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
             // leg is the tree's); another arrival may head for any later waypoint.
             let node = self.nodes[ids[i] as usize];
-            let sources = [Some((node.stance, node.cost, i + 2, false)), other[i].as_ref().map(|w| (w.stance, w.cost, i + 1, true))];
+            let sources = [
+                Some((node.stance, node.cost, i + 2, false)),
+                other[i].as_ref().map(|w| (w.stance, w.cost, i + 1, true)),
+            ];
             for (stance, cost, first, via_other) in sources.into_iter().flatten() {
                 for j in first..k.min(i + 1 + SHORTCUT_WINDOW) {
                     let goal = j == k - 1;
@@ -1218,7 +1283,13 @@ impl Search<'_> {
         (done.cost < self.nodes[best as usize].cost).then_some((steps, done.cost, waypoints))
     }
 
-    fn finish(self, scene: &Scene, start: Stance, started: Instant, shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>) -> Plan {
+    fn finish(
+        self,
+        scene: &Scene,
+        start: Stance,
+        started: Instant,
+        shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>,
+    ) -> Plan {
         let p = self.p;
         let mut plan = Plan::empty("humanlike", &p, PlanStatus::NoPath);
         plan.stats = PlanStats {
@@ -1234,7 +1305,11 @@ impl Search<'_> {
                 let b = self.nodes[id as usize].stance.body();
                 waypoints.push([b.x, b.y]);
             }
-            plan.paths.push(AlternativePath { cost: self.nodes[c as usize].cost, best: Some(c) == self.best, waypoints });
+            plan.paths.push(AlternativePath {
+                cost: self.nodes[c as usize].cost,
+                best: Some(c) == self.best,
+                waypoints,
+            });
         }
         if let Some(b) = self.best {
             plan.found = true;

@@ -10,8 +10,8 @@ mod verify;
 use std::str::FromStr;
 
 pub use steps::Stance;
-pub use verify::check_plan;
 pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
+pub use verify::check_plan;
 
 use crate::geometry::Foot;
 use crate::geometry::Pose2;
@@ -163,7 +163,10 @@ impl PlanOptions {
     /// ```
     pub fn validate(&self) -> Result<(), PlanError> {
         if self.mesh_lines < 3 || self.mesh_lines.is_multiple_of(2) || self.mesh_lines > 1001 {
-            return Err(PlanError::Config(format!("mesh_lines must be an odd number from 3 to 1001, got {}", self.mesh_lines)));
+            return Err(PlanError::Config(format!(
+                "mesh_lines must be an odd number from 3 to 1001, got {}",
+                self.mesh_lines
+            )));
         }
         if self.max_nodes == Some(0) {
             return Err(PlanError::Config("max_nodes must be at least 1".into()));
@@ -177,7 +180,10 @@ impl PlanOptions {
             return Err(PlanError::Config(format!("clearance must be within [0, 0.5] m, got {}", self.clearance)));
         }
         if !(self.goal_tolerance.is_finite() && self.goal_tolerance > 0.0 && self.goal_tolerance <= 1.0) {
-            return Err(PlanError::Config(format!("goal_tolerance must be within (0, 1] m, got {}", self.goal_tolerance)));
+            return Err(PlanError::Config(format!(
+                "goal_tolerance must be within (0, 1] m, got {}",
+                self.goal_tolerance
+            )));
         }
         Ok(())
     }

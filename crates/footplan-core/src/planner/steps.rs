@@ -7,7 +7,7 @@
 
 use nalgebra::{Point2, Vector2};
 
-use crate::geometry::{wrap_angle, Foot, Pose2};
+use crate::geometry::{Foot, Pose2, wrap_angle};
 use crate::planner::{Footstep, StepKind};
 use crate::robot::WalkingParams;
 
@@ -165,7 +165,12 @@ pub(crate) fn tangent_heading(foot_pos: &Point2<f64>, pivot: Foot, target: &Poin
 
 /// Decides how to face `target` from a parallel stance: which foot to pivot on and the new
 /// heading. `None` pivot means no turn is needed.
-pub(crate) fn choose_turn(st: &Stance, target: &Point2<f64>, p: &WalkingParams, goal_tol: f64) -> Result<(Option<Foot>, f64), LegFail> {
+pub(crate) fn choose_turn(
+    st: &Stance,
+    target: &Point2<f64>,
+    p: &WalkingParams,
+    goal_tol: f64,
+) -> Result<(Option<Foot>, f64), LegFail> {
     let body = st.body();
     let to = target - body.position();
     let dist = to.norm();
@@ -210,7 +215,14 @@ pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot
 /// Walks both feet along `line` until both stand parallel at coordinate `u_end`; each step
 /// moves the trailing foot at most one maximum step ahead of the other, the last one
 /// shortened to land exactly. `prefer` moves first when the feet are level.
-pub(crate) fn walk(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams) {
+pub(crate) fn walk(
+    steps: &mut Vec<Footstep>,
+    st: &mut Stance,
+    line: &Line,
+    u_end: f64,
+    prefer: Foot,
+    p: &WalkingParams,
+) {
     walk_until(steps, st, line, u_end, prefer, p, WalkEnds { stop_at: f64::INFINITY, early: 0.0 });
 }
 
@@ -226,7 +238,15 @@ pub(crate) struct WalkEnds {
 /// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
 /// leg up to where the mesh found it blocked. When the trailing foot is less than `early`
 /// short of `u_end`, it closes beside the other there instead (0 walks all the way).
-pub(crate) fn walk_until(steps: &mut Vec<Footstep>, st: &mut Stance, line: &Line, u_end: f64, prefer: Foot, p: &WalkingParams, ends: WalkEnds) {
+pub(crate) fn walk_until(
+    steps: &mut Vec<Footstep>,
+    st: &mut Stance,
+    line: &Line,
+    u_end: f64,
+    prefer: Foot,
+    p: &WalkingParams,
+    ends: WalkEnds,
+) {
     let WalkEnds { stop_at, early } = ends;
     let mut u_end = u_end;
     let r = p.turning_radius();

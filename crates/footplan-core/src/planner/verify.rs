@@ -2,8 +2,8 @@
 //! and available to users who build or edit plans themselves.
 
 use crate::collision::CollisionWorld;
-use crate::geometry::{convex_overlap, sole_corners, wrap_angle, Foot};
-use crate::planner::{Plan, StepKind, StepModel, Stance};
+use crate::geometry::{Foot, convex_overlap, sole_corners, wrap_angle};
+use crate::planner::{Plan, Stance, StepKind, StepModel};
 use crate::scene::{ObstacleType, Scene};
 
 /// Checks every invariant a returned plan must satisfy; the error names the first violation.
@@ -28,7 +28,11 @@ use crate::scene::{ObstacleType, Scene};
 /// ```
 pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolerance: f64) -> Result<(), String> {
     if !plan.found {
-        return if plan.footsteps.is_empty() { Ok(()) } else { Err("a plan that was not found lists footsteps".into()) };
+        return if plan.footsteps.is_empty() {
+            Ok(())
+        } else {
+            Err("a plan that was not found lists footsteps".into())
+        };
     }
     let p = model.params();
     let world = CollisionWorld::new(scene, p);
@@ -40,7 +44,8 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
     let mut st = start;
     for s in &steps[..2] {
         let expect = start.foot(s.foot);
-        if (s.pose.position() - expect.position()).norm() > 1e-9 || wrap_angle(s.pose.theta - expect.theta).abs() > 1e-9 {
+        if (s.pose.position() - expect.position()).norm() > 1e-9 || wrap_angle(s.pose.theta - expect.theta).abs() > 1e-9
+        {
             return Err(format!("initial {} foot is not at the start stance", s.foot.name()));
         }
     }
@@ -85,7 +90,10 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
         }
         let rel = support.relative(&s.pose);
         if !model.is_usable_step(s.kind == StepKind::Enhanced, s.foot.other(), &rel) {
-            return Err(at(format!("placement ({:.4}, {:.4}, {:.4}) outside the usable stepping area", rel.x, rel.y, rel.theta)));
+            return Err(at(format!(
+                "placement ({:.4}, {:.4}, {:.4}) outside the usable stepping area",
+                rel.x, rel.y, rel.theta
+            )));
         }
         let lift = if s.kind == StepKind::Enhanced { p.enhanced_swing_height } else { p.normal_swing_height };
         if (s.swing_height - lift).abs() > 1e-12 {
@@ -106,7 +114,9 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
     }
     let left = st.foot(Foot::Left);
     let right = st.foot(Foot::Right);
-    if wrap_angle(left.theta - right.theta).abs() > 1e-6 || (left.position() - right.position()).norm() > p.stance_width + 1e-6 {
+    if wrap_angle(left.theta - right.theta).abs() > 1e-6
+        || (left.position() - right.position()).norm() > p.stance_width + 1e-6
+    {
         return Err("final stance is not the parallel normal stance".into());
     }
     if let Some(theta) = scene.goal.theta

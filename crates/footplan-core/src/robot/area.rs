@@ -29,13 +29,7 @@ pub struct SteppingAreaOptions {
 
 impl Default for SteppingAreaOptions {
     fn default() -> Self {
-        Self {
-            posture: Posture::Normal,
-            support: Foot::Left,
-            size: 0.4,
-            resolution: 0.01,
-            foot_turn: 0.0,
-        }
+        Self { posture: Posture::Normal, support: Foot::Left, size: 0.4, resolution: 0.01, foot_turn: 0.0 }
     }
 }
 
@@ -92,11 +86,7 @@ impl SteppingArea {
     pub fn class_at(&self, x: f64, y: f64) -> Option<CellClass> {
         let idx = |v: &[f64], t: f64| -> Option<usize> {
             let (first, last) = (*v.first()?, *v.last()?);
-            let step = if v.len() > 1 {
-                (last - first) / (v.len() - 1) as f64
-            } else {
-                1.0
-            };
+            let step = if v.len() > 1 { (last - first) / (v.len() - 1) as f64 } else { 1.0 };
             let i = ((t - first) / step).round();
             (i >= 0.0 && (i as usize) < v.len()).then_some(i as usize)
         };
@@ -137,10 +127,7 @@ pub(crate) fn reach(ok: impl Fn(f64) -> bool, step: f64, limit: f64) -> f64 {
     good
 }
 
-pub(crate) fn stepping_area(
-    robot: &Robot,
-    o: &SteppingAreaOptions,
-) -> Result<SteppingArea, RobotError> {
+pub(crate) fn stepping_area(robot: &Robot, o: &SteppingAreaOptions) -> Result<SteppingArea, RobotError> {
     if !(o.size.is_finite()
         && o.size > 0.0
         && o.resolution.is_finite()
@@ -154,19 +141,13 @@ pub(crate) fn stepping_area(
     }
     let n_f = (o.size / o.resolution + 1e-9).floor() + 1.0;
     if n_f > 4001.0 {
-        return Err(RobotError::InvalidArgument(format!(
-            "stepping area of {n_f} cells a side is too fine"
-        )));
+        return Err(RobotError::InvalidArgument(format!("stepping area of {n_f} cells a side is too fine")));
     }
     let n = n_f as usize;
     let home = robot.swing_home(o.support);
     // Offsets symmetric about the centre, so mirrored rasters have exactly mirrored cells.
     let mid = (n - 1) as f64 / 2.0;
-    let axis = |c: f64| {
-        (0..n)
-            .map(|i| c + (i as f64 - mid) * o.resolution)
-            .collect::<Vec<f64>>()
-    };
+    let axis = |c: f64| (0..n).map(|i| c + (i as f64 - mid) * o.resolution).collect::<Vec<f64>>();
     let (xs, ys) = (axis(home.x), axis(home.y));
     let cells: Vec<(CellClass, bool)> = (0..n * n)
         .into_par_iter()
@@ -201,42 +182,18 @@ const MARCH: f64 = 0.0025;
 
 fn straight_reach(robot: &Robot, posture: Posture, support: Foot, turn: f64) -> f64 {
     let y = robot.swing_home(support).y;
-    reach(
-        |x| robot.is_usable_step(posture, support, Pose2::new(x, y, turn)),
-        MARCH,
-        2.0,
-    )
+    reach(|x| robot.is_usable_step(posture, support, Pose2::new(x, y, turn)), MARCH, 2.0)
 }
 
 fn lateral_reach(robot: &Robot, posture: Posture, support: Foot, turn: f64) -> f64 {
     let w = robot.stance_width();
-    reach(
-        |u| {
-            robot.is_usable_step(
-                posture,
-                support,
-                Pose2::new(0.0, -support.side() * (w + u), turn),
-            )
-        },
-        MARCH,
-        2.0,
-    )
+    reach(|u| robot.is_usable_step(posture, support, Pose2::new(0.0, -support.side() * (w + u), turn)), MARCH, 2.0)
 }
 
 /// Largest twist `t` such that the side-by-side placement `(0, ∓w, ±t)` is usable.
 fn twist_reach(robot: &Robot, support: Foot, sign: f64) -> f64 {
     let home = robot.swing_home(support);
-    reach(
-        |t| {
-            robot.is_usable_step(
-                Posture::Normal,
-                support,
-                Pose2::new(home.x, home.y, sign * t),
-            )
-        },
-        0.01,
-        3.0,
-    )
+    reach(|t| robot.is_usable_step(Posture::Normal, support, Pose2::new(home.x, home.y, sign * t)), 0.01, 3.0)
 }
 
 /// Number of twist samples checked by the extended-step search.

@@ -63,16 +63,9 @@ impl Leg {
     ) -> Result<Self, RobotError> {
         let fname = foot.name();
         let chain = model.chain_to(foot_link);
-        let movable: Vec<usize> = chain
-            .iter()
-            .copied()
-            .filter(|&j| model.joints()[j].kind.is_movable())
-            .collect();
+        let movable: Vec<usize> = chain.iter().copied().filter(|&j| model.joints()[j].kind.is_movable()).collect();
         if let Some(names) = joint_names {
-            let got: Vec<&str> = movable
-                .iter()
-                .map(|&j| model.joints()[j].name.as_str())
-                .collect();
+            let got: Vec<&str> = movable.iter().map(|&j| model.joints()[j].name.as_str()).collect();
             if names.len() != 6 || got != names.iter().map(String::as_str).collect::<Vec<_>>() {
                 return Err(RobotError::Leg {
                     foot: fname,
@@ -87,10 +80,7 @@ impl Leg {
         if movable.len() != 6 {
             return Err(RobotError::Leg {
                 foot: fname,
-                message: format!(
-                    "expected 6 movable joints from the root to the foot, found {}",
-                    movable.len()
-                ),
+                message: format!("expected 6 movable joints from the root to the foot, found {}", movable.len()),
             });
         }
         for &j in &movable {
@@ -102,9 +92,7 @@ impl Leg {
                 });
             }
         }
-        let joint_idx = [
-            movable[0], movable[1], movable[2], movable[3], movable[4], movable[5],
-        ];
+        let joint_idx = [movable[0], movable[1], movable[2], movable[3], movable[4], movable[5]];
         let mut q_idx = [0usize; 6];
         for (k, &j) in joint_idx.iter().enumerate() {
             q_idx[k] = model.joints()[j].q_index.unwrap_or(0);
@@ -121,24 +109,10 @@ impl Leg {
         let l2 = (ankle_p - knee_p).norm();
         let straight_length = (ankle_p - hip_p).norm();
         if !(l1 > 1e-6 && l2 > 1e-6) {
-            return Err(RobotError::Leg {
-                foot: fname,
-                message: "thigh or shank has zero length".into(),
-            });
+            return Err(RobotError::Leg { foot: fname, message: "thigh or shank has zero length".into() });
         }
         let analytic = Self::analytic_geometry(model, &t0, &joint_idx, foot_link);
-        Ok(Self {
-            foot,
-            foot_link,
-            chain,
-            q_idx,
-            joint_idx,
-            ankle_to_foot,
-            analytic,
-            straight_length,
-            l1,
-            l2,
-        })
+        Ok(Self { foot, foot_link, chain, q_idx, joint_idx, ankle_to_foot, analytic, straight_length, l1, l2 })
     }
 
     /// Recognizes the closed-form leg: all joint frames root-aligned at q = 0, axes along
@@ -151,14 +125,7 @@ impl Leg {
         foot_link: usize,
     ) -> Option<Analytic> {
         const E: f64 = 1e-9;
-        let expected = [
-            Vector3::z(),
-            Vector3::x(),
-            Vector3::y(),
-            Vector3::y(),
-            Vector3::y(),
-            Vector3::x(),
-        ];
+        let expected = [Vector3::z(), Vector3::x(), Vector3::y(), Vector3::y(), Vector3::y(), Vector3::x()];
         let mut signs = [1.0; 6];
         for (k, &j) in joint_idx.iter().enumerate() {
             let ji = &model.joints()[j];
@@ -177,8 +144,7 @@ impl Leg {
         }
         let p = |k: usize| t0[model.joints()[joint_idx[k]].child].translation.vector;
         let (hip, roll, pitch, knee, ap, ar) = (p(0), p(1), p(2), p(3), p(4), p(5));
-        let flat =
-            |a: Vector3<f64>, b: Vector3<f64>| (a.x - b.x).abs() < E && (a.y - b.y).abs() < E;
+        let flat = |a: Vector3<f64>, b: Vector3<f64>| (a.x - b.x).abs() < E && (a.y - b.y).abs() < E;
         if (roll - hip).norm() > E
             || (pitch - hip).norm() > E
             || (ar - ap).norm() > E
@@ -200,12 +166,7 @@ impl Leg {
     }
 
     /// Foot-link pose in the root frame for the leg's six joint values (others at `q`).
-    pub(crate) fn foot_pose(
-        &self,
-        model: &KinematicModel,
-        q: &[f64],
-        v: &[f64; 6],
-    ) -> Isometry3<f64> {
+    pub(crate) fn foot_pose(&self, model: &KinematicModel, q: &[f64], v: &[f64; 6]) -> Isometry3<f64> {
         let mut t = Isometry3::identity();
         for &ji in &self.chain {
             let j = &model.joints()[ji];
@@ -219,13 +180,7 @@ impl Leg {
     }
 
     /// IK for the foot-link pose `target` in the root frame. `seed` starts the numeric solver.
-    pub(crate) fn solve(
-        &self,
-        model: &KinematicModel,
-        q: &[f64],
-        target: &Isometry3<f64>,
-        seed: &[f64; 6],
-    ) -> Ik {
+    pub(crate) fn solve(&self, model: &KinematicModel, q: &[f64], target: &Isometry3<f64>, seed: &[f64; 6]) -> Ik {
         let ok = |v: &[f64; 6]| residual(&self.foot_pose(model, q, v), target) < IK_TOL;
         let sol = match &self.analytic {
             // The closed form is complete for this leg shape: no solution means none exists.
@@ -257,8 +212,7 @@ impl Leg {
         if roll.abs() > 1e-12 || pitch.abs() > 1e-12 {
             return None;
         }
-        let r =
-            UnitQuaternion::from_euler_angles(0.0, 0.0, -yaw) * (ankle.translation.vector - a.hip);
+        let r = UnitQuaternion::from_euler_angles(0.0, 0.0, -yaw) * (ankle.translation.vector - a.hip);
         let d2 = r.norm_squared();
         let c4 = (d2 - a.l1 * a.l1 - a.l2 * a.l2) / (2.0 * a.l1 * a.l2);
         if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&c4) {
@@ -301,9 +255,7 @@ impl Leg {
             for k in 0..6 {
                 let mut vp = v;
                 vp[k] += h;
-                let de = (pose_error(&cur, target)
-                    - pose_error(&self.foot_pose(model, q, &vp), target))
-                    / h;
+                let de = (pose_error(&cur, target) - pose_error(&self.foot_pose(model, q, &vp), target)) / h;
                 jac.set_column(k, &de);
             }
             let jjt = jac * jac.transpose() + Matrix6::identity() * lambda2;
@@ -336,8 +288,5 @@ pub(crate) fn residual(a: &Isometry3<f64>, b: &Isometry3<f64>) -> f64 {
 
 /// A root-frame pose from position and yaw.
 pub(crate) fn iso(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
-    Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
-    )
+    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
 }

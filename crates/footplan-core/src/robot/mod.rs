@@ -147,16 +147,11 @@ impl Robot {
     /// ```
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, RobotError> {
         let path = path.as_ref();
-        let io = |p: &Path, e: std::io::Error| RobotError::Io {
-            path: p.display().to_string(),
-            message: e.to_string(),
-        };
+        let io = |p: &Path, e: std::io::Error| RobotError::Io { path: p.display().to_string(), message: e.to_string() };
         let urdf = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
         let side = path.with_file_name(format!(
             "{}.footplan.json",
-            path.file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default()
+            path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
         ));
         let sidecar = if side.is_file() {
             let text = std::fs::read_to_string(&side).map_err(|e| io(&side, e))?;
@@ -174,9 +169,7 @@ impl Robot {
     /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
     /// ```
     pub fn from_urdf_str(urdf: &str, sidecar_json: Option<&str>) -> Result<Robot, RobotError> {
-        let sidecar = sidecar_json
-            .map(|s| Sidecar::from_json(s, "(string)"))
-            .transpose()?;
+        let sidecar = sidecar_json.map(|s| Sidecar::from_json(s, "(string)")).transpose()?;
         Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar)
     }
 
@@ -202,9 +195,7 @@ impl Robot {
         let left = Leg::new(&model, Foot::Left, feet[0], ln.as_deref())?;
         let right = Leg::new(&model, Foot::Right, feet[1], rn.as_deref())?;
         if left.q_idx.iter().any(|i| right.q_idx.contains(i)) {
-            return Err(RobotError::Feet {
-                message: "the two legs share joints".into(),
-            });
+            return Err(RobotError::Feet { message: "the two legs share joints".into() });
         }
         let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
         // Sole frames: from the sidecar, else from the bottom face of the foot's collision box.
@@ -215,11 +206,7 @@ impl Robot {
             let (centre, l, w) = match sidecar.sole {
                 Some(s) => {
                     let y = if k == 1 { -s.offset[1] } else { s.offset[1] };
-                    (
-                        nalgebra::Vector3::new(s.offset[0], y, s.offset[2]),
-                        s.length,
-                        s.width,
-                    )
+                    (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
                 }
                 None => {
                     let link = &model.links()[fl];
@@ -240,10 +227,7 @@ impl Robot {
         }
         if (dims[0].0 - dims[1].0).abs() > 1e-9 || (dims[0].1 - dims[1].1).abs() > 1e-9 {
             return Err(RobotError::Feet {
-                message: format!(
-                    "left and right soles differ ({:?} vs {:?})",
-                    dims[0], dims[1]
-                ),
+                message: format!("left and right soles differ ({:?} vs {:?})", dims[0], dims[1]),
             });
         }
         let (foot_length, foot_width) = dims[0];
@@ -259,8 +243,7 @@ impl Robot {
                 ),
             });
         }
-        let ankle_height =
-            (t0[feet[0]].translation.vector.z - sole0[0].translation.vector.z).max(0.0);
+        let ankle_height = (t0[feet[0]].translation.vector.z - sole0[0].translation.vector.z).max(0.0);
         let arm_links = match &sidecar.arm_links {
             Some(list) => list
                 .iter()
@@ -278,10 +261,7 @@ impl Robot {
                 })
                 .collect(),
         };
-        let placeholder = Stance {
-            pelvis: Isometry3::identity(),
-            q: vec![0.0; model.dof()],
-        };
+        let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
         let mut robot = Robot {
             model,
             legs: [left, right],
@@ -292,18 +272,12 @@ impl Robot {
             ankle_height,
             sidecar,
             arm_links,
-            stances: [
-                [placeholder.clone(), placeholder.clone()],
-                [placeholder.clone(), placeholder],
-            ],
+            stances: [[placeholder.clone(), placeholder.clone()], [placeholder.clone(), placeholder]],
             params: Err(RobotError::Analysis("not computed".into())),
         };
         for posture in [Posture::Normal, Posture::Enhanced] {
             for support in [Foot::Left, Foot::Right] {
-                let feet = [
-                    (support, Pose2::new(0.0, 0.0, 0.0)),
-                    (support.other(), robot.swing_home(support)),
-                ];
+                let feet = [(support, Pose2::new(0.0, 0.0, 0.0)), (support.other(), robot.swing_home(support))];
                 let st = robot.balance(posture, &feet).map_err(|e| {
                     RobotError::Analysis(format!(
                         "cannot balance the {} posture on the {} foot: {e}",
@@ -338,17 +312,13 @@ impl Robot {
         let z = self.pelvis_height(posture);
         let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
         // Start with the pelvis where it stands above the first foot at q = 0.
-        let s0 = (t0[self.legs[foot_index(feet[0].0)].foot_link]
-            * self.soles[foot_index(feet[0].0)])
-        .translation
-        .vector;
+        let s0 =
+            (t0[self.legs[foot_index(feet[0].0)].foot_link] * self.soles[foot_index(feet[0].0)]).translation.vector;
         let (mut x, mut y) = (feet[0].1.x - s0.x, feet[0].1.y - s0.y);
         let mut q = vec![0.0; self.model.dof()];
         for leg in &self.legs {
-            q[leg.q_idx[3]] = 0.3_f64.clamp(
-                self.model.joints()[leg.joint_idx[3]].lower,
-                self.model.joints()[leg.joint_idx[3]].upper,
-            );
+            q[leg.q_idx[3]] =
+                0.3_f64.clamp(self.model.joints()[leg.joint_idx[3]].lower, self.model.joints()[leg.joint_idx[3]].upper);
         }
         for _ in 0..200 {
             let pelvis = iso(x, y, z, 0.0);
@@ -360,16 +330,11 @@ impl Robot {
                     Ik::Ok(v) => leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a),
                     Ik::Limited(_, j) => {
                         return Err(RobotError::Unreachable {
-                            reason: format!(
-                                "joint '{}' out of limits",
-                                self.model.joints()[j].name
-                            ),
+                            reason: format!("joint '{}' out of limits", self.model.joints()[j].name),
                         });
                     }
                     Ik::None => {
-                        return Err(RobotError::Unreachable {
-                            reason: format!("{} foot out of reach", f.name()),
-                        });
+                        return Err(RobotError::Unreachable { reason: format!("{} foot out of reach", f.name()) });
                     }
                 }
             }
@@ -380,16 +345,12 @@ impl Robot {
             x -= c.x;
             y -= c.y;
         }
-        Err(RobotError::Analysis(
-            "COG balancing did not converge".into(),
-        ))
+        Err(RobotError::Analysis("COG balancing did not converge".into()))
     }
 
     /// Foot-link pose in the root frame that puts foot `f`'s sole at `sole` (floor frame).
     fn foot_target(&self, pelvis: &Isometry3<f64>, f: Foot, sole: &Pose2) -> Isometry3<f64> {
-        pelvis.inverse()
-            * iso(sole.x, sole.y, 0.0, sole.theta)
-            * self.soles[foot_index(f)].inverse()
+        pelvis.inverse() * iso(sole.x, sole.y, 0.0, sole.theta) * self.soles[foot_index(f)].inverse()
     }
 
     /// Robot name from the URDF.
@@ -458,10 +419,7 @@ impl Robot {
     /// assert!(r.link_pose("nope", &vec![0.0; 12]).is_err());
     /// ```
     pub fn link_pose(&self, link: &str, q: &[f64]) -> Result<Isometry3<f64>, RobotError> {
-        let i = self
-            .model
-            .link_index(link)
-            .ok_or_else(|| RobotError::UnknownLink(link.to_string()))?;
+        let i = self.model.link_index(link).ok_or_else(|| RobotError::UnknownLink(link.to_string()))?;
         Ok(self.model.forward_kinematics(q)?[i])
     }
 
@@ -503,11 +461,7 @@ impl Robot {
         let k = foot_index(foot);
         let s = t[self.legs[k].foot_link] * self.soles[k];
         let (_, _, yaw) = s.rotation.euler_angles();
-        Ok(Pose2::new(
-            s.translation.vector.x,
-            s.translation.vector.y,
-            yaw,
-        ))
+        Ok(Pose2::new(s.translation.vector.x, s.translation.vector.y, yaw))
     }
 
     /// Support polygon (root x-y plane) of the given feet at `q`: one foot gives its sole,
@@ -520,15 +474,8 @@ impl Robot {
     /// let poly = r.support_polygon(&q, &[Foot::Left, Foot::Right]).unwrap();
     /// assert!(footplan_core::robot::is_statically_stable(&r.zmp(&q).unwrap(), &poly));
     /// ```
-    pub fn support_polygon(
-        &self,
-        q: &[f64],
-        feet: &[Foot],
-    ) -> Result<Vec<Point2<f64>>, RobotError> {
-        let soles = feet
-            .iter()
-            .map(|&f| self.sole_pose(f, q))
-            .collect::<Result<Vec<_>, _>>()?;
+    pub fn support_polygon(&self, q: &[f64], feet: &[Foot]) -> Result<Vec<Point2<f64>>, RobotError> {
+        let soles = feet.iter().map(|&f| self.sole_pose(f, q)).collect::<Result<Vec<_>, _>>()?;
         Ok(support_polygon(&soles, self.foot_length, self.foot_width))
     }
 
@@ -542,10 +489,7 @@ impl Robot {
     /// assert!(!r.is_statically_stable(&q, &[Foot::Right]).unwrap());
     /// ```
     pub fn is_statically_stable(&self, q: &[f64], feet: &[Foot]) -> Result<bool, RobotError> {
-        Ok(is_statically_stable(
-            &self.zmp(q)?,
-            &self.support_polygon(q, feet)?,
-        ))
+        Ok(is_statically_stable(&self.zmp(q)?, &self.support_polygon(q, feet)?))
     }
 
     /// Sole length (along the foot).
@@ -646,16 +590,9 @@ impl Robot {
     /// let far = r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(2.0, -0.16, 0.0));
     /// assert!(matches!(far, Err(RobotError::Unreachable { .. })));
     /// ```
-    pub fn leg_ik(
-        &self,
-        posture: Posture,
-        support: Foot,
-        swing: Pose2,
-    ) -> Result<Vec<f64>, RobotError> {
+    pub fn leg_ik(&self, posture: Posture, support: Foot, swing: Pose2) -> Result<Vec<f64>, RobotError> {
         if !swing.is_finite() {
-            return Err(RobotError::InvalidArgument(format!(
-                "swing pose {swing:?} is not finite"
-            )));
+            return Err(RobotError::InvalidArgument(format!("swing pose {swing:?} is not finite")));
         }
         let (ik, mut q) = self.swing_ik(posture, support, &swing);
         let leg = &self.legs[foot_index(support.other())];
@@ -716,22 +653,14 @@ impl Robot {
         leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
         let st = &self.stances[posture.index()][foot_index(support)];
         let c = st.pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
-        let poly = support_polygon(
-            &[Pose2::new(0.0, 0.0, 0.0)],
-            self.foot_length,
-            self.foot_width,
-        );
+        let poly = support_polygon(&[Pose2::new(0.0, 0.0, 0.0)], self.foot_length, self.foot_width);
         if !is_statically_stable(&Point2::new(c.x, c.y), &poly) {
             return CellClass::Unstable;
         }
         if limited {
             return CellClass::JointLimited;
         }
-        let a = sole_corners(
-            &Pose2::new(0.0, 0.0, 0.0),
-            self.foot_length,
-            self.foot_width,
-        );
+        let a = sole_corners(&Pose2::new(0.0, 0.0, 0.0), self.foot_length, self.foot_width);
         let b = sole_corners(&swing, self.foot_length, self.foot_width);
         // Crossing: the swing sole centre on the far side of the support foot's centre line.
         let crossed = swing.y * (-support.side()) < 0.0;
@@ -758,9 +687,7 @@ impl Robot {
 
     /// Not backwards and not in the inner semicircle (the cheap half of the usable test).
     fn forward_and_outside(&self, support: Foot, swing: &Pose2) -> bool {
-        swing.is_finite()
-            && swing.x >= -USABLE_TOL
-            && -support.side() * swing.y >= self.stance_width - USABLE_TOL
+        swing.is_finite() && swing.x >= -USABLE_TOL && -support.side() * swing.y >= self.stance_width - USABLE_TOL
     }
 
     /// [`Self::is_usable_step`] for a placement already classified as `class`.
@@ -795,10 +722,7 @@ impl Robot {
     /// stance; from the arm links' collision boxes, else their centres of mass.
     pub(crate) fn arm_extent(&self) -> Result<(f64, f64), RobotError> {
         let w = self.stance_width;
-        let feet = [
-            (Foot::Left, Pose2::new(0.0, w / 2.0, 0.0)),
-            (Foot::Right, Pose2::new(0.0, -w / 2.0, 0.0)),
-        ];
+        let feet = [(Foot::Left, Pose2::new(0.0, w / 2.0, 0.0)), (Foot::Right, Pose2::new(0.0, -w / 2.0, 0.0))];
         let st = self.balance(Posture::Normal, &feet)?;
         if self.arm_links.is_empty() {
             return Ok((w + self.foot_width, st.pelvis.translation.vector.z));
@@ -847,9 +771,7 @@ fn find_feet(model: &KinematicModel, sidecar: &Sidecar) -> Result<[usize; 2], Ro
         };
         let (a, b) = (find(&l.left.foot)?, find(&l.right.foot)?);
         if a == b {
-            return Err(RobotError::Feet {
-                message: format!("both feet are link '{}'", l.left.foot),
-            });
+            return Err(RobotError::Feet { message: format!("both feet are link '{}'", l.left.foot) });
         }
         return Ok([a, b]);
     }
@@ -857,15 +779,11 @@ fn find_feet(model: &KinematicModel, sidecar: &Sidecar) -> Result<[usize; 2], Ro
         .filter(|&i| {
             let link = &model.links()[i];
             let n = link.name.to_lowercase();
-            (n.contains("foot") || n.contains("ankle") || n.contains("sole"))
-                && !link.boxes.is_empty()
+            (n.contains("foot") || n.contains("ankle") || n.contains("sole")) && !link.boxes.is_empty()
         })
         .collect();
     if cands.len() != 2 {
-        let names: Vec<&str> = cands
-            .iter()
-            .map(|&i| model.links()[i].name.as_str())
-            .collect();
+        let names: Vec<&str> = cands.iter().map(|&i| model.links()[i].name.as_str()).collect();
         return Err(RobotError::Feet {
             message: format!(
                 "expected exactly two links named like foot/ankle/sole with a collision box, found {} [{}]; name them in a sidecar",
@@ -878,9 +796,7 @@ fn find_feet(model: &KinematicModel, sidecar: &Sidecar) -> Result<[usize; 2], Ro
     let (a, b) = (cands[0], cands[1]);
     let (ya, yb) = (t0[a].translation.vector.y, t0[b].translation.vector.y);
     if (ya - yb).abs() < 1e-9 {
-        return Err(RobotError::Feet {
-            message: "cannot tell left from right: both feet at the same y".into(),
-        });
+        return Err(RobotError::Feet { message: "cannot tell left from right: both feet at the same y".into() });
     }
     Ok(if ya > yb { [a, b] } else { [b, a] })
 }

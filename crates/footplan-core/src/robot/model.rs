@@ -106,9 +106,7 @@ impl JointInfo {
     pub fn transform(&self, v: f64) -> Isometry3<f64> {
         match self.kind {
             JointKind::Fixed => self.origin,
-            JointKind::Revolute | JointKind::Continuous => {
-                self.origin * UnitQuaternion::from_axis_angle(&self.axis, v)
-            }
+            JointKind::Revolute | JointKind::Continuous => self.origin * UnitQuaternion::from_axis_angle(&self.axis, v),
             JointKind::Prismatic => self.origin * Translation3::from(self.axis.into_inner() * v),
         }
     }
@@ -168,10 +166,7 @@ fn pose(p: &urdf_rs::Pose) -> Option<Isometry3<f64>> {
         return None;
     }
     // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
-    Some(Isometry3::from_parts(
-        Translation3::from(t),
-        UnitQuaternion::from_euler_angles(r.x, r.y, r.z),
-    ))
+    Some(Isometry3::from_parts(Translation3::from(t), UnitQuaternion::from_euler_angles(r.x, r.y, r.z)))
 }
 
 impl KinematicModel {
@@ -187,14 +182,10 @@ impl KinematicModel {
         let robot = match parsed {
             Ok(Ok(r)) => r,
             Ok(Err(e)) => {
-                return Err(RobotError::Xml {
-                    message: one_line(&e.to_string()),
-                });
+                return Err(RobotError::Xml { message: one_line(&e.to_string()) });
             }
             Err(_) => {
-                return Err(RobotError::Xml {
-                    message: "XML parser failed on this input".into(),
-                });
+                return Err(RobotError::Xml { message: "XML parser failed on this input".into() });
             }
         };
         Self::from_urdf_robot(&robot)
@@ -208,17 +199,12 @@ impl KinematicModel {
     /// ```
     pub fn from_urdf_robot(robot: &urdf_rs::Robot) -> Result<Self, RobotError> {
         if robot.links.is_empty() {
-            return Err(RobotError::Empty {
-                robot: robot.name.clone(),
-            });
+            return Err(RobotError::Empty { robot: robot.name.clone() });
         }
         let mut link_index = HashMap::new();
         for (i, l) in robot.links.iter().enumerate() {
             if link_index.insert(l.name.clone(), i).is_some() {
-                return Err(RobotError::Duplicate {
-                    kind: "link",
-                    name: l.name.clone(),
-                });
+                return Err(RobotError::Duplicate { kind: "link", name: l.name.clone() });
             }
         }
         let mut seen_joint = HashMap::new();
@@ -227,28 +213,19 @@ impl KinematicModel {
         let mut q_count = 0usize;
         for (ji, j) in robot.joints.iter().enumerate() {
             if seen_joint.insert(j.name.clone(), ji).is_some() {
-                return Err(RobotError::Duplicate {
-                    kind: "joint",
-                    name: j.name.clone(),
-                });
+                return Err(RobotError::Duplicate { kind: "joint", name: j.name.clone() });
             }
             let find = |name: &str| {
                 link_index
                     .get(name)
                     .copied()
-                    .ok_or_else(|| RobotError::MissingLink {
-                        joint: j.name.clone(),
-                        link: name.to_string(),
-                    })
+                    .ok_or_else(|| RobotError::MissingLink { joint: j.name.clone(), link: name.to_string() })
             };
             let parent = find(&j.parent.link)?;
             let child = find(&j.child.link)?;
             if parent == child {
                 return Err(RobotError::NotATree {
-                    message: format!(
-                        "joint '{}' connects link '{}' to itself",
-                        j.name, j.parent.link
-                    ),
+                    message: format!("joint '{}' connects link '{}' to itself", j.name, j.parent.link),
                 });
             }
             if let Some(prev) = parent_of[child] {
@@ -260,19 +237,14 @@ impl KinematicModel {
                 });
             }
             parent_of[child] = Some(ji);
-            let bad = |m: &str| RobotError::BadJoint {
-                joint: j.name.clone(),
-                message: m.to_string(),
-            };
+            let bad = |m: &str| RobotError::BadJoint { joint: j.name.clone(), message: m.to_string() };
             let kind = match j.joint_type {
                 urdf_rs::JointType::Revolute => JointKind::Revolute,
                 urdf_rs::JointType::Continuous => JointKind::Continuous,
                 urdf_rs::JointType::Prismatic => JointKind::Prismatic,
                 urdf_rs::JointType::Fixed => JointKind::Fixed,
                 _ => {
-                    return Err(bad(
-                        "unsupported joint type (only revolute, continuous, prismatic, fixed)",
-                    ));
+                    return Err(bad("unsupported joint type (only revolute, continuous, prismatic, fixed)"));
                 }
             };
             let origin = pose(&j.origin).ok_or_else(|| bad("origin is not finite"))?;
@@ -281,20 +253,14 @@ impl KinematicModel {
             if (!norm.is_finite() || norm < 1e-9) && kind.is_movable() {
                 return Err(bad("axis is zero or not finite"));
             }
-            let axis = if norm.is_finite() && norm >= 1e-9 {
-                Unit::new_normalize(a)
-            } else {
-                Vector3::x_axis()
-            };
+            let axis = if norm.is_finite() && norm >= 1e-9 { Unit::new_normalize(a) } else { Vector3::x_axis() };
             let (lower, upper) = match kind {
                 JointKind::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
                 JointKind::Fixed => (0.0, 0.0),
                 _ => {
                     let (lo, hi) = (j.limit.lower, j.limit.upper);
                     if lo.is_nan() || hi.is_nan() || lo > hi {
-                        return Err(bad(&format!(
-                            "limits lower {lo} > upper {hi} or not numbers"
-                        )));
+                        return Err(bad(&format!("limits lower {lo} > upper {hi} or not numbers")));
                     }
                     (lo, hi)
                 }
@@ -305,37 +271,17 @@ impl KinematicModel {
             } else {
                 None
             };
-            joints.push(JointInfo {
-                name: j.name.clone(),
-                kind,
-                parent,
-                child,
-                origin,
-                axis,
-                lower,
-                upper,
-                q_index,
-            });
+            joints.push(JointInfo { name: j.name.clone(), kind, parent, child, origin, axis, lower, upper, q_index });
         }
-        let roots: Vec<usize> = (0..robot.links.len())
-            .filter(|&i| parent_of[i].is_none())
-            .collect();
+        let roots: Vec<usize> = (0..robot.links.len()).filter(|&i| parent_of[i].is_none()).collect();
         let root = match roots.as_slice() {
             [r] => *r,
             [] => {
-                return Err(RobotError::NotATree {
-                    message: "no root link: the joints form a kinematic loop".into(),
-                });
+                return Err(RobotError::NotATree { message: "no root link: the joints form a kinematic loop".into() });
             }
             many => {
-                let names: Vec<&str> = many
-                    .iter()
-                    .take(4)
-                    .map(|&i| robot.links[i].name.as_str())
-                    .collect();
-                return Err(RobotError::NotATree {
-                    message: format!("several root links ({})", names.join(", ")),
-                });
+                let names: Vec<&str> = many.iter().take(4).map(|&i| robot.links[i].name.as_str()).collect();
+                return Err(RobotError::NotATree { message: format!("several root links ({})", names.join(", ")) });
             }
         };
         // Parent-first joint order by a walk from the root; anything not reached is on a loop.
@@ -370,27 +316,17 @@ impl KinematicModel {
         for (i, l) in robot.links.iter().enumerate() {
             let m = l.inertial.mass.value;
             let it = &l.inertial.inertia;
-            let inertia = Matrix3::new(
-                it.ixx, it.ixy, it.ixz, it.ixy, it.iyy, it.iyz, it.ixz, it.iyz, it.izz,
-            );
+            let inertia = Matrix3::new(it.ixx, it.ixy, it.ixz, it.ixy, it.iyy, it.iyz, it.ixz, it.iyz, it.izz);
             let on_fixed = parent_of[i].is_some_and(|ji| joints[ji].kind == JointKind::Fixed);
             let is_frame = on_fixed && m == 0.0 && inertia.iter().all(|v| *v == 0.0);
             if !(is_frame || (m.is_finite() && m > 0.0)) {
-                return Err(RobotError::BadMass {
-                    link: l.name.clone(),
-                    mass: m,
-                });
+                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
             }
             if !inertia.iter().all(|v| v.is_finite()) {
-                return Err(RobotError::BadMass {
-                    link: l.name.clone(),
-                    mass: m,
-                });
+                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
             }
-            let com_pose = pose(&l.inertial.origin).ok_or_else(|| RobotError::BadMass {
-                link: l.name.clone(),
-                mass: m,
-            })?;
+            let com_pose =
+                pose(&l.inertial.origin).ok_or_else(|| RobotError::BadMass { link: l.name.clone(), mass: m })?;
             let mut boxes = Vec::new();
             for c in &l.collision {
                 if let urdf_rs::Geometry::Box { size } = &c.geometry {
@@ -412,9 +348,7 @@ impl KinematicModel {
                 parent_joint: parent_of[i],
             });
         }
-        let movable: Vec<usize> = (0..joints.len())
-            .filter(|&j| joints[j].kind.is_movable())
-            .collect();
+        let movable: Vec<usize> = (0..joints.len()).filter(|&j| joints[j].kind.is_movable()).collect();
         Ok(Self {
             name: robot.name.clone(),
             link_names: links.iter().map(|l| l.name.clone()).collect(),
@@ -524,10 +458,7 @@ impl KinematicModel {
     /// assert_eq!(m.model().q_index("l_hip_yaw"), Some(0));
     /// ```
     pub fn q_index(&self, joint: &str) -> Option<usize> {
-        self.joints
-            .iter()
-            .find(|j| j.name == joint)
-            .and_then(|j| j.q_index)
+        self.joints.iter().find(|j| j.name == joint).and_then(|j| j.q_index)
     }
 
     /// Joint indices (into [`Self::joints`]) from the root down to `link`, root first.
@@ -551,16 +482,10 @@ impl KinematicModel {
     /// Checks `q` has one finite value per movable joint.
     pub(crate) fn check_q(&self, q: &[f64]) -> Result<(), RobotError> {
         if q.len() != self.movable.len() {
-            return Err(RobotError::BadJointVector {
-                expected: self.movable.len(),
-                got: q.len(),
-            });
+            return Err(RobotError::BadJointVector { expected: self.movable.len(), got: q.len() });
         }
         if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-            return Err(RobotError::BadJointVector {
-                expected: self.movable.len(),
-                got: i,
-            });
+            return Err(RobotError::BadJointVector { expected: self.movable.len(), got: i });
         }
         Ok(())
     }

@@ -113,10 +113,7 @@ pub struct PosturesSpec {
 
 impl Default for PosturesSpec {
     fn default() -> Self {
-        Self {
-            normal: PostureSpec { knee: 0.6 },
-            enhanced: PostureSpec { knee: 1.2 },
-        }
+        Self { normal: PostureSpec { knee: 0.6 }, enhanced: PostureSpec { knee: 1.2 } }
     }
 }
 
@@ -150,10 +147,7 @@ pub struct SwingHeights {
 
 impl Default for SwingHeights {
     fn default() -> Self {
-        Self {
-            normal: 0.05,
-            enhanced: 0.12,
-        }
+        Self { normal: 0.05, enhanced: 0.12 }
     }
 }
 
@@ -169,16 +163,8 @@ impl Sidecar {
             source_name: source.to_string(),
             message: super::error::one_line(&e.to_string()),
         })?;
-        let bad = |m: String| {
-            Err(super::RobotError::Sidecar {
-                source_name: source.to_string(),
-                message: m,
-            })
-        };
-        for (name, k) in [
-            ("normal", s.postures.normal.knee),
-            ("enhanced", s.postures.enhanced.knee),
-        ] {
+        let bad = |m: String| Err(super::RobotError::Sidecar { source_name: source.to_string(), message: m });
+        for (name, k) in [("normal", s.postures.normal.knee), ("enhanced", s.postures.enhanced.knee)] {
             if !(k.is_finite() && (0.0..std::f64::consts::PI).contains(&k)) {
                 return bad(format!("posture {name}: knee {k} must be in [0, π)"));
             }

@@ -14,10 +14,7 @@ use crate::geometry::{Pose2, cross, sole_corners};
 /// assert_eq!(p.len(), 4);
 /// ```
 pub fn support_polygon(soles: &[Pose2], length: f64, width: f64) -> Vec<Point2<f64>> {
-    let pts: Vec<Point2<f64>> = soles
-        .iter()
-        .flat_map(|s| sole_corners(s, length, width))
-        .collect();
+    let pts: Vec<Point2<f64>> = soles.iter().flat_map(|s| sole_corners(s, length, width)).collect();
     convex_hull(pts)
 }
 
@@ -38,17 +35,11 @@ pub fn convex_hull(mut pts: Vec<Point2<f64>>) -> Vec<Point2<f64>> {
     let mut hull: Vec<Point2<f64>> = Vec::with_capacity(pts.len() * 2);
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &Point2<f64>>> = if pass == 0 {
-            Box::new(pts.iter())
-        } else {
-            Box::new(pts.iter().rev())
-        };
+        let iter: Box<dyn Iterator<Item = &Point2<f64>>> =
+            if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
         for p in iter {
             while hull.len() >= start + 2
-                && cross(
-                    &(hull[hull.len() - 1] - hull[hull.len() - 2]),
-                    &(p - hull[hull.len() - 1]),
-                ) <= 0.0
+                && cross(&(hull[hull.len() - 1] - hull[hull.len() - 2]), &(p - hull[hull.len() - 1])) <= 0.0
             {
                 hull.pop();
             }

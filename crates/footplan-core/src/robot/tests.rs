@@ -19,12 +19,7 @@ fn figures_report() {
     println!("{p:#?}");
     for posture in [Posture::Normal, Posture::Enhanced] {
         let t = std::time::Instant::now();
-        let a = r
-            .stepping_area(&SteppingAreaOptions {
-                posture,
-                ..Default::default()
-            })
-            .expect("area");
+        let a = r.stepping_area(&SteppingAreaOptions { posture, ..Default::default() }).expect("area");
         println!(
             "{posture:?}: step {:.4} gap {:.4} area {:.4} lat {:.4} in {:?}",
             a.max_step_length,
@@ -62,18 +57,11 @@ fn figures_report() {
 fn calibration_sweep() {
     let urdf = include_str!("../../../../assets/saika3.urdf");
     let base: serde_json::Value =
-        serde_json::from_str(include_str!("../../../../assets/saika3.footplan.json"))
-            .expect("json");
-    let kn: Vec<f64> = std::env::var("KN")
-        .unwrap_or("0.8,0.85,0.9,0.95".into())
-        .split(',')
-        .map(|v| v.parse().expect("f"))
-        .collect();
-    let ke: Vec<f64> = std::env::var("KE")
-        .unwrap_or("1.6,1.7,1.8".into())
-        .split(',')
-        .map(|v| v.parse().expect("f"))
-        .collect();
+        serde_json::from_str(include_str!("../../../../assets/saika3.footplan.json")).expect("json");
+    let kn: Vec<f64> =
+        std::env::var("KN").unwrap_or("0.8,0.85,0.9,0.95".into()).split(',').map(|v| v.parse().expect("f")).collect();
+    let ke: Vec<f64> =
+        std::env::var("KE").unwrap_or("1.6,1.7,1.8".into()).split(',').map(|v| v.parse().expect("f")).collect();
     for &a in &kn {
         for &b in &ke {
             let mut j = base.clone();
@@ -93,15 +81,9 @@ fn calibration_sweep() {
                     continue;
                 }
             };
-            let an = r
-                .stepping_area(&SteppingAreaOptions::default())
-                .expect("a")
-                .usable_area;
+            let an = r.stepping_area(&SteppingAreaOptions::default()).expect("a").usable_area;
             let ae = r
-                .stepping_area(&SteppingAreaOptions {
-                    posture: Posture::Enhanced,
-                    ..Default::default()
-                })
+                .stepping_area(&SteppingAreaOptions { posture: Posture::Enhanced, ..Default::default() })
                 .expect("a")
                 .usable_area;
             println!(
@@ -124,28 +106,14 @@ fn dls_agrees_with_the_closed_form() {
     let leg = &r.legs[1];
     let st = &r.stances[0][0];
     let mut n = 0;
-    for &(x, y, t) in &[
-        (0.05, -0.16, 0.0),
-        (0.12, -0.2, 0.3),
-        (0.0, -0.22, -0.4),
-        (0.15, -0.17, 0.1),
-    ] {
+    for &(x, y, t) in &[(0.05, -0.16, 0.0), (0.12, -0.2, 0.3), (0.0, -0.22, -0.4), (0.15, -0.17, 0.1)] {
         let target = r.foot_target(&st.pelvis, Foot::Right, &Pose2::new(x, y, t));
-        let Some(a) = &leg.analytic else {
-            panic!("saika3 legs are closed-form")
-        };
+        let Some(a) = &leg.analytic else { panic!("saika3 legs are closed-form") };
         let exact = leg.closed_form(a, &target).expect("reachable");
         let seed = exact.map(|v| v + 0.05);
-        let num = leg
-            .dls(&r.model, &st.q, &target, &seed)
-            .expect("dls converges");
+        let num = leg.dls(&r.model, &st.q, &target, &seed).expect("dls converges");
         for k in 0..6 {
-            assert!(
-                (num[k] - exact[k]).abs() < 1e-7,
-                "joint {k}: {} vs {}",
-                num[k],
-                exact[k]
-            );
+            assert!((num[k] - exact[k]).abs() < 1e-7, "joint {k}: {} vs {}", num[k], exact[k]);
         }
         n += 1;
     }
@@ -159,17 +127,11 @@ fn non_intersecting_hip_axes_fall_back_to_damped_least_squares() {
         "<origin xyz=\"0 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
         "<origin xyz=\"0.01 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
     );
-    let r = Robot::from_urdf_str(
-        &urdf,
-        Some(include_str!("../../../../assets/saika3.footplan.json")),
-    )
-    .expect("loads");
+    let r = Robot::from_urdf_str(&urdf, Some(include_str!("../../../../assets/saika3.footplan.json"))).expect("loads");
     assert!(!r.has_closed_form_ik());
     let w = r.stance_width();
     for target in [Pose2::new(0.1, -w, 0.0), Pose2::new(0.05, -w - 0.03, 0.2)] {
-        let q = r
-            .leg_ik(Posture::Normal, Foot::Left, target)
-            .expect("reachable");
+        let q = r.leg_ik(Posture::Normal, Foot::Left, target).expect("reachable");
         let s = r.sole_pose(Foot::Left, &q).expect("sole");
         let got = s.relative(&r.sole_pose(Foot::Right, &q).expect("sole"));
         assert!(
@@ -178,10 +140,7 @@ fn non_intersecting_hip_axes_fall_back_to_damped_least_squares() {
                 && (got.theta - target.theta).abs() < 1e-6
         );
     }
-    assert!(
-        r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(0.8, -w, 0.0))
-            .is_err()
-    );
+    assert!(r.leg_ik(Posture::Normal, Foot::Left, Pose2::new(0.8, -w, 0.0)).is_err());
     let p = r.walking_params().expect("params");
     assert!(p.max_step_length > 0.1);
 }
@@ -223,15 +182,7 @@ fn posture_balances_zmp_on_the_support_sole_centre() {
             assert!(st.pelvis.rotation.angle() < 1e-15);
         }
     }
-    let hn = r
-        .pelvis_pose(Posture::Normal, Foot::Left)
-        .translation
-        .vector
-        .z;
-    let he = r
-        .pelvis_pose(Posture::Enhanced, Foot::Left)
-        .translation
-        .vector
-        .z;
+    let hn = r.pelvis_pose(Posture::Normal, Foot::Left).translation.vector.z;
+    let he = r.pelvis_pose(Posture::Enhanced, Foot::Left).translation.vector.z;
     assert!(he < hn - 0.03, "enhanced lowers the hip: {he} vs {hn}");
 }

@@ -278,7 +278,11 @@ pub fn random_room(obstacles: usize, seed: u64, density: f64, params: &WalkingPa
     let mut list: Vec<Obstacle> = placed
         .iter()
         .enumerate()
-        .map(|(i, c)| Obstacle { id: i as u32 + 1, corners: c.corners.map(|[x, y]| nalgebra::Point2::new(x, y)), height: c.height })
+        .map(|(i, c)| Obstacle {
+            id: i as u32 + 1,
+            corners: c.corners.map(|[x, y]| nalgebra::Point2::new(x, y)),
+            height: c.height,
+        })
         .collect();
     let name = format!("random room: {obstacles} obstacles, seed {seed}, {density} per m²");
     // The stance clearance above is generous, so this loop normally runs once; it guarantees

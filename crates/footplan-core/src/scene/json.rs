@@ -90,7 +90,8 @@ fn obstacle_id(v: &Value, path: &str) -> Result<u32, SceneError> {
     let Value::Number(n) = v else { return Err(bad()) };
     match n.as_u64() {
         Some(0) | None => Err(bad()),
-        Some(k) => u32::try_from(k).map_err(|_| SceneError::invalid(path, format!("id {k} exceeds the largest allowed id {}", u32::MAX))),
+        Some(k) => u32::try_from(k)
+            .map_err(|_| SceneError::invalid(path, format!("id {k} exceeds the largest allowed id {}", u32::MAX))),
     }
 }
 
@@ -139,7 +140,9 @@ fn obstacle(v: &Value, index: usize) -> Result<Parsed, SceneError> {
 
 pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
     let m = object(v, "", SCENE_FIELDS).map_err(|e| match e {
-        SceneError::Invalid { path, message } if path.is_empty() => SceneError::Invalid { path: "scene".into(), message },
+        SceneError::Invalid { path, message } if path.is_empty() => {
+            SceneError::Invalid { path: "scene".into(), message }
+        }
         other => other,
     })?;
     let name = match m.get("name") {
@@ -160,7 +163,11 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
         if let Some(id) = p.id
             && let Some(first) = first_with.insert(id, i)
         {
-            return Err(SceneError::DuplicateId { id, first: format!("obstacles[{first}]"), second: format!("obstacles[{i}] (id {id})") });
+            return Err(SceneError::DuplicateId {
+                id,
+                first: format!("obstacles[{first}]"),
+                second: format!("obstacles[{i}] (id {id})"),
+            });
         }
         parsed.push(p);
     }
@@ -172,7 +179,9 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
             Some(id) => id,
             None => {
                 while taken.contains(&next) {
-                    next = next.checked_add(1).ok_or_else(|| SceneError::invalid(format!("obstacles[{i}].id"), "no unused id left to assign"))?;
+                    next = next.checked_add(1).ok_or_else(|| {
+                        SceneError::invalid(format!("obstacles[{i}].id"), "no unused id left to assign")
+                    })?;
                 }
                 let id = next;
                 next = next.saturating_add(1);
@@ -260,7 +269,8 @@ pub(super) fn write(s: &Scene) -> String {
     }
     out.push_str("  \"obstacles\": [\n");
     for (i, o) in s.obstacles.iter().enumerate() {
-        let corners: Vec<String> = o.corners.iter().map(|c| format!("[{}, {}]", number_text(c.x), number_text(c.y))).collect();
+        let corners: Vec<String> =
+            o.corners.iter().map(|c| format!("[{}, {}]", number_text(c.x), number_text(c.y))).collect();
         let sep = if i + 1 == s.obstacles.len() { "" } else { "," };
         out.push_str(&format!(
             "    {{\"id\": {}, \"corners\": [{}], \"height\": {}}}{sep}\n",
@@ -294,13 +304,16 @@ mod tests {
         assert_eq!(e.to_string(), "invalid scene: obstacles: missing required field");
         let e = parse(r#"[1]"#).unwrap_err();
         assert_eq!(e.to_string(), "invalid scene: scene: expected an object, got an array of 1 elements");
-        let e = parse(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": [], "nmae": "x"}"#).unwrap_err();
+        let e = parse(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": [], "nmae": "x"}"#)
+            .unwrap_err();
         assert!(e.to_string().contains("\"nmae\": unknown field"), "{e}");
     }
 
     #[test]
     fn unknown_field_with_newline_stays_one_line() {
-        let e = parse("{\"start\": {\"x\": 0, \"y\": 0, \"a\\nb\": 1}, \"goal\": {\"x\": 3, \"y\": 0}, \"obstacles\": []}").unwrap_err();
+        let e =
+            parse("{\"start\": {\"x\": 0, \"y\": 0, \"a\\nb\": 1}, \"goal\": {\"x\": 3, \"y\": 0}, \"obstacles\": []}")
+                .unwrap_err();
         assert!(!e.to_string().contains('\n'), "{e}");
         assert!(e.to_string().contains("start."), "{e}");
     }
@@ -325,17 +338,36 @@ mod tests {
 
     #[test]
     fn number_text_parses_back_exactly() {
-        for x in [0.0, -0.0, 1.0, 0.1, 1e-7, 123456.789, 0.9088565756040213, 0.30000000000000004, 41.682617194948804, 1e-300, -5e-324, 999999.9999999999] {
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            0.1,
+            1e-7,
+            123456.789,
+            0.9088565756040213,
+            0.30000000000000004,
+            41.682617194948804,
+            1e-300,
+            -5e-324,
+            999999.9999999999,
+        ] {
             let t = number_text(x);
-            assert_eq!(super::super::parse::parse_json(&t).unwrap().as_f64().unwrap().to_bits(), x.to_bits(), "{x} -> {t}");
+            assert_eq!(
+                super::super::parse::parse_json(&t).unwrap().as_f64().unwrap().to_bits(),
+                x.to_bits(),
+                "{x} -> {t}"
+            );
         }
         assert_eq!(number_text(f64::NAN), "null");
     }
 
     #[test]
     fn writer_round_trips() {
-        let s = parse(r#"{"name": "n", "start": {"x": 0.1, "y": -0.3, "theta": 3}, "goal": {"x": 3, "y": 0, "theta": -1e-300},
-            "obstacles": [{"corners": [[1,0],[1,1],[2,1],[2,0]], "height": 0.25}]}"#)
+        let s = parse(
+            r#"{"name": "n", "start": {"x": 0.1, "y": -0.3, "theta": 3}, "goal": {"x": 3, "y": 0, "theta": -1e-300},
+            "obstacles": [{"corners": [[1,0],[1,1],[2,1],[2,0]], "height": 0.25}]}"#,
+        )
         .unwrap();
         assert_eq!(parse(&write(&s)).unwrap(), s);
     }

@@ -32,8 +32,8 @@ use std::path::Path;
 use crate::geometry::{Foot, Pose2, sole_corners};
 use crate::robot::WalkingParams;
 
-pub use obstacle::{MAX_COORDINATE, MAX_HEIGHT, MIN_CORNER_DISTANCE, MIN_CORNER_SINE, Obstacle, ObstacleType};
 use obstacle::check_coordinate;
+pub use obstacle::{MAX_COORDINATE, MAX_HEIGHT, MIN_CORNER_DISTANCE, MIN_CORNER_SINE, Obstacle, ObstacleType};
 
 /// Number of evenly spaced headings tried for a goal without `theta` (see
 /// [`Scene::validate_for`]).
@@ -91,7 +91,10 @@ pub enum SceneError {
     },
     /// The goal has no heading and the goal stance overlaps an obstacle at every one of the
     /// [`GOAL_HEADINGS`] headings tried.
-    #[error("goal: the goal stance overlaps an obstacle at every one of {headings} headings (obstacles {})", join_ids(obstacles))]
+    #[error(
+        "goal: the goal stance overlaps an obstacle at every one of {headings} headings (obstacles {})",
+        join_ids(obstacles)
+    )]
     GoalBlocked {
         /// Number of headings tried.
         headings: usize,
@@ -193,10 +196,7 @@ impl Goal {
 /// ```
 pub fn stance_soles(mid: &Pose2, p: &WalkingParams) -> (Pose2, Pose2) {
     let off = mid.left() * (p.stance_width / 2.0);
-    (
-        Pose2::new(mid.x + off.x, mid.y + off.y, mid.theta),
-        Pose2::new(mid.x - off.x, mid.y - off.y, mid.theta),
-    )
+    (Pose2::new(mid.x + off.x, mid.y + off.y, mid.theta), Pose2::new(mid.x - off.x, mid.y - off.y, mid.theta))
 }
 
 /// A planning problem: start stance, goal and obstacles.
@@ -236,7 +236,13 @@ impl Scene {
     /// assert!(e.to_string().contains("start.x"));
     /// ```
     pub fn new(name: Option<String>, start: Pose2, goal: Goal, obstacles: Vec<Obstacle>) -> Result<Scene, SceneError> {
-        for (field, v) in [("start.x", start.x), ("start.y", start.y), ("start.theta", start.theta), ("goal.x", goal.x), ("goal.y", goal.y)] {
+        for (field, v) in [
+            ("start.x", start.x),
+            ("start.y", start.y),
+            ("start.theta", start.theta),
+            ("goal.x", goal.x),
+            ("goal.y", goal.y),
+        ] {
             check_coordinate(v).map_err(|m| SceneError::invalid(field, m))?;
         }
         if let Some(t) = goal.theta {
@@ -255,7 +261,11 @@ impl Scene {
                 other => other,
             })?;
             if let Some(first) = seen.insert(o.id, i) {
-                return Err(SceneError::DuplicateId { id: o.id, first: format!("obstacles[{first}]"), second: format!("obstacles[{i}]") });
+                return Err(SceneError::DuplicateId {
+                    id: o.id,
+                    first: format!("obstacles[{first}]"),
+                    second: format!("obstacles[{i}]"),
+                });
             }
             checked.push(o);
         }
@@ -288,8 +298,10 @@ impl Scene {
     /// ```
     pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| SceneError::Io { path: one_line(&path.display().to_string()), message: one_line(&e.to_string()) })?;
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+            path: one_line(&path.display().to_string()),
+            message: one_line(&e.to_string()),
+        })?;
         Scene::from_json(&text)
     }
 
@@ -481,7 +493,10 @@ mod tests {
     fn scene_new_relabels_obstacle_errors() {
         let bad = Obstacle { id: 5, corners: [nalgebra::Point2::new(0.0, 0.0); 4], height: 0.1 };
         let e = Scene::new(None, Pose2::default(), Goal::new(1.0, 0.0, None), vec![bad]).unwrap_err();
-        assert_eq!(e.to_string(), "invalid scene: obstacles[0] (id 5).corners: degenerate outline: corners 0 and 1 coincide");
+        assert_eq!(
+            e.to_string(),
+            "invalid scene: obstacles[0] (id 5).corners: degenerate outline: corners 0 and 1 coincide"
+        );
     }
 
     #[test]

@@ -300,8 +300,31 @@ mod tests {
     #[test]
     fn rejects_what_serde_json_rejects() {
         for t in [
-            "", "[", "[1,]", "{\"a\" 1}", "{\"a\":1,}", "01", "1.", ".5", "-", "1e", "+1", "NaN", "Infinity", "tru", "nul",
-            "\"abc", "\"\\x\"", "\"\\ud800\"", "\"\\udc00\"", "\"a\nb\"", "[1] 2", "{1: 2}", "1e400", "-1e400", "\"\\u12\"",
+            "",
+            "[",
+            "[1,]",
+            "{\"a\" 1}",
+            "{\"a\":1,}",
+            "01",
+            "1.",
+            ".5",
+            "-",
+            "1e",
+            "+1",
+            "NaN",
+            "Infinity",
+            "tru",
+            "nul",
+            "\"abc",
+            "\"\\x\"",
+            "\"\\ud800\"",
+            "\"\\udc00\"",
+            "\"a\nb\"",
+            "[1] 2",
+            "{1: 2}",
+            "1e400",
+            "-1e400",
+            "\"\\u12\"",
         ] {
             assert!(parse_json(t).is_err(), "accepted {t:?}");
             assert!(serde_json::from_str::<Value>(t).is_err(), "serde_json accepted {t:?}");
