@@ -23,6 +23,7 @@ pub mod error;
 pub mod geometry;
 pub mod planner;
 pub mod robot;
+pub mod route;
 pub mod scene;
 
 pub use error::{Error, Result};
