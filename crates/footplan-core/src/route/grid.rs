@@ -3,8 +3,8 @@
 //! searched, not with the scene's bounding box. Nodes are blocked when they lie deeper than
 //! `h/√2` inside an inflated obstacle: every point outside the inflated obstacles then has a
 //! free nearest node, and a continuous free path maps to an 8-connected chain of free nodes, so
-//! "no grid path" proves "no route". The heuristic is the straight distance to the start, so
-//! every node the search closes holds its exact grid distance to the goal.
+//! "no grid path" proves "no route". The heuristic is the grid (octile) distance to the start,
+//! consistent, so every node the search closes holds its exact grid distance to the goal.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -20,12 +20,17 @@ use crate::robot::WalkingParams;
 use crate::scene::{Obstacle, Scene};
 
 const T: usize = 16;
+/// Grid nodes along the straight line from start to goal before the grid coarsens.
+const ALONG: f64 = 700.0;
 const TT: usize = T * T;
 const HARD: u8 = 1;
 const SOFT: u8 = 2;
 const CLOSED: u8 = 4;
 const VISITED: u8 = 8;
 const BOUNDARY: u8 = 16;
+/// Within the berth of the start or the goal: free whatever the obstacles (the stances
+/// themselves may stand closer to an obstacle than its berth).
+const ESCAPE: u8 = 32;
 const NEIGHBOURS: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
 
 /// An obstacle as the route sees it.
@@ -33,6 +38,32 @@ struct Inflated {
     obstacle: Obstacle,
     margin: f64,
     soft: bool,
+    /// Outward unit normals of the edges when the outline is convex.
+    normals: Option<[nalgebra::Vector2<f64>; 4]>,
+}
+
+impl Inflated {
+    /// True when `q` lies closer than `limit` (> 0) to the outline: for convex outlines by the
+    /// edges whose lines `q` is outside of (the nearest point lies on one of them).
+    fn within(&self, q: &Point2<f64>, limit: f64) -> bool {
+        let Some(normals) = &self.normals else {
+            return distance_to_obstacle(&self.obstacle, q) < limit;
+        };
+        let c = &self.obstacle.corners;
+        let mut best = f64::INFINITY;
+        let mut outside = false;
+        for k in 0..4 {
+            let s = normals[k].dot(&(q - c[k]));
+            if s >= limit {
+                return false;
+            }
+            if s > 0.0 {
+                outside = true;
+                best = best.min(super::segment_distance(&c[k], &c[(k + 1) % 4], q));
+            }
+        }
+        !outside || best < limit
+    }
 }
 
 /// What the rasteriser needs besides the field.
@@ -46,7 +77,18 @@ impl Obstacles {
         let list: Vec<Inflated> = scene
             .obstacles
             .iter()
-            .map(|o| Inflated { obstacle: *o, margin: opts.margins.of(o.classify(p)), soft: is_steppable(o, p) })
+            .map(|o| Inflated {
+                obstacle: *o,
+                margin: opts.margins.of(o.classify(p)),
+                soft: is_steppable(o, p),
+                normals: o.is_convex().then(|| {
+                    let e = o.edges();
+                    e.map(|(a, b)| {
+                        let d = (b - a).normalize();
+                        nalgebra::Vector2::new(d.y, -d.x)
+                    })
+                }),
+            })
             .collect();
         let boxes: Vec<Aabb> = list.iter().map(|o| inflated_box(&o.obstacle, o.margin)).collect();
         Obstacles { bvh: Bvh::from_leaves(BvhBuildStrategy::default(), &boxes), list }
@@ -93,7 +135,11 @@ impl Field {
             hi = hi.sup(&nalgebra::Vector2::new(b.maxs.x, b.maxs.y));
         }
         let (w, ht) = (hi.x - lo.x, hi.y - lo.y);
-        let mut h = opts.resolution;
+        // Long routes get a coarser grid (at most ALONG nodes start to goal, never coarser
+        // than 0.7 of the feet's berth, which keeps every obstacle in the grid), so that the
+        // work grows about linearly with the route's length rather than with its square.
+        let coarse = (0.7 * opts.margins.low).max(opts.resolution);
+        let mut h = ((goal - start).norm() / ALONG).clamp(opts.resolution, coarse);
         // Coarsen rather than allocate absurd grids for scenes kilometres wide.
         let pad = |h: f64| 2.0 * (escape + 3.0 * h);
         let nodes = |h: f64| ((w + pad(h)) / h + 2.0) * ((ht + pad(h)) / h + 2.0);
@@ -148,10 +194,6 @@ impl Field {
         (fi >= 0.0 && fj >= 0.0 && fi < self.nx as f64 && fj < self.ny as f64).then_some((fi as usize, fj as usize))
     }
 
-    fn in_escape(&self, q: &Point2<f64>) -> bool {
-        (q - self.start).norm() <= self.escape || (q - self.goal).norm() <= self.escape
-    }
-
     /// Rasterises the tile holding node (i, j) if that has not been done yet.
     fn touch(&mut self, i: usize, j: usize, obs: &Obstacles) {
         let t = (j / T) * self.tx + i / T;
@@ -183,8 +225,20 @@ impl Field {
             for jj in ja..=jb {
                 for ii in ia..=ib {
                     let k = base + (jj % T) * T + ii % T;
-                    if self.flags[k] & bit == 0 && distance_to_obstacle(&o.obstacle, &self.pos(ii, jj)) < limit {
+                    if self.flags[k] & bit == 0 && o.within(&self.pos(ii, jj), limit) {
                         self.flags[k] |= bit;
+                    }
+                }
+            }
+        }
+        for end in [self.start, self.goal] {
+            let near = |v: f64, a: f64, b: f64| v >= a - self.escape && v <= b + self.escape;
+            if near(end.x, lo.x, hi.x) && near(end.y, lo.y, hi.y) {
+                for jj in j0..j1 {
+                    for ii in i0..i1 {
+                        if (self.pos(ii, jj) - end).norm() <= self.escape {
+                            self.flags[base + (jj % T) * T + ii % T] |= ESCAPE;
+                        }
                     }
                 }
             }
@@ -192,15 +246,15 @@ impl Field {
     }
 
     /// Whether the search may stand on node `idx`, and whether it counts as a step-over area.
-    fn passable(&self, idx: usize, q: &Point2<f64>) -> Option<bool> {
+    fn passable(&self, idx: usize) -> Option<bool> {
         let f = self.flags[idx];
-        if f & (HARD | SOFT) == 0 {
-            return Some(false);
+        if f & (HARD | SOFT) == 0 || f & ESCAPE != 0 {
+            Some(false)
+        } else if f & HARD != 0 {
+            None
+        } else {
+            Some(true)
         }
-        if self.in_escape(q) {
-            return Some(false);
-        }
-        if f & HARD != 0 { None } else { Some(true) }
     }
 
     /// The grid neighbours of node (i, j) that lie in the grid.
@@ -227,13 +281,13 @@ impl Field {
             return Some(straight); // beyond every inflated obstacle
         };
         // Grid distances run from the goal's node, `goal_offset` away from the goal.
-        let open_bound = |q: &Point2<f64>| (self.f_floor - (q - self.start).norm()) / OCTILE_FACTOR - self.goal_offset;
+        let open_bound = |q: &Point2<f64>| (self.f_floor - octile(q, &self.start)) / OCTILE_FACTOR - self.goal_offset;
         if !self.tile_done[(j / T) * self.tx + i / T] {
             return Some(straight.max(open_bound(p)));
         }
         let idx = self.index(i, j);
         let n = self.pos(i, j);
-        self.passable(idx, &n)?;
+        self.passable(idx)?;
         let d = (p - n).norm();
         let bound = if self.flags[idx] & CLOSED != 0 {
             f64::from(self.g[idx]) / OCTILE_FACTOR - self.goal_offset - d
@@ -256,7 +310,7 @@ impl Field {
             if !self.tile_done[(j / T) * self.tx + i / T] {
                 return None;
             }
-            let soft = self.passable(self.index(i, j), &self.pos(i, j))?;
+            let soft = self.passable(self.index(i, j))?;
             if soft && !inside {
                 entries += 1;
             }
@@ -311,6 +365,13 @@ impl Field {
     }
 }
 
+/// The 8-connected grid metric between two points: exact in open space, so as the
+/// heuristic it keeps the search in a narrow corridor around the route.
+fn octile(a: &Point2<f64>, b: &Point2<f64>) -> f64 {
+    let (dx, dy) = ((a.x - b.x).abs(), (a.y - b.y).abs());
+    dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+}
+
 fn key(f: f64, idx: usize) -> Reverse<u64> {
     Reverse(((f as f32).to_bits() as u64) << 32 | idx as u64)
 }
@@ -336,7 +397,7 @@ pub(crate) fn search(
     let mut heap: BinaryHeap<Reverse<u64>> = BinaryHeap::with_capacity(1 << 12);
     let mut region: Vec<u32> = Vec::with_capacity(1 << 12);
     f.g[goal_idx] = 0.0;
-    heap.push(key((f.pos(gn.0, gn.1) - start).norm(), goal_idx));
+    heap.push(key(octile(&f.pos(gn.0, gn.1), &start), goal_idx));
     let mut bound = f64::INFINITY;
     let mut reached = false;
     while let Some(Reverse(k)) = heap.pop() {
@@ -370,7 +431,7 @@ pub(crate) fn search(
             });
         }
         let (i, j) = f.coords(idx);
-        let here_soft = f.passable(idx, &f.pos(i, j)).unwrap_or(false);
+        let here_soft = f.passable(idx).unwrap_or(false);
         for (a, b, len) in f.neighbours(i, j) {
             f.touch(a, b, &obs);
             let n = f.index(a, b);
@@ -378,12 +439,12 @@ pub(crate) fn search(
                 continue;
             }
             let q = f.pos(a, b);
-            let Some(soft) = f.passable(n, &q) else { continue };
+            let Some(soft) = f.passable(n) else { continue };
             let w = len + if soft && !here_soft { f.penalty } else { 0.0 };
             let ng = gi + w;
             if ng < f64::from(f.g[n]) {
                 f.g[n] = ng as f32;
-                heap.push(key(ng + (q - start).norm(), n));
+                heap.push(key(ng + octile(&q, &start), n));
             }
         }
     }
@@ -404,14 +465,14 @@ fn descend(f: &Field, start_idx: usize, goal_idx: usize) -> Vec<usize> {
             break;
         }
         let (i, j) = f.coords(cur);
-        let cur_soft = f.passable(cur, &f.pos(i, j)).unwrap_or(false);
+        let cur_soft = f.passable(cur).unwrap_or(false);
         let mut best = (f64::from(f.g[cur]), cur);
         for (a, b, len) in f.neighbours(i, j) {
             let m = f.index(a, b);
             if !f.tile_done[m / TT] || f.flags[m] & CLOSED == 0 {
                 continue;
             }
-            let Some(m_soft) = f.passable(m, &f.pos(a, b)) else { continue };
+            let Some(m_soft) = f.passable(m) else { continue };
             // The search stepped m -> cur, paying the penalty when cur is soft and m is not.
             let w = len + if cur_soft && !m_soft { f.penalty } else { 0.0 };
             let via = f64::from(f.g[m]) + w;
@@ -446,7 +507,7 @@ fn enclosure(f: &mut Field, obs: &Obstacles, goal_region: &[u32], start_idx: usi
         let (i, j) = f.coords(k as usize);
         for (a, b, _) in f.neighbours(i, j) {
             let n = f.index(a, b);
-            if f.flags[n] & BOUNDARY == 0 && f.passable(n, &f.pos(a, b)).is_none() {
+            if f.flags[n] & BOUNDARY == 0 && f.passable(n).is_none() {
                 f.flags[n] |= BOUNDARY;
                 boundary.push(n);
             }
@@ -499,7 +560,7 @@ fn flood(f: &mut Field, obs: &Obstacles, seed: usize) -> Vec<u32> {
         for (a, b, _) in f.neighbours(i, j) {
             f.touch(a, b, obs);
             let n = f.index(a, b);
-            if f.flags[n] & VISITED == 0 && f.passable(n, &f.pos(a, b)).is_some() {
+            if f.flags[n] & VISITED == 0 && f.passable(n).is_some() {
                 f.flags[n] |= VISITED;
                 region.push(n as u32);
             }

@@ -151,8 +151,8 @@ fn segment_distance(a: &Point2<f64>, b: &Point2<f64>, q: &Point2<f64>) -> f64 {
 pub struct RouteOptions {
     /// Inflation per obstacle type.
     pub margins: Margins,
-    /// Grid spacing, metres (coarsened automatically so the grid stays within
-    /// [`MAX_GRID_NODES`]).
+    /// Grid spacing, metres: the finest used. Start and goal more than 700 spacings apart get
+    /// a coarser grid (up to 0.7 × `margins.low`), and no grid exceeds [`MAX_GRID_NODES`].
     pub resolution: f64,
     /// Extra cost, metres, of entering an inflated steppable obstacle (stepping over it).
     pub step_over_penalty: f64,
