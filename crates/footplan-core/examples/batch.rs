@@ -3,9 +3,10 @@
 //! time percentiles, and how many of its plans `check_plan` rejects. Prints a markdown table.
 //!
 //! Usage: `cargo run --release -p footplan-core --example batch -- [--rooms N] [--seed S]
-//! [--no-guided]`. The default 300 rooms are 26 % each at 20, 30 and 40 obstacles per 36 m²
-//! (6 m rooms, corner to corner), 17 % 6 m rooms of 30 obstacles with random start, goal and
-//! headings, and 5 % 15 m rooms of 200 obstacles. "guided" is the prototype fallback of
+//! [--no-guided]`. The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
+//! obstacles (half from `random_room`, which keeps 0.3 m between obstacles, half placed
+//! uniformly with bounding circles merely disjoint), 17 % 6 m rooms of 30 obstacles with
+//! random start, goal and headings, and 5 % 15 m rooms of 200 obstacles. "guided" is the prototype fallback of
 //! `route::guided`: where the direct plan fails, plan to each route corner in turn.
 use std::time::Instant;
 
@@ -21,15 +22,66 @@ struct Kind {
     obstacles: usize,
     side: f64,
     random_ends: bool,
+    /// Placed uniformly (bounding circles merely disjoint) instead of by `random_room`, which
+    /// keeps 0.3 m between them.
+    uniform: bool,
 }
 
-const KINDS: [Kind; 5] = [
-    Kind { name: "6 m, 20 obstacles", obstacles: 20, side: 6.0, random_ends: false },
-    Kind { name: "6 m, 30 obstacles", obstacles: 30, side: 6.0, random_ends: false },
-    Kind { name: "6 m, 40 obstacles", obstacles: 40, side: 6.0, random_ends: false },
-    Kind { name: "6 m, 30, random ends", obstacles: 30, side: 6.0, random_ends: true },
-    Kind { name: "15 m, 200 obstacles", obstacles: 200, side: 15.0, random_ends: false },
+const KINDS: [Kind; 8] = [
+    Kind { name: "6 m, 20 obstacles", obstacles: 20, side: 6.0, random_ends: false, uniform: false },
+    Kind { name: "6 m, 30 obstacles", obstacles: 30, side: 6.0, random_ends: false, uniform: false },
+    Kind { name: "6 m, 40 obstacles", obstacles: 40, side: 6.0, random_ends: false, uniform: false },
+    Kind { name: "6 m uniform, 20", obstacles: 20, side: 6.0, random_ends: false, uniform: true },
+    Kind { name: "6 m uniform, 30", obstacles: 30, side: 6.0, random_ends: false, uniform: true },
+    Kind { name: "6 m uniform, 40", obstacles: 40, side: 6.0, random_ends: false, uniform: true },
+    Kind { name: "6 m, 30, random ends", obstacles: 30, side: 6.0, random_ends: true, uniform: false },
+    Kind { name: "15 m, 200 obstacles", obstacles: 200, side: 15.0, random_ends: false, uniform: false },
 ];
+
+/// A room of `n` rotated rectangles placed uniformly at random, bounding circles disjoint, the
+/// types in `random_room`'s proportions (35 % type 1, half of them steppable, 40 % type 2, 25 %
+/// type 3), start and goal at opposite corners as there, stances kept clear.
+fn uniform_room(n: usize, side: f64, seed: u64, p: &WalkingParams) -> Option<Scene> {
+    let mut rng = Rng(seed ^ 0x0F0F_1234);
+    let start = Pose2::new(0.4, 0.4, std::f64::consts::FRAC_PI_4);
+    let goal = Goal::new(side - 0.4, side - 0.4, None);
+    let clear = ((p.stance_width + p.foot_width) / 2.0).hypot(p.foot_length / 2.0).max(p.arm_span / 2.0) + 0.05;
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new();
+    let mut obstacles = Vec::new();
+    for _ in 0..200 * n {
+        if obstacles.len() == n {
+            break;
+        }
+        let u = rng.unit();
+        let (len, wid, h) = if u < 0.35 {
+            let wid = if rng.unit() < 0.5 { rng.range(0.03, 0.9 * p.step_over_width) } else { rng.range(0.15, 0.45) };
+            (rng.range(0.2, 0.6), wid, p.step_over_height * rng.range(0.3, 0.95))
+        } else if u < 0.75 {
+            (
+                rng.range(0.15, 0.6),
+                rng.range(0.15, 0.5),
+                p.step_over_height + (p.arm_height - p.step_over_height) * rng.range(0.2, 0.9),
+            )
+        } else {
+            (rng.range(0.15, 0.5), rng.range(0.15, 0.5), p.arm_height * rng.range(1.1, 2.0) + 0.05)
+        };
+        let r = len.hypot(wid) / 2.0;
+        let (x, y, rot) = (rng.range(r, side - r), rng.range(r, side - r), rng.range(0.0, std::f64::consts::PI));
+        let near_end = [(start.x, start.y), (goal.x, goal.y)].iter().any(|&(a, b)| (x - a).hypot(y - b) < r + clear);
+        if near_end || placed.iter().any(|&(a, b, q)| (x - a).hypot(y - b) < r + q) {
+            continue;
+        }
+        let (c, sn) = rot.sin_cos();
+        let (c, sn) = (sn, c);
+        let corners = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+            .map(|(a, b): (f64, f64)| [x + c * a * len - sn * b * wid, y + sn * a * len + c * b * wid]);
+        let o = footplan_core::scene::Obstacle::new(obstacles.len() as u32 + 1, corners, h).ok()?;
+        placed.push((x, y, r));
+        obstacles.push(o);
+    }
+    let scene = Scene::new(Some(format!("uniform room, seed {seed}")), start, goal, obstacles).ok()?;
+    scene.validate_for(p).ok().map(|_| scene)
+}
 
 /// SplitMix64 for the random ends (the rooms themselves come from `random_room`).
 struct Rng(u64);
@@ -168,15 +220,22 @@ fn run(rooms: usize, seed: u64, with_guided: bool) -> footplan_core::Result<()> 
     let big = (rooms / 20).max(1);
     let rand = rooms * 17 / 100;
     let rest = rooms.saturating_sub(big + rand);
-    let counts =
-        [rest / 3 + usize::from(!rest.is_multiple_of(3)), rest / 3 + usize::from(rest % 3 > 1), rest / 3, rand, big];
+    let each = |k: usize| rest / 6 + usize::from(rest % 6 > k);
+    let counts = [each(0), each(1), each(2), each(3), each(4), each(5), rand, big];
     let mut tallies: Vec<Tally> = KINDS.iter().map(|_| Tally::default()).collect();
     for (k, kind) in KINDS.iter().enumerate() {
         let t = &mut tallies[k];
         for r in 0..counts[k] {
             let s = seed.wrapping_mul(1_000_003).wrapping_add((k * 100_000 + r) as u64);
             let density = kind.obstacles as f64 / (kind.side * kind.side);
-            let mut scene = random_room(kind.obstacles, s, density, &params)?;
+            let mut scene = if kind.uniform {
+                match uniform_room(kind.obstacles, kind.side, s, &params) {
+                    Some(sc) => sc,
+                    None => continue,
+                }
+            } else {
+                random_room(kind.obstacles, s, density, &params)?
+            };
             if kind.random_ends {
                 match random_ends(scene, kind.side, s, &params) {
                     Some(sc) => scene = sc,
