@@ -170,8 +170,20 @@ fn guided_plan(
     let mut cost = 0;
     for target in guided::targets(route) {
         let leg = guided::leg_scene(scene, from, target);
-        let plan = plan(&leg, robot, opts).ok()?;
+        let why = |m: String| {
+            if std::env::var_os("FOOTPLAN_BATCH_DEBUG").is_some() {
+                eprintln!("guided leg to ({:.2}, {:.2}) of {:?}: {m}", target.x, target.y, scene.name);
+            }
+        };
+        let plan = match plan(&leg, robot, opts) {
+            Ok(p) => p,
+            Err(e) => {
+                why(e.to_string());
+                return None;
+            }
+        };
         if !plan.found {
+            why(plan.status.name().to_string());
             return None;
         }
         if check_plan(&plan, &leg, model, opts.goal_tolerance).is_err() {
