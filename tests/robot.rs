@@ -287,21 +287,29 @@ fn bad_inputs_give_typed_errors() {
         RobotError::Feet { message } => assert!(message.contains("r_toe"), "{message}"),
         e => panic!("wrong error {e:?}"),
     }
-    // No sidecar and no foot-like links.
-    let no_feet = SAIKA_URDF.replace("_foot", "_paw");
-    assert!(matches!(expect_err(&no_feet, None), RobotError::Feet { .. }));
+    // No sidecar and no foot-like names: the legs are found from the tree all the same.
+    let no_names = SAIKA_URDF.replace("_foot", "_paw");
+    let paws = Robot::from_urdf_str(&no_names, None).expect("legs found from the tree");
+    let bare = Robot::from_urdf_str(SAIKA_URDF, None).expect("loads");
+    assert_eq!(paws.walking_params().expect("p"), bare.walking_params().expect("p"));
 
-    // Zero mass on a moving link.
-    let zero = SAIKA_URDF.replacen(r#"<mass value="1.2"/>"#, r#"<mass value="0"/>"#, 1);
-    assert_ne!(zero, SAIKA_URDF);
-    match expect_err(&zero, Some(SAIKA_SIDECAR)) {
-        RobotError::BadMass { link, mass } => assert_eq!((link.as_str(), mass), ("l_thigh", 0.0)),
+    // A negative mass is refused; a zero mass or a missing inertial is a massless link, as in
+    // Pinocchio, as long as the total mass is positive.
+    let neg = SAIKA_URDF.replacen(r#"<mass value="1.2"/>"#, r#"<mass value="-1.2"/>"#, 1);
+    assert_ne!(neg, SAIKA_URDF);
+    match expect_err(&neg, Some(SAIKA_SIDECAR)) {
+        RobotError::BadMass { link, mass } => assert_eq!((link.as_str(), mass), ("l_thigh", -1.2)),
         e => panic!("wrong error {e:?}"),
     }
-    // Missing inertial altogether on a link hung on a revolute joint.
+    let zero = SAIKA_URDF.replacen(r#"<mass value="1.2"/>"#, r#"<mass value="0"/>"#, 1);
+    assert!(Robot::from_urdf_str(&zero, Some(SAIKA_SIDECAR)).is_ok());
     let no_inertial = r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><link name="b"/>
         <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
-    assert!(matches!(expect_err(no_inertial, None), RobotError::BadMass { .. }));
+    let m = KinematicModel::from_urdf_str(no_inertial).expect("a massless link loads");
+    assert_eq!((m.mass(), m.links()[1].mass), (1.0, 0.0));
+    let massless = r#"<robot name="r"><link name="a"/><link name="b"/>
+        <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
+    assert!(matches!(KinematicModel::from_urdf_str(massless), Err(RobotError::BadMass { .. })));
 
     // A joint referencing a missing link.
     let dangling = SAIKA_URDF.replacen(r#"<child link="l_shank"/>"#, r#"<child link="l_shin"/>"#, 1);

@@ -229,7 +229,7 @@ pub(crate) fn derive_params(robot: &Robot) -> Result<WalkingParams, RobotError> 
     let max_twist = both(&|s| twist_reach(robot, s, 1.0).min(twist_reach(robot, s, -1.0)));
     let extended_step_length = both(&|s| extended_reach(robot, s, max_twist));
     let enhanced_reach = both(&|s| straight_reach(robot, Posture::Enhanced, s, 0.0));
-    let (arm_span, arm_height) = robot.arm_extent()?;
+    let (arm_span, arm_height, widest_arm) = robot.arm_extent()?;
     let h = robot.swing_heights();
     let p = WalkingParams {
         foot_length: robot.foot_length(),
@@ -247,6 +247,7 @@ pub(crate) fn derive_params(robot: &Robot) -> Result<WalkingParams, RobotError> 
         normal_swing_height: h.normal,
         enhanced_swing_height: h.enhanced,
     };
+    super::bounds::check(robot, &p, widest_arm)?;
     p.validate().map_err(RobotError::Analysis)?;
     Ok(p)
 }

@@ -52,13 +52,44 @@ pub enum RobotError {
         /// What is wrong, naming the links involved.
         message: String,
     },
-    /// A link has no usable inertial (mass missing, zero, negative or not finite).
-    #[error("link '{link}' has invalid mass {mass} (every link needs an <inertial> with mass > 0)")]
+    /// A link's mass is negative or not finite, or the robot's total mass is not positive.
+    #[error("link '{link}' has invalid mass {mass} (masses must be finite and >= 0, their sum > 0)")]
     BadMass {
+        /// The link (or "(all N links of robot 'x')" for the total).
+        link: String,
+        /// The mass found.
+        mass: f64,
+    },
+    /// A link's inertia tensor is not finite, not positive semi-definite, or its principal
+    /// moments break the triangle inequality.
+    #[error("link '{link}': {message}")]
+    BadInertia {
         /// The link.
         link: String,
-        /// The mass found (0 when `<inertial>` is missing).
-        mass: f64,
+        /// What is wrong, naming the attribute when one is not a number.
+        message: String,
+    },
+    /// The kinematic tree does not end in exactly two legs.
+    #[error("not a biped: found {count} leg chains ({chains})")]
+    NotBiped {
+        /// Number of lowest chains found.
+        count: usize,
+        /// Their end links, comma-separated.
+        chains: String,
+    },
+    /// A mesh file named by the URDF cannot be found or read.
+    #[error("mesh {file}: {message}")]
+    Mesh {
+        /// The file name as the URDF gives it, or the resolved path.
+        file: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// A walking parameter derived from the model is outside physical bounds.
+    #[error("implausible robot: {message}")]
+    Implausible {
+        /// Which parameter, its value and bound, and the joint or link it comes from.
+        message: String,
     },
     /// A joint is unsupported or malformed (floating/planar, zero axis, bad limits, NaN origin).
     #[error("joint '{joint}': {message}")]

@@ -18,21 +18,29 @@
 #![warn(missing_docs)]
 
 mod area;
+mod bounds;
+mod discover;
 mod error;
+mod input;
 mod legs;
 mod model;
 mod params;
+mod shapes;
 mod sidecar;
 mod stability;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Point2, Point3, Translation3};
 
 pub use area::{SteppingArea, SteppingAreaOptions};
 pub use error::RobotError;
+pub use input::{
+    DEFAULT_MAX_FILE_BYTES, MAX_FILE_BYTES_ENV, MAX_XML_DEPTH, check_xml_structure, max_file_bytes, patch_for_urdf_rs,
+};
 pub use model::{JointInfo, JointKind, KinematicModel, LinkInfo};
 pub use params::WalkingParams;
+pub use shapes::{MeshSource, Shape, resolve_mesh};
 pub use sidecar::{LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights};
 pub use stability::{convex_hull, is_statically_stable, support_polygon};
 
@@ -133,6 +141,10 @@ pub struct Robot {
     ankle_height: f64,
     sidecar: Sidecar,
     arm_links: Vec<usize>,
+    /// Where the URDF's meshes are found (for the arm band).
+    src: MeshSource,
+    /// Knee bends of the two postures in use.
+    postures: PosturesSpec,
     /// [posture][support foot].
     stances: [[Stance; 2]; 2],
     params: Result<WalkingParams, RobotError>,
@@ -140,26 +152,52 @@ pub struct Robot {
 
 impl Robot {
     /// Loads a URDF file and, if present, the sidecar `<stem>.footplan.json` beside it.
+    /// Meshes named `package://` are looked up above the file's folder and in
+    /// `ROS_PACKAGE_PATH` (see [`Self::from_urdf_file_with`] for explicit package folders).
+    /// Files are read up to [`max_file_bytes`].
     ///
     /// ```
     /// let e = footplan_core::robot::Robot::from_urdf_file("/no/such.urdf").unwrap_err();
     /// assert!(matches!(e, footplan_core::robot::RobotError::Io { .. }));
     /// ```
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, RobotError> {
+        Self::from_urdf_file_with(path, &LoadOptions::default())
+    }
+
+    /// [`Self::from_urdf_file`] with options: package folders for `package://` meshes and a
+    /// sidecar file other than the one beside the URDF.
+    ///
+    /// ```
+    /// use footplan_core::robot::{LoadOptions, Robot};
+    /// let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/saika3.urdf");
+    /// let r = Robot::from_urdf_file_with(urdf, &LoadOptions { package_dirs: vec!["/opt/pkgs".into()], sidecar: None }).unwrap();
+    /// assert_eq!(r.name(), "saika3");
+    /// ```
+    pub fn from_urdf_file_with(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Robot, RobotError> {
         let path = path.as_ref();
-        let io = |p: &Path, e: std::io::Error| RobotError::Io { path: p.display().to_string(), message: e.to_string() };
-        let urdf = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
-        let side = path.with_file_name(format!(
-            "{}.footplan.json",
-            path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
-        ));
-        let sidecar = if side.is_file() {
-            let text = std::fs::read_to_string(&side).map_err(|e| io(&side, e))?;
-            Some(Sidecar::from_json(&text, &side.display().to_string())?)
-        } else {
-            None
+        let limit = max_file_bytes();
+        let urdf = input::read_text_limited(path, limit)?;
+        let side = match &opts.sidecar {
+            Some(p) => Some(p.clone()),
+            None => {
+                let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+                Some(path.with_file_name(format!("{stem}.footplan.json"))).filter(|p| p.is_file())
+            }
         };
-        Self::build(KinematicModel::from_urdf_str(&urdf)?, sidecar)
+        let sidecar = match side {
+            Some(side) => {
+                let text = input::read_text_limited(&side, limit)?;
+                Some(Sidecar::from_json(&text, &side.display().to_string())?)
+            }
+            None => None,
+        };
+        let src = MeshSource {
+            urdf_dir: path
+                .parent()
+                .map(|d| if d.as_os_str().is_empty() { PathBuf::from(".") } else { d.to_path_buf() }),
+            package_dirs: opts.package_dirs.clone(),
+        };
+        Self::build(KinematicModel::from_urdf_str(&urdf)?, sidecar, src)
     }
 
     /// Loads URDF text with optional sidecar JSON.
@@ -169,8 +207,19 @@ impl Robot {
     /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
     /// ```
     pub fn from_urdf_str(urdf: &str, sidecar_json: Option<&str>) -> Result<Robot, RobotError> {
+        Self::from_urdf_str_with(urdf, sidecar_json, MeshSource::default())
+    }
+
+    /// [`Self::from_urdf_str`] with a place to look meshes up.
+    ///
+    /// ```
+    /// use footplan_core::robot::{MeshSource, Robot};
+    /// let e = Robot::from_urdf_str_with("<robot", None, MeshSource::default()).unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
+    /// ```
+    pub fn from_urdf_str_with(urdf: &str, sidecar_json: Option<&str>, src: MeshSource) -> Result<Robot, RobotError> {
         let sidecar = sidecar_json.map(|s| Sidecar::from_json(s, "(string)")).transpose()?;
-        Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar)
+        Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar, src)
     }
 
     /// The bundled Saika-3-like model (`assets/saika3.urdf` + sidecar).
@@ -182,9 +231,9 @@ impl Robot {
         Self::from_urdf_str(SAIKA3_URDF, Some(SAIKA3_SIDECAR))
     }
 
-    fn build(model: KinematicModel, sidecar: Option<Sidecar>) -> Result<Robot, RobotError> {
+    fn build(model: KinematicModel, sidecar: Option<Sidecar>, src: MeshSource) -> Result<Robot, RobotError> {
         let sidecar = sidecar.unwrap_or_default();
-        let feet = find_feet(&model, &sidecar)?;
+        let feet = feet_from_sidecar(&model, &sidecar)?.map_or_else(|| discover::find_feet(&model), Ok)?;
         let names = |f: Foot| {
             sidecar.legs.as_ref().map(|l| match f {
                 Foot::Left => l.left.joints.clone(),
@@ -198,7 +247,7 @@ impl Robot {
             return Err(RobotError::Feet { message: "the two legs share joints".into() });
         }
         let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
-        // Sole frames: from the sidecar, else from the bottom face of the foot's collision box.
+        // Sole frames: from the sidecar, else from the lowest face of the foot's geometry.
         let mut soles = [Isometry3::identity(); 2];
         let mut dims = [(0.0, 0.0); 2];
         for (k, &fl) in feet.iter().enumerate() {
@@ -209,28 +258,15 @@ impl Robot {
                     (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
                 }
                 None => {
-                    let link = &model.links()[fl];
-                    let Some((p, size)) = link.boxes.first() else {
-                        return Err(RobotError::Feet {
-                            message: format!(
-                                "foot link '{}' has no <collision><box> and the sidecar gives no sole",
-                                link.name
-                            ),
-                        });
-                    };
-                    let c = p * Point3::new(0.0, 0.0, -size.z / 2.0);
-                    (c.coords, size.x, size.y)
+                    let found = discover::find_sole(&model, fl, &src)?;
+                    ((t0[fl].inverse() * found.centre).coords, found.length, found.width)
                 }
             };
             soles[k] = Isometry3::from_parts(Translation3::from(centre), r0.inverse());
             dims[k] = (l, w);
         }
-        if (dims[0].0 - dims[1].0).abs() > 1e-9 || (dims[0].1 - dims[1].1).abs() > 1e-9 {
-            return Err(RobotError::Feet {
-                message: format!("left and right soles differ ({:?} vs {:?})", dims[0], dims[1]),
-            });
-        }
-        let (foot_length, foot_width) = dims[0];
+        let names = [model.links()[feet[0]].name.as_str(), model.links()[feet[1]].name.as_str()];
+        let (foot_length, foot_width) = bounds::common_sole(dims, names)?;
         let sole0 = [t0[feet[0]] * soles[0], t0[feet[1]] * soles[1]];
         let stance_width = match sidecar.stance_width {
             Some(w) => w,
@@ -254,12 +290,7 @@ impl Robot {
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?,
-            None => (0..model.links().len())
-                .filter(|&i| {
-                    let n = model.links()[i].name.to_lowercase();
-                    n.contains("arm") || n.contains("hand")
-                })
-                .collect(),
+            None => discover::upper_body_links(&model, &feet),
         };
         let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
         let mut robot = Robot {
@@ -272,32 +303,78 @@ impl Robot {
             ankle_height,
             sidecar,
             arm_links,
+            src,
+            postures: PosturesSpec::default(),
             stances: [[placeholder.clone(), placeholder.clone()], [placeholder.clone(), placeholder]],
             params: Err(RobotError::Analysis("not computed".into())),
         };
-        for posture in [Posture::Normal, Posture::Enhanced] {
-            for support in [Foot::Left, Foot::Right] {
-                let feet = [(support, Pose2::new(0.0, 0.0, 0.0)), (support.other(), robot.swing_home(support))];
-                let st = robot.balance(posture, &feet).map_err(|e| {
-                    RobotError::Analysis(format!(
-                        "cannot balance the {} posture on the {} foot: {e}",
-                        posture.name(),
-                        support.name()
-                    ))
-                })?;
-                robot.stances[posture.index()][foot_index(support)] = st;
+        robot.model.check_inertias()?;
+        match robot.sidecar.postures {
+            Some(p) => {
+                robot.postures = p;
+                robot.balance_postures()?;
+            }
+            None => {
+                // The deepest default-like bend the robot balances in (its joint limits decide).
+                let first = robot.balance_postures();
+                if let Err(e) = first {
+                    let d = PosturesSpec::default();
+                    let found = (0..23).map(|k| d.enhanced.knee - 0.05 * f64::from(k)).find(|&ke| {
+                        robot.postures.enhanced.knee = ke;
+                        robot.postures.normal.knee = d.normal.knee.min(ke / 2.0);
+                        robot.balance_postures().is_ok()
+                    });
+                    if found.is_none() {
+                        return Err(e);
+                    }
+                }
             }
         }
         robot.params = area::derive_params(&robot);
+        if let Err(e @ RobotError::Implausible { .. }) = &robot.params {
+            return Err(e.clone());
+        }
         Ok(robot)
+    }
+
+    /// Balances both postures on both feet into `self.stances`.
+    fn balance_postures(&mut self) -> Result<(), RobotError> {
+        for posture in [Posture::Normal, Posture::Enhanced] {
+            for support in [Foot::Left, Foot::Right] {
+                let feet = [(support, Pose2::new(0.0, 0.0, 0.0)), (support.other(), self.swing_home(support))];
+                let st = self.balance(posture, &feet).map_err(|e| {
+                    RobotError::Analysis(format!(
+                        "cannot balance the {} posture (knee {:.2} rad) on the {} foot: {e}",
+                        posture.name(),
+                        match posture {
+                            Posture::Normal => self.postures.normal.knee,
+                            Posture::Enhanced => self.postures.enhanced.knee,
+                        },
+                        support.name()
+                    ))
+                })?;
+                self.stances[posture.index()][foot_index(support)] = st;
+            }
+        }
+        Ok(())
+    }
+
+    /// The knee bends of the two postures in use (from the sidecar or found at load).
+    ///
+    /// ```
+    /// let p = footplan_core::robot::Robot::saika3().unwrap().postures();
+    /// assert_eq!((p.normal.knee, p.enhanced.knee), (0.975, 1.58));
+    /// ```
+    pub fn postures(&self) -> PosturesSpec {
+        self.postures
     }
 
     /// Pelvis height above the floor for a posture: the straight-leg height minus the
     /// shortening of the hip-ankle distance by the posture's knee bend.
     fn pelvis_height(&self, posture: Posture) -> f64 {
         let knee = match posture {
-            Posture::Normal => self.sidecar.postures.normal.knee,
-            Posture::Enhanced => self.sidecar.postures.enhanced.knee,
+            Posture::Normal => self.postures.normal.knee,
+            Posture::Enhanced => self.postures.enhanced.knee,
         };
         let leg = &self.legs[0];
         let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
@@ -317,8 +394,10 @@ impl Robot {
         let (mut x, mut y) = (feet[0].1.x - s0.x, feet[0].1.y - s0.y);
         let mut q = vec![0.0; self.model.dof()];
         for leg in &self.legs {
-            q[leg.q_idx[3]] =
-                0.3_f64.clamp(self.model.joints()[leg.joint_idx[3]].lower, self.model.joints()[leg.joint_idx[3]].upper);
+            // Seed the knee bent the way its limits allow (some knees bend to negative angles).
+            let j = &self.model.joints()[leg.joint_idx[3]];
+            let bend: f64 = if j.upper >= -j.lower { 0.3 } else { -0.3 };
+            q[leg.q_idx[3]] = bend.clamp(j.lower, j.upper);
         }
         for _ in 0..200 {
             let pelvis = iso(x, y, z, 0.0);
@@ -720,39 +799,49 @@ impl Robot {
 
     /// Arm span and arm height (lowest arm point above the floor) in the normal double-support
     /// stance; from the arm links' collision boxes, else their centres of mass.
-    pub(crate) fn arm_extent(&self) -> Result<(f64, f64), RobotError> {
+    pub(crate) fn arm_extent(&self) -> Result<(f64, f64, Option<usize>), RobotError> {
         let w = self.stance_width;
         let feet = [(Foot::Left, Pose2::new(0.0, w / 2.0, 0.0)), (Foot::Right, Pose2::new(0.0, -w / 2.0, 0.0))];
         let st = self.balance(Posture::Normal, &feet)?;
         if self.arm_links.is_empty() {
-            return Ok((w + self.foot_width, st.pelvis.translation.vector.z));
+            return Ok((w + self.foot_width, st.pelvis.translation.vector.z, None));
         }
         let t = self.model.fk_unchecked(&st.q);
         let (mut lo_y, mut hi_y, mut lo_z) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
+        let (mut widest, mut widest_y) = (None, 0.0);
         for &l in &self.arm_links {
             let link = &self.model.links()[l];
             let tw = st.pelvis * t[l];
             let mut pts = Vec::new();
-            for (p, s) in &link.boxes {
-                for k in 0..8 {
-                    let c = Point3::new(
-                        if k & 1 == 0 { -s.x } else { s.x } / 2.0,
-                        if k & 2 == 0 { -s.y } else { s.y } / 2.0,
-                        if k & 4 == 0 { -s.z } else { s.z } / 2.0,
-                    );
-                    pts.push(tw * (p * c));
+            for (p, s) in &link.shapes {
+                // A mesh that cannot be read leaves this link to its centre of mass.
+                if let Ok(v) = s.points(&(tw * p), &self.src) {
+                    pts.extend(v);
                 }
             }
             if pts.is_empty() {
                 pts.push(tw * link.com);
             }
             for p in pts {
+                if p.y.abs() > widest_y || p.y.is_nan() {
+                    (widest, widest_y) = (Some(l), p.y.abs());
+                }
                 lo_y = lo_y.min(p.y);
                 hi_y = hi_y.max(p.y);
                 lo_z = lo_z.min(p.z);
             }
         }
-        Ok((hi_y - lo_y, lo_z))
+        Ok((hi_y - lo_y, lo_z, widest))
+    }
+
+    /// Leg internals for the bounds checks.
+    pub(crate) fn leg(&self, f: Foot) -> &Leg {
+        &self.legs[foot_index(f)]
+    }
+
+    /// Link index of a foot.
+    pub(crate) fn foot_link(&self, f: Foot) -> usize {
+        self.legs[foot_index(f)].foot_link
     }
 
     pub(crate) fn swing_heights(&self) -> SwingHeights {
@@ -760,45 +849,33 @@ impl Robot {
     }
 }
 
-/// Foot links: from the sidecar, else the two links named like *foot*/*ankle*/*sole* that
-/// carry a collision box and end a 6-joint chain; left is the one with larger y at q = 0.
-fn find_feet(model: &KinematicModel, sidecar: &Sidecar) -> Result<[usize; 2], RobotError> {
-    if let Some(l) = &sidecar.legs {
-        let find = |n: &str| {
-            model.link_index(n).ok_or_else(|| RobotError::Feet {
-                message: format!("foot link '{n}' named in the sidecar is not in the URDF"),
-            })
-        };
-        let (a, b) = (find(&l.left.foot)?, find(&l.right.foot)?);
-        if a == b {
-            return Err(RobotError::Feet { message: format!("both feet are link '{}'", l.left.foot) });
-        }
-        return Ok([a, b]);
-    }
-    let cands: Vec<usize> = (0..model.links().len())
-        .filter(|&i| {
-            let link = &model.links()[i];
-            let n = link.name.to_lowercase();
-            (n.contains("foot") || n.contains("ankle") || n.contains("sole")) && !link.boxes.is_empty()
+/// Foot links named in the sidecar, if it names them.
+fn feet_from_sidecar(model: &KinematicModel, sidecar: &Sidecar) -> Result<Option<[usize; 2]>, RobotError> {
+    let Some(l) = &sidecar.legs else { return Ok(None) };
+    let find = |n: &str| {
+        model.link_index(n).ok_or_else(|| RobotError::Feet {
+            message: format!("foot link '{n}' named in the sidecar is not in the URDF"),
         })
-        .collect();
-    if cands.len() != 2 {
-        let names: Vec<&str> = cands.iter().map(|&i| model.links()[i].name.as_str()).collect();
-        return Err(RobotError::Feet {
-            message: format!(
-                "expected exactly two links named like foot/ankle/sole with a collision box, found {} [{}]; name them in a sidecar",
-                cands.len(),
-                names.join(", ")
-            ),
-        });
+    };
+    let (a, b) = (find(&l.left.foot)?, find(&l.right.foot)?);
+    if a == b {
+        return Err(RobotError::Feet { message: format!("both feet are link '{}'", l.left.foot) });
     }
-    let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
-    let (a, b) = (cands[0], cands[1]);
-    let (ya, yb) = (t0[a].translation.vector.y, t0[b].translation.vector.y);
-    if (ya - yb).abs() < 1e-9 {
-        return Err(RobotError::Feet { message: "cannot tell left from right: both feet at the same y".into() });
-    }
-    Ok(if ya > yb { [a, b] } else { [b, a] })
+    Ok(Some([a, b]))
+}
+
+/// Options for [`Robot::from_urdf_file_with`].
+///
+/// ```
+/// let o = footplan_core::robot::LoadOptions::default();
+/// assert!(o.package_dirs.is_empty() && o.sidecar.is_none());
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Folders holding ROS packages (or being one) for `package://` mesh names.
+    pub package_dirs: Vec<PathBuf>,
+    /// A sidecar file to use instead of `<stem>.footplan.json` beside the URDF.
+    pub sidecar: Option<PathBuf>,
 }
 
 #[cfg(test)]

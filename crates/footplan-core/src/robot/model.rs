@@ -6,6 +6,8 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::error::{RobotError, one_line};
+use super::input::{MAX_XML_DEPTH, check_xml_structure, patch_for_urdf_rs};
+use super::shapes::Shape;
 
 /// Kind of a URDF joint the model supports.
 ///
@@ -56,6 +58,10 @@ pub struct LinkInfo {
     pub inertia: Matrix3<f64>,
     /// Collision boxes: pose in the link frame and full size (x, y, z).
     pub boxes: Vec<(Isometry3<f64>, Vector3<f64>)>,
+    /// Every collision shape (boxes included): pose in the link frame and shape.
+    pub shapes: Vec<(Isometry3<f64>, Shape)>,
+    /// Visual shapes, used for the sole only when a foot has no collision geometry.
+    pub visuals: Vec<(Isometry3<f64>, Shape)>,
     /// Index of the joint whose child this link is (`None` for the root).
     pub parent_joint: Option<usize>,
 }
@@ -130,9 +136,11 @@ impl JointInfo {
 /// Rules checked at load: unique link and joint names; every joint's links exist; exactly one
 /// root; every link reachable from it with one parent (no loops); finite origins; non-zero
 /// axes; `lower <= upper` for revolute and prismatic joints (continuous joints are
-/// unlimited); floating/planar/spherical joints are rejected. Every link needs a finite
-/// mass > 0, with one exception: a link hung on a **fixed** joint whose inertial is absent
-/// or all zero is a pure frame (a sensor or sole frame) and contributes nothing.
+/// unlimited); floating/planar/spherical joints are rejected. As in Pinocchio, a link may
+/// have no `<inertial>` or zero mass (a frame); the total mass must be positive. Each
+/// inertial needs a finite mass >= 0 and a finite, symmetric positive semi-definite inertia
+/// whose principal moments obey the triangle inequality, both within round-off
+/// (1e-12 kg m² + 1e-9 of the largest moment).
 ///
 /// ```
 /// use footplan_core::robot::KinematicModel;
@@ -177,8 +185,11 @@ impl KinematicModel {
     /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
     /// ```
     pub fn from_urdf_str(urdf: &str) -> Result<Self, RobotError> {
+        // urdf-rs parses recursively: refuse deep nesting (and a second root) before it runs.
+        check_xml_structure(urdf, MAX_XML_DEPTH)?;
+        let urdf = patch_for_urdf_rs(urdf);
         // The XML stack below urdf-rs is third-party; contain any panic on hostile input.
-        let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(urdf));
+        let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(&urdf));
         let robot = match parsed {
             Ok(Ok(r)) => r,
             Ok(Err(e)) => {
@@ -314,38 +325,36 @@ impl KinematicModel {
         let mut links = Vec::with_capacity(robot.links.len());
         let mut total = 0.0;
         for (i, l) in robot.links.iter().enumerate() {
-            let m = l.inertial.mass.value;
-            let it = &l.inertial.inertia;
-            let inertia = Matrix3::new(it.ixx, it.ixy, it.ixz, it.ixy, it.iyy, it.iyz, it.ixz, it.iyz, it.izz);
-            let on_fixed = parent_of[i].is_some_and(|ji| joints[ji].kind == JointKind::Fixed);
-            let is_frame = on_fixed && m == 0.0 && inertia.iter().all(|v| *v == 0.0);
-            if !(is_frame || (m.is_finite() && m > 0.0)) {
-                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
-            }
-            if !inertia.iter().all(|v| v.is_finite()) {
-                return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
-            }
-            let com_pose =
-                pose(&l.inertial.origin).ok_or_else(|| RobotError::BadMass { link: l.name.clone(), mass: m })?;
+            let (m, com, inertia) = inertial_of(l)?;
             let mut boxes = Vec::new();
+            let mut shapes = Vec::new();
             for c in &l.collision {
-                if let urdf_rs::Geometry::Box { size } = &c.geometry {
-                    let s = vec3(size);
-                    if let Some(p) = pose(&c.origin)
-                        && s.iter().all(|v| v.is_finite() && *v > 0.0)
-                    {
-                        boxes.push((p, s));
+                let Some(p) = pose(&c.origin) else { continue };
+                if let Some(s) = Shape::from_urdf(&c.geometry) {
+                    if let Shape::Box { size } = s {
+                        boxes.push((p, size));
                     }
+                    shapes.push((p, s));
                 }
             }
+            let visuals =
+                l.visual.iter().filter_map(|v| Some((pose(&v.origin)?, Shape::from_urdf(&v.geometry)?))).collect();
             total += m;
             links.push(LinkInfo {
                 name: l.name.clone(),
                 mass: m,
-                com: Point3::from(com_pose.translation.vector),
+                com,
                 inertia,
                 boxes,
+                shapes,
+                visuals,
                 parent_joint: parent_of[i],
+            });
+        }
+        if !(total.is_finite() && total > 0.0) {
+            return Err(RobotError::BadMass {
+                link: format!("(all {} links of robot '{}')", links.len(), robot.name),
+                mass: total,
             });
         }
         let movable: Vec<usize> = (0..joints.len()).filter(|&j| joints[j].kind.is_movable()).collect();
@@ -479,6 +488,16 @@ impl KinematicModel {
         out
     }
 
+    /// Checks every link's inertia tensor (see [`KinematicModel`]). Kept apart from parsing so
+    /// that a model that is not a biped is refused for that first.
+    ///
+    /// ```
+    /// assert!(footplan_core::robot::Robot::saika3().unwrap().model().check_inertias().is_ok());
+    /// ```
+    pub fn check_inertias(&self) -> Result<(), RobotError> {
+        self.links.iter().try_for_each(|l| check_inertia(&l.name, &l.inertia))
+    }
+
     /// Checks `q` has one finite value per movable joint.
     pub(crate) fn check_q(&self, q: &[f64]) -> Result<(), RobotError> {
         if q.len() != self.movable.len() {
@@ -532,4 +551,40 @@ impl KinematicModel {
         }
         Point3::from(s / self.mass)
     }
+}
+
+/// Mass, centre of mass and inertia of a link, checked (see [`KinematicModel`]).
+fn inertial_of(l: &urdf_rs::Link) -> Result<(f64, Point3<f64>, Matrix3<f64>), RobotError> {
+    let m = l.inertial.mass.value;
+    if !(m.is_finite() && m >= 0.0) {
+        return Err(RobotError::BadMass { link: l.name.clone(), mass: m });
+    }
+    let bad = |message: String| RobotError::BadInertia { link: l.name.clone(), message };
+    let it = &l.inertial.inertia;
+    let named = [("ixx", it.ixx), ("ixy", it.ixy), ("ixz", it.ixz), ("iyy", it.iyy), ("iyz", it.iyz), ("izz", it.izz)];
+    if let Some((n, v)) = named.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(bad(format!("inertia {n}=\"{v}\" is not a finite number")));
+    }
+    let inertia = Matrix3::new(it.ixx, it.ixy, it.ixz, it.ixy, it.iyy, it.iyz, it.ixz, it.iyz, it.izz);
+    let com = pose(&l.inertial.origin).ok_or_else(|| bad("inertial origin is not finite".into()))?;
+    Ok((m, Point3::from(com.translation.vector), inertia))
+}
+
+/// Positive semi-definite with the triangle inequality, within round-off.
+fn check_inertia(name: &str, inertia: &Matrix3<f64>) -> Result<(), RobotError> {
+    let bad = |message: String| RobotError::BadInertia { link: name.to_string(), message };
+    let e = inertia.symmetric_eigenvalues();
+    let (lo, hi) = (e.min(), e.max());
+    let tol = 1e-12 + 1e-9 * e.abs().max();
+    if lo < -tol {
+        return Err(bad(format!("inertia is not positive semi-definite (principal moment {lo:.3e} kg m²)")));
+    }
+    let sum = e.sum();
+    if hi > sum - hi + tol {
+        return Err(bad(format!(
+            "principal moments [{:.3e}, {:.3e}, {:.3e}] break the triangle inequality (largest exceeds the sum of the others)",
+            e[0], e[1], e[2]
+        )));
+    }
+    Ok(())
 }

@@ -13,8 +13,9 @@
 //! }
 //! ```
 //! `sole` is optional when the foot links carry a `<collision><box>` (its bottom face is the
-//! sole); `postures`, `swing_height` and `arm_links` are optional with the defaults of
-//! [`Sidecar::default`].
+//! sole); `legs` when the tree shows them; `postures` when the robot can take the default
+//! bends (see [`PosturesSpec::default`]); `swing_height` and `arm_links` are optional with the
+//! defaults of [`Sidecar::default`].
 
 use serde::{Deserialize, Serialize};
 
@@ -33,9 +34,9 @@ pub struct Sidecar {
     /// The sole rectangle; read from the foot links' collision boxes when absent.
     #[serde(default)]
     pub sole: Option<SoleSpec>,
-    /// Posture definitions.
+    /// Posture definitions; when absent, found from the robot (see [`PosturesSpec::default`]).
     #[serde(default)]
-    pub postures: PosturesSpec,
+    pub postures: Option<PosturesSpec>,
     /// Foot lift per posture.
     #[serde(default)]
     pub swing_height: SwingHeights,
@@ -96,7 +97,10 @@ pub struct SoleSpec {
     pub offset: [f64; 3],
 }
 
-/// The two postures.
+/// The two postures. Without a sidecar the defaults (knee 0.6 and 1.2 rad) are used when the
+/// robot can balance in them; otherwise the enhanced bend is the deepest of 1.2, 1.15, ...
+/// rad down to 0.1 that it can balance in on either foot, and the normal bend half of it
+/// (at most 0.6).
 ///
 /// ```
 /// let p = footplan_core::robot::PosturesSpec::default();
@@ -164,12 +168,13 @@ impl Sidecar {
             message: super::error::one_line(&e.to_string()),
         })?;
         let bad = |m: String| Err(super::RobotError::Sidecar { source_name: source.to_string(), message: m });
-        for (name, k) in [("normal", s.postures.normal.knee), ("enhanced", s.postures.enhanced.knee)] {
+        let p = s.postures.unwrap_or_default();
+        for (name, k) in [("normal", p.normal.knee), ("enhanced", p.enhanced.knee)] {
             if !(k.is_finite() && (0.0..std::f64::consts::PI).contains(&k)) {
                 return bad(format!("posture {name}: knee {k} must be in [0, π)"));
             }
         }
-        if s.postures.enhanced.knee <= s.postures.normal.knee {
+        if p.enhanced.knee <= p.normal.knee {
             return bad("the enhanced posture must bend the knee more than the normal one".into());
         }
         let h = s.swing_height;
