@@ -69,7 +69,7 @@ pub(crate) fn check(robot: &Robot, p: &WalkingParams, widest_arm: Option<usize>)
         ));
     }
     let foot = model.links()[robot.foot_link(Foot::Left)].name.as_str();
-    let leg_length = leg.straight_length + robot.ankle_height();
+    let leg_length = robot.leg_length();
     if !(p.max_step_length.is_finite() && p.max_step_length > 0.0 && p.max_step_length < leg_length) {
         return bad(format!(
             "max step length {:.4} m must be > 0 and below the leg length {leg_length:.4} m (joint '{}' to foot '{foot}')",

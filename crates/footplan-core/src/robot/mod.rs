@@ -834,6 +834,29 @@ impl Robot {
         Ok((hi_y - lo_y, lo_z, widest))
     }
 
+    /// Leg length: from the first leg joint (the hip) down to the sole, at q = 0.
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert!(r.leg_length() > r.ankle_height());
+    /// ```
+    pub fn leg_length(&self) -> f64 {
+        let leg = &self.legs[0];
+        let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
+        let hip = t0[self.model.joints()[leg.joint_idx[0]].child].translation.vector.z;
+        hip - (t0[leg.foot_link] * self.soles[0]).translation.vector.z
+    }
+
+    /// Name of a foot link (found from the tree or named by the sidecar).
+    ///
+    /// ```
+    /// use footplan_core::geometry::Foot;
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().foot_link_name(Foot::Left), "l_foot");
+    /// ```
+    pub fn foot_link_name(&self, f: Foot) -> &str {
+        &self.model.links()[self.legs[foot_index(f)].foot_link].name
+    }
+
     /// Leg internals for the bounds checks.
     pub(crate) fn leg(&self, f: Foot) -> &Leg {
         &self.legs[foot_index(f)]

@@ -163,7 +163,18 @@ impl Sidecar {
     /// assert!(e.to_string().contains("s.json"));
     /// ```
     pub fn from_json(json: &str, source: &str) -> Result<Self, super::RobotError> {
-        let s: Sidecar = serde_json::from_str(json).map_err(|e| super::RobotError::Sidecar {
+        // serde would read a JSON array as the struct's fields in order: `[]` must not pass.
+        let value: serde_json::Value = serde_json::from_str(json).map_err(|e| super::RobotError::Sidecar {
+            source_name: source.to_string(),
+            message: super::error::one_line(&e.to_string()),
+        })?;
+        if !value.is_object() {
+            return Err(super::RobotError::Sidecar {
+                source_name: source.to_string(),
+                message: "the sidecar must be a JSON object".into(),
+            });
+        }
+        let s: Sidecar = serde_json::from_value(value).map_err(|e| super::RobotError::Sidecar {
             source_name: source.to_string(),
             message: super::error::one_line(&e.to_string()),
         })?;

@@ -1,0 +1,97 @@
+//! Every humanoid of `example-robot-data` (the PyPI package: URDFs and meshes) loads, gets
+//! plausible walking parameters and plans a 3 m walk around a box; quadrupeds and arms are
+//! refused as not bipeds. The package is found through `EXAMPLE_ROBOT_DATA_DIR` (its
+//! `robots` folder) or in a virtual environment of this checkout; without it the test says
+//! so and passes (the Python suite, which installs it through the `test` extra, runs the
+//! same checks in CI).
+
+use std::path::{Path, PathBuf};
+
+use footplan::geometry::Pose2;
+use footplan::planner::{PlanOptions, RobotStepModel, check_plan, plan};
+use footplan::robot::{Robot, RobotError};
+use footplan::scene::{Goal, Obstacle, Scene};
+
+/// The humanoids: every biped of the package with 6-joint legs and feet with geometry.
+pub const HUMANOIDS: &[&str] = &[
+    "talos_data/robots/talos_reduced.urdf",
+    "talos_data/robots/talos_full_v2_box.urdf",
+    "talos_data/robots/talos_full_v2.urdf",
+    "g1_description/urdf/g1_29dof_rev_1_0.urdf",
+    "romeo_description/urdf/romeo.urdf",
+    "icub_description/robots/icub_reduced.urdf",
+];
+const NOT_BIPEDS: &[&str] = &[
+    "go2_description/urdf/go2.urdf",
+    "solo_description/robots/solo.urdf",
+    "anymal_b_simple_description/robots/anymal.urdf",
+    "panda_description/urdf/panda.urdf",
+    "ur_description/urdf/ur5_robot.urdf",
+];
+
+fn data_dir() -> Option<PathBuf> {
+    if let Some(d) = std::env::var_os("EXAMPLE_ROBOT_DATA_DIR") {
+        return Some(PathBuf::from(d));
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for venv in [".venv", "target/venv-ci"] {
+        let lib = root.join(venv).join("lib");
+        let Ok(entries) = std::fs::read_dir(&lib) else { continue };
+        for e in entries.flatten() {
+            let d = e.path().join("site-packages/cmeel.prefix/share/example-robot-data/robots");
+            if d.is_dir() {
+                return Some(d);
+            }
+        }
+    }
+    None
+}
+
+fn around_a_box() -> Scene {
+    let b = Obstacle::new(1, [[1.35, -0.15], [1.65, -0.15], [1.65, 0.15], [1.35, 0.15]], 1.5).expect("box");
+    Scene::new(Some("box".into()), Pose2::new(0.0, 0.0, 0.0), Goal { x: 3.0, y: 0.0, theta: Some(0.0) }, vec![b])
+        .expect("scene")
+}
+
+#[test]
+fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
+    let Some(dir) = data_dir() else {
+        eprintln!(
+            "skipped: example-robot-data not found (pip install example-robot-data, or set EXAMPLE_ROBOT_DATA_DIR)"
+        );
+        return;
+    };
+    let scene = around_a_box();
+    for f in HUMANOIDS {
+        let r = Robot::from_urdf_file(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let p = r.walking_params().unwrap_or_else(|e| panic!("{f}: {e}"));
+        let leg = r.leg_length();
+        let ratio = p.max_step_length / leg;
+        eprintln!(
+            "{f}: step {:.4} gap {:.4} twist {:.3} stance {:.4} leg {leg:.4} ratio {ratio:.3}",
+            p.max_step_length, p.step_over_width, p.max_twist, p.stance_width
+        );
+        assert!((0.05..=0.6).contains(&ratio), "{f}: step {} for leg {leg}", p.max_step_length);
+        let result = plan(&scene, &r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert!(result.found, "{f}: no plan ({:?})", result.status);
+        let model = RobotStepModel::new(&r).expect("model");
+        check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{f}: {e}"));
+    }
+}
+
+#[test]
+fn quadrupeds_and_arms_are_refused_as_not_bipeds() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    for f in NOT_BIPEDS {
+        match Robot::from_urdf_file(dir.join(f)) {
+            Err(RobotError::NotBiped { count, chains }) => {
+                assert_ne!(count, 2, "{f}");
+                assert!(!chains.is_empty(), "{f}");
+            }
+            other => panic!("{f}: expected 'not a biped', got {other:?}"),
+        }
+    }
+}
