@@ -1,0 +1,110 @@
+"""Every humanoid of example-robot-data (installed by the `test` extra) loads in footplan:
+forward kinematics and centre of mass equal Pinocchio's, the walking parameters are
+plausible, and a 3 m walk around one box plans and passes check_plan. Quadrupeds and arms
+are refused as not bipeds."""
+
+from __future__ import annotations
+
+import glob
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import footplan
+from test_plan import check_plan
+
+pin = pytest.importorskip("pinocchio")
+
+HUMANOIDS = [
+    "talos_data/robots/talos_reduced.urdf",
+    "talos_data/robots/talos_full_v2_box.urdf",
+    "talos_data/robots/talos_full_v2.urdf",
+    "g1_description/urdf/g1_29dof_rev_1_0.urdf",
+    "romeo_description/urdf/romeo.urdf",
+    "icub_description/robots/icub_reduced.urdf",
+]
+NOT_BIPEDS = [
+    "go2_description/urdf/go2.urdf",
+    "solo_description/robots/solo.urdf",
+    "anymal_b_simple_description/robots/anymal.urdf",
+    "panda_description/urdf/panda.urdf",
+    "ur_description/urdf/ur5_robot.urdf",
+]
+SAMPLES = 50
+TOL = 1e-6
+
+
+def _data_dir() -> Path | None:
+    env = os.environ.get("EXAMPLE_ROBOT_DATA_DIR")
+    if env:
+        return Path(env)
+    for base in [sys.prefix, *sys.path]:
+        for pattern in ("share/example-robot-data/robots", "cmeel.prefix/share/example-robot-data/robots"):
+            for d in glob.glob(os.path.join(base, pattern)):
+                if os.path.isdir(d):
+                    return Path(d)
+    return None
+
+
+DATA = _data_dir()
+needs_data = pytest.mark.skipif(DATA is None, reason="example-robot-data is not installed (pip install '.[test]')")
+
+
+@needs_data
+@pytest.mark.parametrize("name", HUMANOIDS)
+def test_kinematics_match_pinocchio(name):
+    path = str(DATA / name)
+    robot = footplan.Robot.from_urdf(path)
+    # A free flyer at the identity keeps the root link a body of its own (see test_pinocchio).
+    model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+    data = model.createData()
+    idx = []
+    for j in robot.joint_names:
+        joint = model.joints[model.getJointId(j)]
+        assert joint.nq == 1, j
+        idx.append(joint.idx_q)
+    idx = np.asarray(idx)
+    assert robot.mass == pytest.approx(pin.computeTotalMass(model), abs=TOL)
+    lo, hi = model.lowerPositionLimit[idx], model.upperPositionLimit[idx]
+    lo, hi = np.where(np.isfinite(lo), lo, -np.pi), np.where(np.isfinite(hi), hi, np.pi)
+    rng = np.random.default_rng(3)
+    frames = {l: model.getFrameId(l, pin.BODY) for l in robot.link_names if model.existFrame(l, pin.BODY)}
+    assert len(frames) >= len(robot.joint_names)
+    worst_fk = worst_com = 0.0
+    for _ in range(SAMPLES):
+        q = lo + (hi - lo) * rng.random(len(idx))
+        qp = pin.neutral(model)
+        qp[idx] = q
+        pin.forwardKinematics(model, data, qp)
+        pin.updateFramePlacements(model, data)
+        ours = robot.forward_kinematics(q)
+        for link, fid in frames.items():
+            worst_fk = max(worst_fk, float(np.max(np.abs(ours[link] - data.oMf[fid].homogeneous))))
+        com = pin.centerOfMass(model, data, qp)
+        worst_com = max(worst_com, float(np.max(np.abs(robot.center_of_mass(q) - com))))
+    assert worst_fk <= TOL and worst_com <= TOL, (worst_fk, worst_com)
+
+
+@needs_data
+@pytest.mark.parametrize("name", HUMANOIDS)
+def test_walks_three_metres_around_a_box(name):
+    robot = footplan.Robot.from_urdf(str(DATA / name))
+    p = robot.walking_params
+    assert p["max_step_length"] > 0 and p["stance_width"] > p["foot_width"]
+    assert 1e-3 < p["max_twist"] <= np.pi
+    box = {"corners": [[1.35, -0.15], [1.65, -0.15], [1.65, 0.15], [1.35, 0.15]], "height": 1.5}
+    scene = footplan.Scene(start={"x": 0.0, "y": 0.0, "theta": 0.0}, goal={"x": 3.0, "y": 0.0, "theta": 0.0},
+                           obstacles=[box])
+    plan = footplan.plan(scene, robot)
+    assert plan.found, plan.status
+    check_plan(plan, scene, p)
+
+
+@needs_data
+@pytest.mark.parametrize("name", NOT_BIPEDS)
+def test_quadrupeds_and_arms_are_not_bipeds(name):
+    with pytest.raises(footplan.FootplanError, match="not a biped: found"):
+        footplan.Robot.from_urdf(str(DATA / name))
