@@ -79,6 +79,29 @@ fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
     }
 }
 
+/// simple_humanoid's feet have no geometry at all: refused with the sidecar hint; with a
+/// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, for a
+/// reason the message names: its ankle pitch bends one way only ([0, 2.618] rad), so no flat-foot
+/// posture balances.
+#[test]
+fn simple_humanoid_is_refused_with_the_reason() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    let urdf = dir.join("simple_humanoid_description/urdf/simple_humanoid.urdf");
+    match Robot::from_urdf_file(&urdf) {
+        Err(RobotError::Feet { message }) => assert!(message.contains("sidecar"), "{message}"),
+        other => panic!("expected the sidecar hint, got {other:?}"),
+    }
+    let side = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/robots/simple_humanoid.footplan.json");
+    let opts = footplan::robot::LoadOptions { sidecar: Some(side), ..Default::default() };
+    match Robot::from_urdf_file_with(&urdf, &opts) {
+        Err(RobotError::Analysis(m)) => assert!(m.contains("cannot balance") && m.contains("ANKLE_P"), "{m}"),
+        other => panic!("expected an analysis error, got {other:?}"),
+    }
+}
+
 #[test]
 fn quadrupeds_and_arms_are_refused_as_not_bipeds() {
     let Some(dir) = data_dir() else {

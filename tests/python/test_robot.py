@@ -136,12 +136,18 @@ def test_bad_urdfs_raise_robot_error():
     joint = ('<joint name="j" type="revolute"><parent link="a"/><child link="ghost"/>'
              '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>')
     _expect_robot_error(f'<robot name="r">{LINK.format(n="a")}{joint}</robot>', "ghost")
+    negative = ('<link name="b"><inertial><mass value="-1"/>'
+                '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>')
+    _expect_robot_error(f'<robot name="r">{LINK.format(n="a")}{negative}'
+                        '<joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>'
+                        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>', "link 'b' has invalid mass")
+    # Valid trees that are not bipeds (a massless link is a frame, as in Pinocchio).
     nomass = '<link name="b"/>'
     _expect_robot_error(f'<robot name="r">{LINK.format(n="a")}{nomass}'
                         '<joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>'
-                        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>', "link 'b' has invalid mass")
-    # A valid tree that is not a biped: the feet cannot be found.
-    _expect_robot_error(f'<robot name="r">{LINK.format(n="a")}</robot>', "feet")
+                        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>',
+                        "not a biped: found 1 leg chains (b)")
+    _expect_robot_error(f'<robot name="r">{LINK.format(n="a")}</robot>', "not a biped: found 0 leg chains")
 
 
 def test_missing_urdf_file_raises_with_path(tmp_path):

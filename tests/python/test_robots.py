@@ -33,6 +33,8 @@ NOT_BIPEDS = [
     "panda_description/urdf/panda.urdf",
     "ur_description/urdf/ur5_robot.urdf",
 ]
+SIMPLE = "simple_humanoid_description/urdf/simple_humanoid.urdf"
+SIMPLE_SOLE = Path(__file__).resolve().parents[1] / "data" / "robots" / "simple_humanoid.footplan.json"
 SAMPLES = 50
 TOL = 1e-6
 
@@ -50,6 +52,10 @@ def _data_dir() -> Path | None:
 
 
 DATA = _data_dir()
+
+
+def _load(name: str) -> footplan.Robot:
+    return footplan.Robot.from_urdf(str(DATA / name))
 needs_data = pytest.mark.skipif(DATA is None, reason="example-robot-data is not installed (pip install '.[test]')")
 
 
@@ -57,7 +63,7 @@ needs_data = pytest.mark.skipif(DATA is None, reason="example-robot-data is not 
 @pytest.mark.parametrize("name", HUMANOIDS)
 def test_kinematics_match_pinocchio(name):
     path = str(DATA / name)
-    robot = footplan.Robot.from_urdf(path)
+    robot = _load(name)
     # A free flyer at the identity keeps the root link a body of its own (see test_pinocchio).
     model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
     data = model.createData()
@@ -91,7 +97,7 @@ def test_kinematics_match_pinocchio(name):
 @needs_data
 @pytest.mark.parametrize("name", HUMANOIDS)
 def test_walks_three_metres_around_a_box(name):
-    robot = footplan.Robot.from_urdf(str(DATA / name))
+    robot = _load(name)
     p = robot.walking_params
     assert p["max_step_length"] > 0 and p["stance_width"] > p["foot_width"]
     assert 1e-3 < p["max_twist"] <= np.pi
@@ -101,6 +107,16 @@ def test_walks_three_metres_around_a_box(name):
     plan = footplan.plan(scene, robot)
     assert plan.found, plan.status
     check_plan(plan, scene, p)
+
+
+@needs_data
+def test_simple_humanoid_is_refused_with_the_reason():
+    # Its feet have no geometry at all: the sole must come from a sidecar ...
+    with pytest.raises(footplan.FootplanError, match="give the sole in a sidecar"):
+        footplan.Robot.from_urdf(str(DATA / SIMPLE))
+    # ... and with one it still cannot stand: its ankle pitch only bends one way ([0, 2.618]).
+    with pytest.raises(footplan.FootplanError, match="cannot balance.*ANKLE_P"):
+        footplan.Robot.from_urdf_str((DATA / SIMPLE).read_text(), SIMPLE_SOLE.read_text())
 
 
 @needs_data

@@ -1,0 +1,121 @@
+//! Reading what Pinocchio reads, one case per test: unknown elements, feet of every geometry
+//! kind (box, cylinder, spheres, mesh), a sole frame fixed below the foot, more or fewer than
+//! two legs, and names that say nothing.
+
+use footplan::robot::{Robot, RobotError};
+
+const SAIKA_URDF: &str = include_str!("../assets/saika3.urdf");
+const FOOT_BOX: &str = r#"<origin xyz="0 0.015 -0.096" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.1 0.02"/></geometry>"#;
+
+fn bare() -> Robot {
+    Robot::from_urdf_str(SAIKA_URDF, None).expect("the bundled URDF loads without its sidecar")
+}
+
+/// The bundled URDF with both foot collision boxes replaced by `geometry`.
+fn with_feet(geometry: &str) -> String {
+    assert!(SAIKA_URDF.matches(FOOT_BOX).count() >= 1, "foot box in the bundled URDF");
+    let mirrored = FOOT_BOX.replace("0.015", "-0.015");
+    SAIKA_URDF.replace(FOOT_BOX, geometry).replace(&mirrored, &geometry.replace("0.015", "-0.015"))
+}
+
+#[test]
+fn gazebo_transmission_and_sensor_elements_are_ignored() {
+    let extra = r#"<gazebo reference="l_foot"><sensor name="ft" type="force_torque"><update_rate>100</update_rate></sensor></gazebo>
+      <transmission name="t"><type>transmission_interface/SimpleTransmission</type><joint name="l_knee"><hardwareInterface>Effort</hardwareInterface></joint></transmission>
+      <material name="unused"><color rgba="1 0 0 1"/></material></robot>"#;
+    let urdf = SAIKA_URDF.replace("</robot>", extra);
+    let r = Robot::from_urdf_str(&urdf, None).expect("loads");
+    assert_eq!(r.walking_params().expect("p"), bare().walking_params().expect("p"));
+}
+
+#[test]
+fn a_box_foot_gives_its_bottom_face() {
+    let r = bare();
+    assert!((r.foot_length() - 0.18).abs() < 1e-12 && (r.foot_width() - 0.1).abs() < 1e-12);
+    assert!((r.ankle_height() - 0.106).abs() < 1e-9);
+}
+
+#[test]
+fn a_vertical_cylinder_foot_gives_its_disc() {
+    let urdf = with_feet(
+        r#"<origin xyz="0 0.015 -0.096" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.02"/></geometry>"#,
+    );
+    let r = Robot::from_urdf_str(&urdf, None).expect("loads");
+    // 64 rim points: the bounding rectangle of the disc, within the polygon's inscription.
+    assert!((r.foot_length() - 0.12).abs() < 1e-9 && (r.foot_width() - 0.12).abs() < 1e-3);
+    assert!((r.ankle_height() - 0.106).abs() < 1e-9);
+}
+
+#[test]
+fn contact_spheres_give_the_rectangle_of_their_lowest_points() {
+    let spheres = ["0.08 0.05", "0.08 -0.02", "-0.08 0.05", "-0.08 -0.02"]
+        .map(|xy| {
+            format!(
+                r#"<origin xyz="{xy} -0.1" rpy="0 0 0"/><geometry><sphere radius="0.006"/></geometry></collision><collision>"#
+            )
+        })
+        .concat();
+    let spheres = spheres.trim_end_matches("</collision><collision>").to_string();
+    // The y offsets are written for the left foot; the right foot mirrors them.
+    let left = spheres.clone();
+    let right = spheres.replace(" 0.05 ", " -0.05 ").replace(" -0.02 ", " 0.02 ");
+    let at = SAIKA_URDF.find(FOOT_BOX).expect("left foot box");
+    let mirrored = FOOT_BOX.replace("0.015", "-0.015");
+    let urdf = format!("{}{left}{}", &SAIKA_URDF[..at], &SAIKA_URDF[at + FOOT_BOX.len()..]).replace(&mirrored, &right);
+    let r = Robot::from_urdf_str(&urdf, None).expect("loads");
+    assert!((r.foot_length() - 0.16).abs() < 1e-9, "{}", r.foot_length());
+    assert!((r.foot_width() - 0.07).abs() < 1e-9, "{}", r.foot_width());
+    assert!((r.ankle_height() - 0.106).abs() < 1e-9);
+}
+
+#[test]
+fn an_obj_mesh_foot_is_read_relative_to_the_urdf() {
+    let dir = std::env::temp_dir().join(format!("footplan-obj-foot-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("meshes")).expect("dir");
+    // A 0.2 x 0.08 x 0.02 slab, centred on its frame.
+    let mut obj = String::new();
+    for k in 0..8 {
+        let s = |bit: usize, v: f64| if k & bit == 0 { -v / 2.0 } else { v / 2.0 };
+        obj.push_str(&format!("v {} {} {}\n", s(1, 0.2), s(2, 0.08), s(4, 0.02)));
+    }
+    obj.push_str("f 1 2 4\nf 1 4 3\nf 5 6 8\nf 5 8 7\n");
+    std::fs::write(dir.join("meshes/foot.obj"), obj).expect("obj");
+    let urdf = with_feet(
+        r#"<origin xyz="0 0.015 -0.096" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/foot.obj"/></geometry>"#,
+    );
+    std::fs::write(dir.join("r.urdf"), urdf).expect("urdf");
+    let r = Robot::from_urdf_file(dir.join("r.urdf")).expect("loads");
+    assert!((r.foot_length() - 0.2).abs() < 1e-6 && (r.foot_width() - 0.08).abs() < 1e-6);
+    // A mesh that is not there is a clean error naming it.
+    std::fs::remove_file(dir.join("meshes/foot.obj")).expect("rm");
+    match Robot::from_urdf_file(dir.join("r.urdf")) {
+        Err(RobotError::Mesh { file, .. }) => assert!(file.contains("foot.obj"), "{file}"),
+        other => panic!("expected a mesh error, got {other:?}"),
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn leg_count_other_than_two_is_not_a_biped() {
+    // A third leg: a copy of the left leg, renamed, hung from the pelvis.
+    let start =
+        SAIKA_URDF.find("<link name=\"l_hip_yaw_link\"").or_else(|| SAIKA_URDF.find("<joint name=\"l_hip_yaw\""));
+    let start = start.expect("left leg");
+    let end =
+        SAIKA_URDF.find("<link name=\"r_").or_else(|| SAIKA_URDF.find("<joint name=\"r_hip_yaw\"")).expect("right leg");
+    let (a, b) = (start.min(end), start.max(end));
+    let leg = SAIKA_URDF[a..b].replace("\"l_", "\"m_");
+    let three = SAIKA_URDF.replace("</robot>", &format!("{leg}</robot>"));
+    match Robot::from_urdf_str(&three, None) {
+        Err(RobotError::NotBiped { count, chains }) => {
+            assert_eq!(count, 3, "{chains}");
+            assert!(chains.contains("m_foot") && chains.contains("l_foot") && chains.contains("r_foot"), "{chains}");
+        }
+        other => panic!("expected not a biped, got {other:?}"),
+    }
+    let e = Robot::from_urdf_str(&three, None).expect_err("refused").to_string();
+    assert!(e.starts_with("not a biped: found 3 leg chains ("), "{e}");
+}
