@@ -433,3 +433,27 @@ fn heavy_feet_on_small_soles_make_reachable_steps_unstable() {
     let rf = r.stepping_area(&SteppingAreaOptions { support: Foot::Right, ..Default::default() }).expect("a");
     assert!((lf.usable_area - rf.usable_area).abs() < 1e-12);
 }
+
+#[test]
+fn bundled_parameters_are_pinned_to_the_bit() {
+    // The planners' outputs for the bundled robot depend on these exact numbers: the figures
+    // of commit 9a1d5fc, before the legs and soles were found from the tree.
+    let p = saika().walking_params().expect("params");
+    let pinned: [(f64, f64); 12] = [
+        (p.foot_length, 0.18),
+        (p.foot_width, 0.1),
+        (p.stance_width, 0.16),
+        (p.arm_span, 0.47000000000000003),
+        (p.arm_height, 0.6000026659264859),
+        (p.max_step_length, 0.16995261140167722),
+        (p.lateral_range, 0.08698368109762673),
+        (p.max_twist, 0.5000000000000002),
+        (p.extended_step_length, 0.1184848684817553),
+        (p.enhanced_reach, 0.2695239078253509),
+        (p.step_over_height, 0.10600000000000004),
+        (p.step_over_width, 0.08952390782535091),
+    ];
+    for (k, (got, want)) in pinned.iter().enumerate() {
+        assert_eq!(got.to_bits(), want.to_bits(), "field {k}: {got} vs {want}");
+    }
+}

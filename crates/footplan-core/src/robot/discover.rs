@@ -2,11 +2,11 @@
 //! legs (the chains from the base that end lowest at q = 0), each foot's sole (the lowest face
 //! of its collision geometry) and the upper-body links that give the arm band.
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::Point3;
 
 use super::error::RobotError;
 use super::model::KinematicModel;
-use super::shapes::MeshSource;
+use super::shapes::{MeshSource, Shape};
 
 /// Chain ends within this fraction of the robot's height above the lowest one count as legs.
 const LEG_BAND: f64 = 0.1;
@@ -95,8 +95,8 @@ pub(crate) fn find_feet(model: &KinematicModel) -> Result<[usize; 2], RobotError
     Ok(if ya > yb { [a, b] } else { [b, a] })
 }
 
-/// The sole of a foot found from its geometry at q = 0: centre (root frame, on the lowest
-/// point's height), length along root x and width along root y.
+/// The sole of a foot found from its geometry at q = 0: centre in the **foot link** frame (on
+/// the lowest point's height), length along root x and width along root y.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct FoundSole {
     pub centre: Point3<f64>,
@@ -104,44 +104,62 @@ pub(crate) struct FoundSole {
     pub width: f64,
 }
 
+/// Surface points of one shape: (link, shape index in that link, points in the root frame).
+type ShapePoints = (usize, usize, Vec<Point3<f64>>);
+
 /// The lowest face of the foot's collision geometry (visual geometry when it has none): the
-/// bounding rectangle of the surface points within 1 mm of the lowest one.
+/// bounding rectangle of the surface points within 1 mm of the lowest one. When that face is
+/// the bottom of one root-aligned box on the foot link, it is taken from the box exactly.
 pub(crate) fn find_sole(model: &KinematicModel, foot: usize, src: &MeshSource) -> Result<FoundSole, RobotError> {
     let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
     let bodies = body_links(model, foot);
-    let gather = |visual: bool| -> Result<Vec<Point3<f64>>, RobotError> {
-        let mut pts = Vec::new();
+    // Points per shape, remembering the shape so a lone box can be read exactly.
+    let gather = |visual: bool| -> Result<Vec<ShapePoints>, RobotError> {
+        let mut out = Vec::new();
         for &b in &bodies {
             let link = &model.links()[b];
             let shapes = if visual { &link.visuals } else { &link.shapes };
-            for (p, s) in shapes {
-                let tf: Isometry3<f64> = t0[b] * p;
-                pts.extend(s.points(&tf, src)?);
+            for (k, (p, s)) in shapes.iter().enumerate() {
+                out.push((b, k, s.points(&t0[b], p, src)?));
             }
         }
-        Ok(pts)
+        Ok(out)
     };
-    let mut pts = gather(false)?;
-    if pts.is_empty() {
-        pts = gather(true)?;
+    let mut sets = gather(false)?;
+    let mut visual = false;
+    if sets.iter().all(|s| s.2.is_empty()) {
+        sets = gather(true)?;
+        visual = true;
     }
     let name = &model.links()[foot].name;
-    if pts.is_empty() {
+    let zlow = sets.iter().flat_map(|s| s.2.iter()).map(|p| p.z).fold(f64::INFINITY, f64::min);
+    if !zlow.is_finite() {
         return Err(RobotError::Feet {
             message: format!(
                 "foot link '{name}' (and the frames fixed to it) has no collision or visual geometry; give the sole in a sidecar"
             ),
         });
     }
-    let zlow = pts.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
+    let touching: Vec<&ShapePoints> = sets.iter().filter(|s| s.2.iter().any(|p| p.z <= zlow + SOLE_TOL)).collect();
+    if let [(b, k, _)] = touching.as_slice() {
+        let link = &model.links()[*b];
+        let (p, s) = if visual { &link.visuals[*k] } else { &link.shapes[*k] };
+        if *b == foot
+            && let Shape::Box { size } = s
+            && (t0[foot] * p).rotation.angle() < 1e-12
+        {
+            return Ok(FoundSole { centre: p * Point3::new(0.0, 0.0, -size.z / 2.0), length: size.x, width: size.y });
+        }
+    }
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for p in pts.iter().filter(|p| p.z <= zlow + SOLE_TOL) {
+    for p in touching.iter().flat_map(|s| s.2.iter()).filter(|p| p.z <= zlow + SOLE_TOL) {
         x0 = x0.min(p.x);
         x1 = x1.max(p.x);
         y0 = y0.min(p.y);
         y1 = y1.max(p.y);
     }
-    Ok(FoundSole { centre: Point3::new((x0 + x1) / 2.0, (y0 + y1) / 2.0, zlow), length: x1 - x0, width: y1 - y0 })
+    let centre = t0[foot].inverse() * Point3::new((x0 + x1) / 2.0, (y0 + y1) / 2.0, zlow);
+    Ok(FoundSole { centre, length: x1 - x0, width: y1 - y0 })
 }
 
 /// Upper-body links for the arm band: every link on a path from the base to a chain end

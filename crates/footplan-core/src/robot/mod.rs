@@ -259,7 +259,7 @@ impl Robot {
                 }
                 None => {
                     let found = discover::find_sole(&model, fl, &src)?;
-                    ((t0[fl].inverse() * found.centre).coords, found.length, found.width)
+                    (found.centre.coords, found.length, found.width)
                 }
             };
             soles[k] = Isometry3::from_parts(Translation3::from(centre), r0.inverse());
@@ -815,7 +815,7 @@ impl Robot {
             let mut pts = Vec::new();
             for (p, s) in &link.shapes {
                 // A mesh that cannot be read leaves this link to its centre of mass.
-                if let Ok(v) = s.points(&(tw * p), &self.src) {
+                if let Ok(v) = s.points(&tw, p, &self.src) {
                     pts.extend(v);
                 }
             }

@@ -88,11 +88,18 @@ impl Shape {
         }
     }
 
-    /// Surface points of the shape placed at `tf`, dense enough that the lowest ones outline
+    /// Surface points of the shape placed at `outer * local` (applied as `outer * (local * p)`,
+    /// the order the arm band has always used), dense enough that the lowest ones outline
     /// the face it would stand on: box corners, 64 points round each cylinder rim, the
     /// lowest point of each sphere, every mesh vertex.
-    pub(crate) fn points(&self, tf: &Isometry3<f64>, src: &MeshSource) -> Result<Vec<Point3<f64>>, RobotError> {
+    pub(crate) fn points(
+        &self,
+        outer: &Isometry3<f64>,
+        local: &Isometry3<f64>,
+        src: &MeshSource,
+    ) -> Result<Vec<Point3<f64>>, RobotError> {
         const RIM: usize = 64;
+        let tf = &Place(*outer, *local);
         let down = Vector3::new(0.0, 0.0, -1.0);
         Ok(match self {
             Shape::Box { size } => (0..8)
@@ -129,6 +136,16 @@ impl Shape {
                     .collect()
             }
         })
+    }
+}
+
+/// A placement applied as `outer * (local * p)`.
+struct Place(Isometry3<f64>, Isometry3<f64>);
+
+impl std::ops::Mul<Point3<f64>> for &Place {
+    type Output = Point3<f64>;
+    fn mul(self, p: Point3<f64>) -> Point3<f64> {
+        self.0 * (self.1 * p)
     }
 }
 
@@ -238,7 +255,7 @@ mod tests {
         assert!(e.to_string().contains("package 'other' not found"), "{e}");
         // The vertices come back scaled and placed.
         let s = Shape::Mesh { filename: "package://my_pkg/meshes/foot.obj".into(), scale: Vector3::new(2.0, 2.0, 2.0) };
-        let pts = s.points(&Isometry3::translation(0.0, 0.0, 1.0), &src).unwrap();
+        let pts = s.points(&Isometry3::translation(0.0, 0.0, 1.0), &Isometry3::identity(), &src).unwrap();
         assert_eq!(pts.len(), 3);
         assert!((pts[2].z - 0.0).abs() < 1e-6 && (pts[1].x - 2.0).abs() < 1e-6);
         let _ = std::fs::remove_dir_all(&root);
@@ -270,12 +287,12 @@ mod tests {
     fn primitive_points_outline_their_lowest_face() {
         let tf = Isometry3::translation(0.0, 0.0, 0.5);
         let src = MeshSource::default();
-        let cyl = Shape::Cylinder { radius: 0.1, length: 0.2 }.points(&tf, &src).unwrap();
+        let cyl = Shape::Cylinder { radius: 0.1, length: 0.2 }.points(&tf, &Isometry3::identity(), &src).unwrap();
         let low: Vec<_> = cyl.iter().filter(|p| p.z < 0.4 + 1e-9).collect();
         assert_eq!(low.len(), 64);
-        let sph = Shape::Sphere { radius: 0.05 }.points(&tf, &src).unwrap();
+        let sph = Shape::Sphere { radius: 0.05 }.points(&tf, &Isometry3::identity(), &src).unwrap();
         assert!((sph[0].z - 0.45).abs() < 1e-12);
-        let bx = Shape::Box { size: Vector3::new(0.2, 0.1, 0.04) }.points(&tf, &src).unwrap();
+        let bx = Shape::Box { size: Vector3::new(0.2, 0.1, 0.04) }.points(&tf, &Isometry3::identity(), &src).unwrap();
         assert_eq!(bx.iter().filter(|p| (p.z - 0.48).abs() < 1e-12).count(), 4);
     }
 }
