@@ -118,3 +118,36 @@ fn quadrupeds_and_arms_are_refused_as_not_bipeds() {
         }
     }
 }
+
+/// The table of docs/robot.md: `cargo test --test robots_example_data table -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn table() {
+    use footplan::geometry::Foot;
+    use footplan::robot::Posture;
+    let Some(dir) = data_dir() else { return };
+    for f in HUMANOIDS {
+        let t = std::time::Instant::now();
+        let r = Robot::from_urdf_file(dir.join(f)).expect("loads");
+        let dt = t.elapsed();
+        let p = r.walking_params().expect("params");
+        let q = r.posture_q(Posture::Normal, Foot::Left).expect("q");
+        let com_z =
+            r.pelvis_pose(Posture::Normal, Foot::Left).translation.vector.z + r.center_of_mass(&q).expect("com").z;
+        let k = r.postures();
+        println!(
+            "| {f} | {:.4} | {:.4} | {:.3} | {:.4} | {com_z:.3} | {:.3} | {:.3} x {:.3} | {:.2}/{:.2} | {} / {} | {dt:.0?} |",
+            p.max_step_length,
+            p.step_over_width,
+            p.max_twist,
+            p.stance_width,
+            r.leg_length(),
+            p.foot_length,
+            p.foot_width,
+            k.normal.knee,
+            k.enhanced.knee,
+            r.foot_link_name(Foot::Left),
+            r.foot_link_name(Foot::Right),
+        );
+    }
+}
