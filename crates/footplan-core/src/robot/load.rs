@@ -1,0 +1,255 @@
+//! Loading a robot: reading the files within their limits, finding the legs, soles, arms and
+//! postures, and balancing the postures (the constructors of [`Robot`]).
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::{Isometry3, Translation3};
+
+use super::legs::Leg;
+use super::{
+    KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, area, bounds, discover,
+    foot_index, input, max_file_bytes,
+};
+use crate::geometry::{Foot, Pose2};
+
+const SAIKA3_URDF: &str = include_str!("../../../../assets/saika3.urdf");
+const SAIKA3_SIDECAR: &str = include_str!("../../../../assets/saika3.footplan.json");
+
+impl Robot {
+    /// Loads a URDF file and, if present, the sidecar `<stem>.footplan.json` beside it.
+    /// Meshes named `package://` are looked up above the file's folder and in
+    /// `ROS_PACKAGE_PATH` (see [`Self::from_urdf_file_with`] for explicit package folders).
+    /// Files are read up to [`max_file_bytes`].
+    ///
+    /// ```
+    /// let e = footplan_core::robot::Robot::from_urdf_file("/no/such.urdf").unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Io { .. }));
+    /// ```
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, RobotError> {
+        Self::from_urdf_file_with(path, &LoadOptions::default())
+    }
+
+    /// [`Self::from_urdf_file`] with options: package folders for `package://` meshes and a
+    /// sidecar file other than the one beside the URDF.
+    ///
+    /// ```
+    /// use footplan_core::robot::{LoadOptions, Robot};
+    /// let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/saika3.urdf");
+    /// let r = Robot::from_urdf_file_with(urdf, &LoadOptions { package_dirs: vec!["/opt/pkgs".into()], sidecar: None }).unwrap();
+    /// assert_eq!(r.name(), "saika3");
+    /// ```
+    pub fn from_urdf_file_with(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Robot, RobotError> {
+        let path = path.as_ref();
+        let limit = max_file_bytes();
+        let urdf = input::read_text_limited(path, limit)?;
+        let side = match &opts.sidecar {
+            Some(p) => Some(p.clone()),
+            None => {
+                let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+                Some(path.with_file_name(format!("{stem}.footplan.json"))).filter(|p| p.is_file())
+            }
+        };
+        let sidecar = match side {
+            Some(side) => {
+                let text = input::read_text_limited(&side, limit)?;
+                Some(Sidecar::from_json(&text, &side.display().to_string())?)
+            }
+            None => None,
+        };
+        let src = MeshSource {
+            urdf_dir: path
+                .parent()
+                .map(|d| if d.as_os_str().is_empty() { PathBuf::from(".") } else { d.to_path_buf() }),
+            package_dirs: opts.package_dirs.clone(),
+        };
+        Self::build(KinematicModel::from_urdf_str(&urdf)?, sidecar, src)
+    }
+
+    /// Loads URDF text with optional sidecar JSON.
+    ///
+    /// ```
+    /// let e = footplan_core::robot::Robot::from_urdf_str("not xml", None).unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
+    /// ```
+    pub fn from_urdf_str(urdf: &str, sidecar_json: Option<&str>) -> Result<Robot, RobotError> {
+        Self::from_urdf_str_with(urdf, sidecar_json, MeshSource::default())
+    }
+
+    /// [`Self::from_urdf_str`] with a place to look meshes up.
+    ///
+    /// ```
+    /// use footplan_core::robot::{MeshSource, Robot};
+    /// let e = Robot::from_urdf_str_with("<robot", None, MeshSource::default()).unwrap_err();
+    /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
+    /// ```
+    pub fn from_urdf_str_with(urdf: &str, sidecar_json: Option<&str>, src: MeshSource) -> Result<Robot, RobotError> {
+        let sidecar = sidecar_json.map(|s| Sidecar::from_json(s, "(string)")).transpose()?;
+        Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar, src)
+    }
+
+    /// The bundled Saika-3-like model (`assets/saika3.urdf` + sidecar).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().name(), "saika3");
+    /// ```
+    pub fn saika3() -> Result<Robot, RobotError> {
+        Self::from_urdf_str(SAIKA3_URDF, Some(SAIKA3_SIDECAR))
+    }
+
+    fn build(model: KinematicModel, sidecar: Option<Sidecar>, src: MeshSource) -> Result<Robot, RobotError> {
+        let sidecar = sidecar.unwrap_or_default();
+        let feet = feet_from_sidecar(&model, &sidecar)?.map_or_else(|| discover::find_feet(&model), Ok)?;
+        let names = |f: Foot| {
+            sidecar.legs.as_ref().map(|l| match f {
+                Foot::Left => l.left.joints.clone(),
+                Foot::Right => l.right.joints.clone(),
+            })
+        };
+        let (ln, rn) = (names(Foot::Left), names(Foot::Right));
+        let left = Leg::new(&model, Foot::Left, feet[0], ln.as_deref())?;
+        let right = Leg::new(&model, Foot::Right, feet[1], rn.as_deref())?;
+        if left.q_idx.iter().any(|i| right.q_idx.contains(i)) {
+            return Err(RobotError::Feet { message: "the two legs share joints".into() });
+        }
+        let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
+        // Sole frames: from the sidecar, else from the lowest face of the foot's geometry.
+        let mut soles = [Isometry3::identity(); 2];
+        let mut dims = [(0.0, 0.0); 2];
+        for (k, &fl) in feet.iter().enumerate() {
+            let r0 = t0[fl].rotation;
+            let (centre, l, w) = match sidecar.sole {
+                Some(s) => {
+                    let y = if k == 1 { -s.offset[1] } else { s.offset[1] };
+                    (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
+                }
+                None => {
+                    let found = discover::find_sole(&model, fl, &src)?;
+                    (found.centre.coords, found.length, found.width)
+                }
+            };
+            soles[k] = Isometry3::from_parts(Translation3::from(centre), r0.inverse());
+            dims[k] = (l, w);
+        }
+        let names = [model.links()[feet[0]].name.as_str(), model.links()[feet[1]].name.as_str()];
+        let (foot_length, foot_width) = bounds::common_sole(dims, names)?;
+        let sole0 = [t0[feet[0]] * soles[0], t0[feet[1]] * soles[1]];
+        let stance_width = match sidecar.stance_width {
+            Some(w) => w,
+            None => (sole0[0].translation.vector.y - sole0[1].translation.vector.y).abs(),
+        };
+        if stance_width <= foot_width {
+            return Err(RobotError::Feet {
+                message: format!(
+                    "stance width {stance_width:.4} m does not exceed the sole width {foot_width:.4} m: the soles overlap"
+                ),
+            });
+        }
+        let ankle_height = (t0[feet[0]].translation.vector.z - sole0[0].translation.vector.z).max(0.0);
+        let arm_links = match &sidecar.arm_links {
+            Some(list) => list
+                .iter()
+                .map(|n| {
+                    model.link_index(n).ok_or_else(|| RobotError::Sidecar {
+                        source_name: "arm_links".into(),
+                        message: format!("arm link '{n}' is not in the URDF"),
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            None => discover::upper_body_links(&model, &feet),
+        };
+        let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
+        let mut robot = Robot {
+            model,
+            legs: [left, right],
+            soles,
+            foot_length,
+            foot_width,
+            stance_width,
+            ankle_height,
+            sidecar,
+            arm_links,
+            src,
+            postures: PosturesSpec::default(),
+            stances: [[placeholder.clone(), placeholder.clone()], [placeholder.clone(), placeholder]],
+            params: Err(RobotError::Analysis("not computed".into())),
+        };
+        robot.model.check_inertias()?;
+        match robot.sidecar.postures {
+            Some(p) => {
+                robot.postures = p;
+                robot.balance_postures()?;
+            }
+            None => {
+                // The deepest default-like bend the robot balances in (its joint limits decide).
+                let first = robot.balance_postures();
+                if let Err(e) = first {
+                    let d = PosturesSpec::default();
+                    let found = (0..23).map(|k| d.enhanced.knee - 0.05 * f64::from(k)).find(|&ke| {
+                        robot.postures.enhanced.knee = ke;
+                        robot.postures.normal.knee = d.normal.knee.min(ke / 2.0);
+                        robot.balance_postures().is_ok()
+                    });
+                    if found.is_none() {
+                        return Err(e);
+                    }
+                }
+            }
+        }
+        robot.params = area::derive_params(&robot);
+        if let Err(e @ RobotError::Implausible { .. }) = &robot.params {
+            return Err(e.clone());
+        }
+        Ok(robot)
+    }
+
+    /// Balances both postures on both feet into `self.stances`.
+    fn balance_postures(&mut self) -> Result<(), RobotError> {
+        for posture in [Posture::Normal, Posture::Enhanced] {
+            for support in [Foot::Left, Foot::Right] {
+                let feet = [(support, Pose2::new(0.0, 0.0, 0.0)), (support.other(), self.swing_home(support))];
+                let st = self.balance(posture, &feet).map_err(|e| {
+                    RobotError::Analysis(format!(
+                        "cannot balance the {} posture (knee {:.2} rad) on the {} foot: {e}",
+                        posture.name(),
+                        match posture {
+                            Posture::Normal => self.postures.normal.knee,
+                            Posture::Enhanced => self.postures.enhanced.knee,
+                        },
+                        support.name()
+                    ))
+                })?;
+                self.stances[posture.index()][foot_index(support)] = st;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Foot links named in the sidecar, if it names them.
+fn feet_from_sidecar(model: &KinematicModel, sidecar: &Sidecar) -> Result<Option<[usize; 2]>, RobotError> {
+    let Some(l) = &sidecar.legs else { return Ok(None) };
+    let find = |n: &str| {
+        model.link_index(n).ok_or_else(|| RobotError::Feet {
+            message: format!("foot link '{n}' named in the sidecar is not in the URDF"),
+        })
+    };
+    let (a, b) = (find(&l.left.foot)?, find(&l.right.foot)?);
+    if a == b {
+        return Err(RobotError::Feet { message: format!("both feet are link '{}'", l.left.foot) });
+    }
+    Ok(Some([a, b]))
+}
+
+/// Options for [`Robot::from_urdf_file_with`].
+///
+/// ```
+/// let o = footplan_core::robot::LoadOptions::default();
+/// assert!(o.package_dirs.is_empty() && o.sidecar.is_none());
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Folders holding ROS packages (or being one) for `package://` mesh names.
+    pub package_dirs: Vec<PathBuf>,
+    /// A sidecar file to use instead of `<stem>.footplan.json` beside the URDF.
+    pub sidecar: Option<PathBuf>,
+}
