@@ -7,6 +7,8 @@
 //! - [`scene`]: obstacles, start and goal, JSON format, validation, obstacle classification.
 //! - [`collision`]: the chapter's mesh of segments between two stances, tested against a BVH of
 //!   obstacle edges with parry.
+//! - [`footstep`]: the footstep kernel below every planner: stance, footstep and plan types,
+//!   the Table 1 step kinds, the robot as a step model and the one legality rule for a step.
 //! - [`planner`]: the human-like branching planner, its arena tree and the exhaustive search.
 //! - [`baseline`]: the Kuffner/Chestnutt-style A* (and greedy) footstep planner for comparison.
 //!
@@ -20,6 +22,7 @@
 pub mod baseline;
 pub mod collision;
 pub mod error;
+pub mod footstep;
 pub mod geometry;
 pub mod planner;
 pub mod robot;

@@ -30,10 +30,12 @@ use std::time::Instant;
 use nalgebra::Point2;
 
 use crate::collision::CollisionWorld;
+use crate::footstep::{EPS, PassOver, StepRules, SwingPosture, check_footstep};
+pub use crate::footstep::{EXTENDED_FORWARD, step_kind};
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
 use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, PlanStatus, Stance, StepKind, StepModel};
 use crate::robot::WalkingParams;
-use crate::scene::{ObstacleType, Scene};
+use crate::scene::Scene;
 
 /// Edge of a lattice cell for the stance foot's position, metres.
 ///
@@ -56,39 +58,6 @@ pub const HEADING_BINS: u32 = 64;
 /// ```
 pub const DEFAULT_SET_SIZE: usize = 15;
 
-/// Forward offset (relative to the stance foot) beyond which a twisting step counts as
-/// extended turning rather than turning on the spot, metres.
-pub const EXTENDED_FORWARD: f64 = 0.02;
-
-/// Table 1 kind of a normal-posture step whose landing is `rel` in the stance sole's frame and
-/// which rotates the swing foot by `rotation` from its last pose. Counted as the human-like
-/// planner counts its own steps: a twist relative to the stance foot is turning on the spot,
-/// and the chapter's extended (on-walk) turning when it comes with a step forward; a foot that
-/// only rotates to come parallel to the stance foot turns on the spot (the second step of a
-/// pivot) but walks straight when it steps forward (the step after an on-walk turn).
-///
-/// ```
-/// use footplan_core::baseline::step_kind;
-/// use footplan_core::geometry::Pose2;
-/// use footplan_core::planner::StepKind;
-/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.3), 0.3), StepKind::Extended);
-/// assert_eq!(step_kind(&Pose2::new(0.0, 0.16, 0.3), 0.3), StepKind::Turning);
-/// assert_eq!(step_kind(&Pose2::new(0.0, 0.16, 0.0), 0.3), StepKind::Turning);
-/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.0), 0.3), StepKind::Straight);
-/// assert_eq!(step_kind(&Pose2::new(0.15, 0.16, 0.0), 0.0), StepKind::Straight);
-/// ```
-pub fn step_kind(rel: &Pose2, rotation: f64) -> StepKind {
-    let twist = rel.theta.abs() > EPS;
-    let rotates = rotation.abs() > EPS;
-    match (twist, rotates, rel.x > EXTENDED_FORWARD) {
-        (true, _, true) => StepKind::Extended,
-        (true, _, false) | (false, true, false) => StepKind::Turning,
-        (false, _, _) => StepKind::Straight,
-    }
-}
-
-/// Tolerance for "no twist" / "already there" decisions.
-const EPS: f64 = 1e-9;
 const NONE: u32 = u32::MAX;
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
@@ -417,10 +386,7 @@ struct KeyHasher(u64);
 
 impl Hasher for KeyHasher {
     fn finish(&self) -> u64 {
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        crate::footstep::mix64(self.0)
     }
     fn write(&mut self, bytes: &[u8]) {
         for &b in bytes {
@@ -456,7 +422,6 @@ struct Search<'a> {
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
-    has_tall: bool,
     nodes: Vec<Node>,
     /// Closing steps of terminal nodes (at most two each).
     closings: Vec<([Footstep; 2], u8)>,
@@ -512,7 +477,6 @@ impl<'a> Search<'a> {
         }
         lo -= nalgebra::Vector2::new(margin, margin);
         hi += nalgebra::Vector2::new(margin, margin);
-        let has_tall = (0..world.obstacles().len()).any(|i| world.obstacle_type(i) == ObstacleType::Tall);
         Self {
             world,
             model,
@@ -528,7 +492,6 @@ impl<'a> Search<'a> {
             h_scale: 1.0,
             lo,
             hi,
-            has_tall,
             nodes: Vec::with_capacity(4096),
             closings: Vec::new(),
             open: BinaryHeap::with_capacity(4096),
@@ -679,55 +642,25 @@ impl<'a> Search<'a> {
         general: bool,
     ) -> Option<(StepKind, f64)> {
         let p = &self.p;
-        if general {
-            let support = stance.foot(foot.other());
-            if !new.is_finite()
-                || convex_overlap(
-                    &sole_corners(&new, p.foot_length, p.foot_width),
-                    &sole_corners(&support, p.foot_length, p.foot_width),
-                    0.0,
-                )
-            {
-                return None;
+        // The A* keeps its berth by padding the landing sole with the clearance; its set steps
+        // do not know their posture: a sweep over a low type-1 obstacle makes a step enhanced.
+        // Set steps were checked against the stance sole and the normal area when the set was
+        // prepared; `general` ones are checked here.
+        let rules = StepRules {
+            sole_margin: Some(self.opts.clearance),
+            pass_over: PassOver::AnyLow,
+            check_area: general,
+            lift: p.enhanced_swing_height,
+        };
+        let posture = SwingPosture::CrossingDecides;
+        match check_footstep(self.world, self.model, stance, foot, &new, Some(&rel), posture, &rules) {
+            Ok(true) => Some((StepKind::Enhanced, p.enhanced_swing_height)),
+            Ok(false) => {
+                let old = stance.foot(foot);
+                Some((step_kind(&rel, wrap_angle(new.theta - old.theta)), p.normal_swing_height))
             }
+            Err(_) => None,
         }
-        // The landing sole on the floor, `clearance` away from every obstacle.
-        let c = self.opts.clearance;
-        let sole = sole_corners(&new, p.foot_length + 2.0 * c, p.foot_width + 2.0 * c);
-        if self.world.first_overlap(&sole, |_| true).is_some() {
-            return None;
-        }
-        let mut st = *stance;
-        st.set(foot, new);
-        if self.has_tall && self.world.arms_overlap(&st.left, &st.right).is_some() {
-            return None;
-        }
-        // The swing sweep: clear, or only over type-1 obstacles lower than the enhanced lift.
-        let old = stance.foot(foot);
-        let hull = self.world.swing_hull(&old, &new);
-        let (mut crosses, mut blocked) = (false, false);
-        self.world.for_each_overlap(&hull, |i| {
-            if self.world.obstacle_type(i) == ObstacleType::StepOver
-                && self.world.obstacles()[i].height < p.enhanced_swing_height
-            {
-                crosses = true;
-            } else {
-                blocked = true;
-            }
-        });
-        if blocked {
-            return None;
-        }
-        if crosses {
-            return self
-                .model
-                .is_usable_step(true, foot.other(), &rel)
-                .then_some((StepKind::Enhanced, p.enhanced_swing_height));
-        }
-        if general && !self.model.is_usable_step(false, foot.other(), &rel) {
-            return None;
-        }
-        Some((step_kind(&rel, wrap_angle(new.theta - old.theta)), p.normal_swing_height))
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {

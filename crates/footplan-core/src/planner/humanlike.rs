@@ -11,8 +11,9 @@ use std::time::Instant;
 use nalgebra::{Point2, Vector2};
 
 use crate::collision::CollisionWorld;
-use crate::geometry::{Foot, Pose2, convex_overlap, cross, sole_corners, wrap_angle};
-use crate::planner::steps::{self, LegFail, Line, Stance};
+use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
+use crate::geometry::{Foot, Pose2, cross, wrap_angle};
+use crate::planner::steps::{self, LegFail, Line};
 use crate::planner::{
     AlternativePath, Footstep, Plan, PlanOptions, PlanStats, PlanStatus, SearchMode, StepKind, StepModel,
 };
@@ -129,15 +130,6 @@ fn tangent_point(from: &Point2<f64>, v: &Point2<f64>, rho: f64, sign: f64, dir: 
     from + dir * (dist * dist - rho * rho).sqrt()
 }
 
-/// Cheap separation test before the exact one: two soles whose lateral gap in one sole's frame
-/// exceeds the other's rotated half-extent cannot overlap.
-fn soles_may_touch(a: &Pose2, b: &Pose2, p: &WalkingParams) -> bool {
-    let rel = a.relative(b);
-    let (s, c) = rel.theta.sin_cos();
-    let reach = p.foot_width / 2.0 + (p.foot_length / 2.0) * s.abs() + (p.foot_width / 2.0) * c.abs();
-    rel.y.abs() < reach
-}
-
 /// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
 /// segment is inside).
 fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
@@ -223,8 +215,7 @@ impl PivotKey {
     fn id(&self) -> u64 {
         let mut h = 0x9E37_79B9_7F4A_7C15u64;
         for v in [self.obstacle as u64, self.side as u64, self.corner as u64, self.target] {
-            h = (h ^ v).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            h ^= h >> 31;
+            h = crate::footstep::mix64(h ^ v);
         }
         h
     }
@@ -815,7 +806,7 @@ impl Search<'_> {
                         let nexts = [u + p.max_step_length, 0.0f64.clamp(u, u + p.max_step_length), u]
                             .map(|v| line.foot_at(first, v, r));
                         if wrap_angle(h - mid).abs() <= p.max_twist
-                            && line.u(&lead) < u - steps::EPS
+                            && line.u(&lead) < u - EPS
                             && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
                             && self.model.is_usable_step(false, first, &lead.relative(&follow))
                             && nexts
@@ -967,7 +958,7 @@ impl Search<'_> {
         let u_start = line.u(&st.left).min(line.u(&st.right)).min(0.0);
         let from = line.body_at(u_start);
         let to = line.body_at(0.0);
-        let moving = (to.position() - from.position()).norm() > steps::EPS;
+        let moving = (to.position() - from.position()).norm() > EPS;
         let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
         // A blocked leg is only checked up to a sole's length past the hit: generate no more.
         let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
@@ -1005,41 +996,25 @@ impl Search<'_> {
         allowed: Option<usize>,
         keep_going: impl Fn(&Footstep) -> bool,
     ) -> (Verdict, usize) {
-        let p = &self.p;
+        // The berth is kept by pivots and the mesh: soles unpadded, covered by the sweep; the
+        // legs are built from usable placements; only the obstacle stepped over may be crossed.
+        let rules = StepRules {
+            sole_margin: None,
+            pass_over: allowed.map_or(PassOver::Nothing, PassOver::Obstacle),
+            check_area: false,
+            lift: self.p.enhanced_swing_height,
+        };
         let mut st = *stance;
         for (k, s) in self.scratch[lo..hi].iter().enumerate() {
-            let fail = |v: Verdict| (v, lo + k);
             if !keep_going(s) {
                 break;
             }
-            // The sweep contains the landing sole, so a clear sweep clears the sole too; only a
-            // step allowed over an obstacle needs its sole checked on its own.
-            let old = st.foot(s.foot);
-            let hull = self.world.swing_hull(&old, &s.pose);
-            let pass_over = |i: usize| s.kind == StepKind::Enhanced && Some(i) == allowed;
-            if let Some(i) = self.world.first_overlap(&hull, |i| !pass_over(i)) {
-                return fail(Verdict::Blocked(i));
-            }
-            if allowed.is_some()
-                && s.kind == StepKind::Enhanced
-                && let Some(i) = self.world.sole_overlap(&s.pose)
-            {
-                return fail(Verdict::Blocked(i));
-            }
-            let other = st.foot(s.foot.other());
-            if soles_may_touch(&s.pose, &other, p) {
-                let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
-                let b = sole_corners(&other, p.foot_length, p.foot_width);
-                if convex_overlap(&a, &b, 0.0) {
-                    return fail(Verdict::Infeasible);
-                }
+            let posture = if s.kind == StepKind::Enhanced { SwingPosture::Enhanced } else { SwingPosture::Normal };
+            if let Err(v) = check_footstep(self.world, self.model, &st, s.foot, &s.pose, None, posture, &rules) {
+                let verdict = v.obstacle().map_or(Verdict::Infeasible, Verdict::Blocked);
+                return (verdict, lo + k);
             }
             st.set(s.foot, s.pose);
-            if self.world.has_tall()
-                && let Some(i) = self.world.arms_overlap(&st.left, &st.right)
-            {
-                return fail(Verdict::Blocked(i));
-            }
         }
         (Verdict::Clear, usize::MAX)
     }

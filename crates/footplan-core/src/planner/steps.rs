@@ -7,82 +7,9 @@
 
 use nalgebra::{Point2, Vector2};
 
+use crate::footstep::{Footstep, Stance, StepKind};
 use crate::geometry::{Foot, Pose2, wrap_angle};
-use crate::planner::{Footstep, StepKind};
 use crate::robot::WalkingParams;
-
-/// Double-support stance: both sole poses.
-///
-/// ```
-/// use footplan_core::planner::Stance;
-/// use footplan_core::geometry::Pose2;
-/// let s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.16);
-/// assert!((s.left.y - 0.08).abs() < 1e-12 && (s.body().y).abs() < 1e-12);
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Stance {
-    /// Left sole pose.
-    pub left: Pose2,
-    /// Right sole pose.
-    pub right: Pose2,
-}
-
-impl Stance {
-    /// The parallel normal stance around a body pose.
-    ///
-    /// ```
-    /// # use footplan_core::{planner::Stance, geometry::Pose2};
-    /// let s = Stance::from_body(&Pose2::new(1.0, 2.0, 0.0), 0.2);
-    /// assert!((s.right.y - 1.9).abs() < 1e-12);
-    /// ```
-    pub fn from_body(body: &Pose2, stance_width: f64) -> Stance {
-        let off = body.left() * (stance_width / 2.0);
-        Stance {
-            left: Pose2::new(body.x + off.x, body.y + off.y, body.theta),
-            right: Pose2::new(body.x - off.x, body.y - off.y, body.theta),
-        }
-    }
-
-    /// Body pose: midpoint of the soles, mean heading.
-    ///
-    /// ```
-    /// # use footplan_core::{planner::Stance, geometry::Pose2};
-    /// let s = Stance::from_body(&Pose2::new(1.0, 2.0, 0.5), 0.2);
-    /// assert!((s.body().theta - 0.5).abs() < 1e-12);
-    /// ```
-    pub fn body(&self) -> Pose2 {
-        crate::collision::stance_body(&self.left, &self.right)
-    }
-
-    /// The pose of one foot.
-    ///
-    /// ```
-    /// # use footplan_core::{planner::Stance, geometry::{Pose2, Foot}};
-    /// let s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.2);
-    /// assert!(s.foot(Foot::Right).y < 0.0);
-    /// ```
-    pub fn foot(&self, f: Foot) -> Pose2 {
-        match f {
-            Foot::Left => self.left,
-            Foot::Right => self.right,
-        }
-    }
-
-    /// Replaces one foot's pose.
-    ///
-    /// ```
-    /// # use footplan_core::{planner::Stance, geometry::{Pose2, Foot}};
-    /// let mut s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.2);
-    /// s.set(Foot::Left, Pose2::new(0.1, 0.1, 0.0));
-    /// assert_eq!(s.left.x, 0.1);
-    /// ```
-    pub fn set(&mut self, f: Foot, p: Pose2) {
-        match f {
-            Foot::Left => self.left = p,
-            Foot::Right => self.right = p,
-        }
-    }
-}
 
 /// Why a leg cannot be generated at all (not an obstacle: geometry or the robot's limits).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -132,9 +59,6 @@ impl Line {
     }
 }
 
-/// Numerical slack for "already there" decisions, metres.
-pub(crate) const EPS: f64 = 1e-9;
-
 pub(crate) fn push(steps: &mut Vec<Footstep>, st: &mut Stance, foot: Foot, pose: Pose2, kind: StepKind, lift: f64) {
     // One rule labels every normal-posture step, the baseline's: what a step does decides its
     // Table 1 cost, not which technique produced it.
@@ -142,7 +66,7 @@ pub(crate) fn push(steps: &mut Vec<Footstep>, st: &mut Stance, foot: Foot, pose:
         StepKind::Enhanced | StepKind::Initial => kind,
         _ => {
             let rel = st.foot(foot.other()).relative(&pose);
-            crate::baseline::step_kind(&rel, wrap_angle(pose.theta - st.foot(foot).theta))
+            crate::footstep::step_kind(&rel, wrap_angle(pose.theta - st.foot(foot).theta))
         }
     };
     st.set(foot, pose);

@@ -2,9 +2,11 @@
 //! and available to users who build or edit plans themselves.
 
 use crate::collision::CollisionWorld;
-use crate::geometry::{Foot, convex_overlap, sole_corners, wrap_angle};
-use crate::planner::{Plan, Stance, StepKind, StepModel};
-use crate::scene::{ObstacleType, Scene};
+use crate::footstep::{
+    PassOver, Plan, Stance, StepKind, StepModel, StepRules, SwingPosture, Violation, check_footstep,
+};
+use crate::geometry::{Foot, wrap_angle};
+use crate::scene::Scene;
 
 /// Checks every invariant a returned plan must satisfy; the error names the first violation.
 ///
@@ -62,47 +64,31 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
             return Err(at(format!("cost {} does not match its kind", s.cost)));
         }
         cost += s.cost;
-        if !s.pose.is_finite() {
-            return Err(at("non-finite pose".into()));
-        }
-        if let Some(i) = world.sole_overlap(&s.pose) {
-            return Err(at(format!("sole overlaps obstacle {}", world.obstacles()[i].id)));
-        }
-        let old = st.foot(s.foot);
         let support = st.foot(s.foot.other());
-        let hull = world.swing_hull(&old, &s.pose);
-        let mut bad = None;
-        world.for_each_overlap(&hull, |i| {
-            let ok = s.kind == StepKind::Enhanced
-                && world.obstacle_type(i) == ObstacleType::StepOver
-                && world.obstacles()[i].height < s.swing_height;
-            if !ok && bad.is_none_or(|b| i < b) {
-                bad = Some(i);
-            }
-        });
-        if let Some(i) = bad {
-            return Err(at(format!("swing foot passes over obstacle {}", world.obstacles()[i].id)));
-        }
-        let a = sole_corners(&s.pose, p.foot_length, p.foot_width);
-        let b = sole_corners(&support, p.foot_length, p.foot_width);
-        if convex_overlap(&a, &b, 0.0) {
-            return Err(at("soles overlap".into()));
-        }
         let rel = support.relative(&s.pose);
-        if !model.is_usable_step(s.kind == StepKind::Enhanced, s.foot.other(), &rel) {
-            return Err(at(format!(
-                "placement ({:.4}, {:.4}, {:.4}) outside the usable stepping area",
-                rel.x, rel.y, rel.theta
-            )));
+        let posture = if s.kind == StepKind::Enhanced { SwingPosture::Enhanced } else { SwingPosture::Normal };
+        // Everything is tested: the bare sole first, any low type-1 obstacle under an enhanced
+        // swing as high as the step says it lifts (checked against the robot below).
+        let rules =
+            StepRules { sole_margin: Some(0.0), pass_over: PassOver::AnyLow, check_area: true, lift: s.swing_height };
+        if let Err(v) = check_footstep(&world, model, &st, s.foot, &s.pose, Some(&rel), posture, &rules) {
+            let id = |i: usize| world.obstacles()[i].id;
+            return Err(at(match v {
+                Violation::NonFinite => "non-finite pose".into(),
+                Violation::Sole(i) => format!("sole overlaps obstacle {}", id(i)),
+                Violation::Sweep(i) => format!("swing foot passes over obstacle {}", id(i)),
+                Violation::SolesOverlap => "soles overlap".into(),
+                Violation::Area => {
+                    format!("placement ({:.4}, {:.4}, {:.4}) outside the usable stepping area", rel.x, rel.y, rel.theta)
+                }
+                Violation::Arms(i) => format!("arms hit type-3 obstacle {}", id(i)),
+            }));
         }
         let lift = if s.kind == StepKind::Enhanced { p.enhanced_swing_height } else { p.normal_swing_height };
         if (s.swing_height - lift).abs() > 1e-12 {
             return Err(at(format!("swing height {} should be {lift}", s.swing_height)));
         }
         st.set(s.foot, s.pose);
-        if let Some(i) = world.arms_overlap(&st.left, &st.right) {
-            return Err(at(format!("arms hit type-3 obstacle {}", world.obstacles()[i].id)));
-        }
     }
     if cost != plan.cost {
         return Err(format!("cost {} is not the sum of the step costs {cost}", plan.cost));

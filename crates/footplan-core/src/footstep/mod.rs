@@ -1,0 +1,49 @@
+//! The footstep kernel, below every planner and above [`crate::collision`]: the stance and
+//! footstep types, [`StepKind`] and the Table 1 rule that gives a step its kind
+//! ([`step_kind`]), the robot as a [`StepModel`], the plan types, and the one legality rule
+//! for a footstep ([`check_footstep`]) that every planner and [`check_plan`] apply.
+//!
+//! ```
+//! use footplan_core::footstep::{Stance, StepKind};
+//! use footplan_core::geometry::Pose2;
+//! let s = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), 0.16);
+//! assert_eq!(StepKind::Straight.cost(), 1);
+//! assert!((s.body().x).abs() < 1e-12);
+//! ```
+
+mod kind;
+mod legal;
+mod model;
+mod stance;
+mod types;
+mod verify;
+
+pub use kind::{EXTENDED_FORWARD, step_kind};
+pub use legal::{PassOver, StepRules, SwingPosture, Violation, check_footstep};
+pub use model::{RobotStepModel, StepModel};
+pub use stance::Stance;
+pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
+pub use verify::check_plan;
+
+/// Numerical slack for "no twist" and "already there" decisions (metres or radians), the one
+/// every planner uses.
+///
+/// ```
+/// assert_eq!(footplan_core::footstep::EPS, 1e-9);
+/// ```
+pub const EPS: f64 = 1e-9;
+
+/// One splitmix64 finalising round: a well-mixed 64-bit hash of `z`, the mixer behind every
+/// hashed key of the planners (lattice cells, pivot identities).
+///
+/// ```
+/// use footplan_core::footstep::mix64;
+/// assert_ne!(mix64(1), mix64(2));
+/// assert_eq!(mix64(0), 0);
+/// ```
+pub fn mix64(z: u64) -> u64 {
+    let mut z = z;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
