@@ -9,6 +9,8 @@
 //!   obstacle edges with parry.
 //! - [`footstep`]: the footstep kernel below every planner: stance, footstep and plan types,
 //!   the Table 1 step kinds, the robot as a step model and the one legality rule for a step.
+//! - [`search`]: search plumbing free of the domain: typed node ids, an arena tree, the node
+//!   and time budget, the plan builder.
 //! - [`planner`]: the human-like branching planner, its arena tree and the exhaustive search.
 //! - [`baseline`]: the Kuffner/Chestnutt-style A* (and greedy) footstep planner for comparison.
 //!
@@ -27,5 +29,6 @@ pub mod geometry;
 pub mod planner;
 pub mod robot;
 pub mod scene;
+pub mod search;
 
 pub use error::{Error, Result};

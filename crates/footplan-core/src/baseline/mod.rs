@@ -25,7 +25,6 @@
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
 use std::hash::{BuildHasherDefault, Hasher};
-use std::time::Instant;
 
 use nalgebra::Point2;
 
@@ -33,9 +32,10 @@ use crate::collision::CollisionWorld;
 use crate::footstep::{EPS, PassOver, StepRules, SwingPosture, check_footstep};
 pub use crate::footstep::{EXTENDED_FORWARD, step_kind};
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
-use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, PlanStatus, Stance, StepKind, StepModel};
+use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, Stance, StepKind, StepModel};
 use crate::robot::WalkingParams;
 use crate::scene::Scene;
+use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
 
 /// Edge of a lattice cell for the stance foot's position, metres.
 ///
@@ -58,7 +58,6 @@ pub const HEADING_BINS: u32 = 64;
 /// ```
 pub const DEFAULT_SET_SIZE: usize = 15;
 
-const NONE: u32 = u32::MAX;
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
 
@@ -310,12 +309,12 @@ pub fn plan_with_set(
     greedy: bool,
     set: &FootstepSet,
 ) -> Plan {
-    let started = Instant::now();
+    let budget = Budget::new(opts.max_nodes, opts.timeout_ms);
     let p = *model.params();
     let world = CollisionWorld::new(scene, &p);
-    let mut search = Search::new(scene, model, opts, greedy, set, &world, started);
+    let mut search = Search::new(scene, model, opts, greedy, set, &world, budget);
     search.run();
-    search.finish(scene, started)
+    search.finish(scene)
 }
 
 /// Order of the open list: smallest f first, then the deeper node (larger g), then the older
@@ -324,7 +323,7 @@ pub fn plan_with_set(
 struct Open {
     f: f64,
     g: u32,
-    idx: u32,
+    idx: NodeId,
 }
 
 impl PartialEq for Open {
@@ -361,19 +360,25 @@ struct Node {
     /// The foot placed last, which stands while the other swings.
     support: Foot,
     g: u32,
-    parent: u32,
+    parent: Option<NodeId>,
     state: State,
     /// How the support foot got to its pose (meaningless for roots and terminals).
     kind: StepKind,
     /// Terminal nodes: index of their closing steps in `Search::closings`.
-    extra: u32,
+    extra: Option<u32>,
+}
+
+impl Linked for Node {
+    fn parent(&self) -> Option<NodeId> {
+        self.parent
+    }
 }
 
 /// A state-table entry: the best node of a lattice cell, its cost and whether it is closed,
 /// so duplicate successors are rejected without touching the node arena.
 #[derive(Debug, Clone, Copy)]
 struct Cell {
-    idx: u32,
+    idx: NodeId,
     g: u32,
     closed: bool,
 }
@@ -422,15 +427,14 @@ struct Search<'a> {
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
-    nodes: Vec<Node>,
+    nodes: Arena<Node>,
     /// Closing steps of terminal nodes (at most two each).
     closings: Vec<([Footstep; 2], u8)>,
     open: BinaryHeap<Open>,
     table: Table,
     expanded: usize,
-    budget_hit: bool,
-    solution: Option<u32>,
-    started: Instant,
+    budget: Budget,
+    solution: Option<NodeId>,
 }
 
 impl<'a> Search<'a> {
@@ -441,7 +445,7 @@ impl<'a> Search<'a> {
         greedy: bool,
         set: &FootstepSet,
         world: &'a CollisionWorld,
-        started: Instant,
+        budget: Budget,
     ) -> Self {
         let p = *model.params();
         let origin = sole_corners(&Pose2::default(), p.foot_length, p.foot_width);
@@ -492,14 +496,13 @@ impl<'a> Search<'a> {
             h_scale: 1.0,
             lo,
             hi,
-            nodes: Vec::with_capacity(4096),
+            nodes: Arena::with_capacity(4096),
             closings: Vec::new(),
             open: BinaryHeap::with_capacity(4096),
             table: Table::with_capacity_and_hasher(4096, Default::default()),
             expanded: 0,
-            budget_hit: false,
+            budget,
             solution: None,
-            started,
         }
     }
 
@@ -541,48 +544,40 @@ impl<'a> Search<'a> {
 
     /// Node budget, and the clock when `clock` (once every `CLOCK_EVERY` expansions).
     fn out_of_budget(&mut self, clock: bool) -> bool {
-        if self.budget_hit {
-            return true;
-        }
-        if self.opts.max_nodes.is_some_and(|m| self.nodes.len() >= m) {
-            self.budget_hit = true;
-        } else if let Some(t) = self.opts.timeout_ms
-            && clock
-            && self.expanded.is_multiple_of(CLOCK_EVERY)
-            && self.started.elapsed().as_secs_f64() * 1e3 > t
-        {
-            self.budget_hit = true;
-        }
-        self.budget_hit
+        let due = clock && self.expanded.is_multiple_of(CLOCK_EVERY);
+        self.budget.check(self.nodes.len(), due)
+    }
+
+    fn budget_hit(&self) -> bool {
+        self.budget.exhausted().is_some()
     }
 
     fn run(&mut self) {
         let start = Stance::from_body(&self.start, self.p.stance_width);
         // Already there: a plan of the two initial feet.
         if self.is_goal_stance(&start) {
-            self.nodes.push(Node {
+            let root = self.nodes.push(Node {
                 stance: start,
                 support: Foot::Left,
                 g: 0,
-                parent: NONE,
+                parent: None,
                 state: State::Terminal,
                 kind: StepKind::Initial,
-                extra: NONE,
+                extra: None,
             });
-            self.solution = Some(0);
+            self.solution = Some(root);
             return;
         }
         // Either foot may swing first: one root per stance foot.
         for support in [Foot::Left, Foot::Right] {
-            let idx = self.nodes.len() as u32;
-            self.nodes.push(Node {
+            let idx = self.nodes.push(Node {
                 stance: start,
                 support,
                 g: 0,
-                parent: NONE,
+                parent: None,
                 state: State::Open,
                 kind: StepKind::Initial,
-                extra: NONE,
+                extra: None,
             });
             if let Some(k) = self.key(&start.foot(support), support) {
                 self.table.insert(k, Cell { idx, g: 0, closed: false });
@@ -591,7 +586,7 @@ impl<'a> Search<'a> {
             self.open.push(Open { f, g: 0, idx });
         }
         while let Some(Open { idx, .. }) = self.open.pop() {
-            let n = self.nodes[idx as usize];
+            let n = self.nodes[idx];
             match n.state {
                 State::Terminal => {
                     self.solution = Some(idx);
@@ -600,7 +595,7 @@ impl<'a> Search<'a> {
                 State::Open => {}
                 State::Closed | State::Stale => continue,
             }
-            self.nodes[idx as usize].state = State::Closed;
+            self.nodes[idx].state = State::Closed;
             if let Some(k) = self.key(&n.stance.foot(n.support), n.support)
                 && let Some(c) = self.table.get_mut(&k)
                 && c.idx == idx
@@ -613,7 +608,7 @@ impl<'a> Search<'a> {
             }
             self.try_closing(idx, &n);
             self.expand(idx, &n);
-            if self.budget_hit {
+            if self.budget_hit() {
                 return;
             }
         }
@@ -667,7 +662,7 @@ impl<'a> Search<'a> {
         if self.greedy { h } else { f64::from(g) + h }
     }
 
-    fn expand(&mut self, idx: u32, n: &Node) {
+    fn expand(&mut self, idx: NodeId, n: &Node) {
         let support = n.support;
         let swing = support.other();
         let here = n.stance.foot(support);
@@ -693,12 +688,19 @@ impl<'a> Search<'a> {
                 if c.g <= g {
                     continue;
                 }
-                self.nodes[c.idx as usize].state = State::Stale;
+                self.nodes[c.idx].state = State::Stale;
             }
             let mut st = n.stance;
             st.set(swing, new);
-            let child = self.nodes.len() as u32;
-            self.nodes.push(Node { stance: st, support: swing, g, parent: idx, state: State::Open, kind, extra: NONE });
+            let child = self.nodes.push(Node {
+                stance: st,
+                support: swing,
+                g,
+                parent: Some(idx),
+                state: State::Open,
+                kind,
+                extra: None,
+            });
             self.table.insert(key, Cell { idx: child, g, closed: false });
             let f = self.f_of(g, self.heuristic(&st));
             self.open.push(Open { f, g, idx: child });
@@ -712,7 +714,7 @@ impl<'a> Search<'a> {
     /// the goal stance, then the stance foot beside it. Pushed as a terminal node if every
     /// check passes and it moves the body at most `max_disp` per unit of cost (keeping the
     /// heuristic admissible).
-    fn try_closing(&mut self, idx: u32, n: &Node) {
+    fn try_closing(&mut self, idx: NodeId, n: &Node) {
         let p = self.p;
         let support = n.support;
         let swing = support.other();
@@ -765,74 +767,59 @@ impl<'a> Search<'a> {
             return;
         }
         let g = n.g + cost;
-        let child = self.nodes.len() as u32;
         let extra = self.closings.len() as u32;
         self.closings.push((steps, k as u8));
-        self.nodes.push(Node {
+        let child = self.nodes.push(Node {
             stance: st,
             support,
             g,
-            parent: idx,
+            parent: Some(idx),
             state: State::Terminal,
             kind: StepKind::Initial,
-            extra,
+            extra: Some(extra),
         });
         let f = self.f_of(g, 0.0);
         self.open.push(Open { f, g, idx: child });
     }
 
-    fn finish(self, scene: &Scene, started: Instant) -> Plan {
+    fn finish(self, scene: &Scene) -> Plan {
         let name = if self.greedy { "greedy" } else { "astar" };
-        let mut plan = Plan::empty(name, &self.p, PlanStatus::NoPath);
+        let mut plan = PlanBuilder::new(name, &self.p);
         if let Some(sol) = self.solution {
             let start = Stance::from_body(&scene.start, self.p.stance_width);
-            let mut chain = Vec::new();
-            let mut id = sol;
-            while id != NONE {
-                chain.push(id);
-                id = self.nodes[id as usize].parent;
-            }
-            chain.reverse();
-            plan.footsteps.push(Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0));
-            plan.footsteps.push(Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0));
+            let footsteps = plan.found(&start, self.nodes[sol].g);
             let mut waypoints = vec![[scene.start.x, scene.start.y]];
-            for &id in &chain {
-                let n = &self.nodes[id as usize];
-                let before = plan.footsteps.len();
+            for id in self.nodes.path_from_root(sol) {
+                let n = &self.nodes[id];
+                let before = footsteps.len();
                 if n.state == State::Terminal {
-                    if let Some((steps, k)) = self.closings.get(n.extra as usize) {
-                        plan.footsteps.extend_from_slice(&steps[..usize::from(*k)]);
+                    if let Some((steps, k)) = n.extra.and_then(|e| self.closings.get(e as usize)) {
+                        footsteps.extend_from_slice(&steps[..usize::from(*k)]);
                     }
-                } else if n.parent != NONE {
+                } else if n.parent.is_some() {
                     let lift = if n.kind == StepKind::Enhanced {
                         self.p.enhanced_swing_height
                     } else {
                         self.p.normal_swing_height
                     };
-                    plan.footsteps.push(Footstep::new(n.support, n.stance.foot(n.support), n.kind, lift));
+                    footsteps.push(Footstep::new(n.support, n.stance.foot(n.support), n.kind, lift));
                 }
-                if plan.footsteps.len() > before {
+                if footsteps.len() > before {
                     let b = n.stance.body();
                     waypoints.push([b.x, b.y]);
                 }
             }
-            plan.found = true;
-            plan.cost = self.nodes[sol as usize].g;
-            plan.paths.push(crate::planner::AlternativePath { cost: plan.cost, best: true, waypoints });
+            let cost = self.nodes[sol].g;
+            plan.paths_mut().push(crate::planner::AlternativePath { cost, best: true, waypoints });
         }
-        plan.status = match (plan.found, self.budget_hit) {
-            (true, _) => PlanStatus::Found,
-            (false, true) => PlanStatus::BudgetExhausted,
-            (false, false) => PlanStatus::NoPath,
-        };
-        plan.stats = PlanStats {
+        let stats = PlanStats {
             nodes: self.nodes.len(),
             expanded: self.expanded,
-            paths: usize::from(plan.found),
+            paths: usize::from(self.solution.is_some()),
             mesh_lines: 0,
-            planning_time_ms: started.elapsed().as_secs_f64() * 1e3,
+            planning_time_ms: 0.0,
         };
-        plan
+        plan.finish(&self.budget, stats)
     }
 }
 

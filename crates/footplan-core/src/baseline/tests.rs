@@ -1,5 +1,5 @@
 use super::*;
-use crate::planner::check_plan;
+use crate::planner::{PlanStatus, check_plan};
 use crate::scene::{Goal, Obstacle};
 
 fn params() -> WalkingParams {
@@ -57,12 +57,12 @@ fn open_floor_plan_passes_the_checker() {
 #[test]
 fn open_list_pops_lowest_f_then_deepest() {
     let mut h = BinaryHeap::new();
-    h.push(Open { f: 2.0, g: 0, idx: 0 });
-    h.push(Open { f: 1.0, g: 0, idx: 1 });
-    h.push(Open { f: 1.0, g: 3, idx: 2 });
-    assert_eq!(h.pop().map(|o| o.idx), Some(2));
-    assert_eq!(h.pop().map(|o| o.idx), Some(1));
-    assert_eq!(h.pop().map(|o| o.idx), Some(0));
+    h.push(Open { f: 2.0, g: 0, idx: NodeId::from_index(0) });
+    h.push(Open { f: 1.0, g: 0, idx: NodeId::from_index(1) });
+    h.push(Open { f: 1.0, g: 3, idx: NodeId::from_index(2) });
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(2)));
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(1)));
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(0)));
 }
 
 /// A* with the heuristic against the same search without it (Dijkstra): an inadmissible
@@ -84,11 +84,11 @@ fn astar_matches_dijkstra() {
         let o = PlanOptions::default();
         let world = CollisionWorld::new(s, &p);
         let run = |h_scale: f64| {
-            let started = Instant::now();
-            let mut search = Search::new(s, &p, &o, false, &set, &world, started);
+            let budget = Budget::new(o.max_nodes, o.timeout_ms);
+            let mut search = Search::new(s, &p, &o, false, &set, &world, budget);
             search.h_scale = h_scale;
             search.run();
-            search.finish(s, started)
+            search.finish(s)
         };
         let (a, d) = (run(1.0), run(0.0));
         assert!(a.found && d.found, "{:?}", s.goal);

@@ -14,13 +14,11 @@ use crate::collision::CollisionWorld;
 use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
 use crate::geometry::{Foot, Pose2, cross, wrap_angle};
 use crate::planner::steps::{self, LegFail, Line};
-use crate::planner::{
-    AlternativePath, Footstep, Plan, PlanOptions, PlanStats, PlanStatus, SearchMode, StepKind, StepModel,
-};
+use crate::planner::{AlternativePath, Footstep, Plan, PlanOptions, PlanStats, SearchMode, StepKind, StepModel};
 use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
+use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
 
-const NONE: u32 = u32::MAX;
 /// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
 /// the native stack whatever the scene.
 const MAX_DEPTH: u32 = 192;
@@ -35,19 +33,31 @@ const SHORTCUT_WINDOW: usize = 8;
 
 #[derive(Debug, Clone, Copy)]
 struct Node {
-    parent: u32,
+    parent: Option<NodeId>,
     stance: Stance,
     cost: u32,
     steps_start: u32,
     steps_end: u32,
-    /// Head of this path's obstacle history (index into `hist`).
-    hist: u32,
+    /// Head of this path's obstacle history (in `hist`).
+    hist: Option<NodeId>,
+}
+
+impl Linked for Node {
+    fn parent(&self) -> Option<NodeId> {
+        self.parent
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
 struct HistEntry {
     obstacle: u32,
-    next: u32,
+    next: Option<NodeId>,
+}
+
+impl Linked for HistEntry {
+    fn parent(&self) -> Option<NodeId> {
+        self.next
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -221,6 +231,9 @@ impl PivotKey {
     }
 }
 
+/// The pivots of one way round an obstacle, in order.
+type PivotChain = [Point2<f64>; 4];
+
 #[derive(Debug, Clone, Copy)]
 enum Side {
     Right,
@@ -234,21 +247,21 @@ struct Search<'a> {
     opts: &'a PlanOptions,
     goal: Point2<f64>,
     goal_theta: Option<f64>,
-    nodes: Vec<Node>,
+    nodes: Arena<Node>,
     steps: Vec<Footstep>,
-    hist: Vec<HistEntry>,
+    hist: Arena<HistEntry>,
     scratch: Vec<Footstep>,
-    arrivals: Vec<u32>,
-    groups: Vec<(Point2<f64>, u32)>,
-    complete: Vec<u32>,
+    arrivals: Vec<NodeId>,
+    /// Per open pivot sub-search: the pivot and the cheapest arrival's cost so far.
+    groups: Vec<(Point2<f64>, Option<u32>)>,
+    complete: Vec<NodeId>,
     merged: std::collections::HashMap<PivotKey, u32>,
     leg_memo: std::collections::HashMap<LegKey, (Verdict, u32, u32)>,
     memo_steps: Vec<Footstep>,
-    best: Option<u32>,
+    best: Option<NodeId>,
     legs: usize,
     generated: usize,
-    budget_hit: bool,
-    started: Instant,
+    budget: Budget,
     /// Try the roomy berth of every corner, not only where the tight one is degenerate.
     roomy_everywhere: bool,
     /// Fraction of a step short of a pivot within which a leg closes the stance (`EARLY_CLOSE`
@@ -271,9 +284,9 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         opts,
         goal: scene.goal.position(),
         goal_theta: scene.goal.theta,
-        nodes: Vec::with_capacity(256),
+        nodes: Arena::with_capacity(256),
         steps: Vec::with_capacity(4096),
-        hist: Vec::with_capacity(256),
+        hist: Arena::with_capacity(256),
         scratch: Vec::with_capacity(256),
         arrivals: Vec::with_capacity(64),
         groups: Vec::with_capacity(32),
@@ -284,8 +297,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         best: None,
         legs: 0,
         generated: 0,
-        budget_hit: false,
-        started,
+        budget: Budget::starting_at(opts.max_nodes, opts.timeout_ms, started),
         roomy_everywhere: false,
         early_close: EARLY_CLOSE,
         earlier_steps: 0,
@@ -297,7 +309,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
     // pivots reached exactly, then also with roomy berths everywhere.
     for (k, (early, roomy)) in [(EARLY_CLOSE, false), (0.0, false), (0.0, true)].into_iter().enumerate() {
         if k > 0 {
-            if s.best.is_some() || s.budget_hit {
+            if s.best.is_some() || s.budget_hit() {
                 break;
             }
             s.earlier_steps += s.steps.len();
@@ -305,15 +317,16 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         }
         s.early_close = early;
         s.roomy_everywhere = roomy;
-        s.nodes.push(Node { parent: NONE, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: NONE });
-        s.reach(0, goal, NONE, Bound::Global, 0);
+        let root =
+            s.nodes.push(Node { parent: None, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: None });
+        s.reach(root, goal, None, Bound::Global, 0);
     }
     // The pass is bounded by the path's length; it must not turn a finished search into an
     // exhausted one.
-    let searched_out = s.budget_hit;
+    let searched_out = s.budget.exhausted();
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
-    s.budget_hit = searched_out;
-    s.finish(scene, start, started, shortcut)
+    s.budget.restore(searched_out);
+    s.finish(scene, start, shortcut)
 }
 
 impl Search<'_> {
@@ -332,35 +345,22 @@ impl Search<'_> {
         self.best = None;
     }
 
+    /// The node budget, and the clock every 16 legs.
     fn out_of_budget(&mut self) -> bool {
-        if self.budget_hit {
-            return true;
-        }
-        if self.opts.max_nodes.is_some_and(|m| self.generated >= m) {
-            self.budget_hit = true;
-        } else if let Some(t) = self.opts.timeout_ms
-            && self.legs.is_multiple_of(16)
-            && self.started.elapsed().as_secs_f64() * 1e3 > t
-        {
-            self.budget_hit = true;
-        }
-        self.budget_hit
+        let due = self.legs.is_multiple_of(16);
+        self.budget.check(self.generated, due)
     }
 
-    fn hist_contains(&self, mut h: u32, obstacle: usize) -> bool {
-        while h != NONE {
-            let e = self.hist[h as usize];
-            if e.obstacle as usize == obstacle {
-                return true;
-            }
-            h = e.next;
-        }
-        false
+    fn budget_hit(&self) -> bool {
+        self.budget.exhausted().is_some()
     }
 
-    fn push_hist(&mut self, h: u32, obstacle: usize) -> u32 {
-        self.hist.push(HistEntry { obstacle: obstacle as u32, next: h });
-        (self.hist.len() - 1) as u32
+    fn hist_contains(&self, h: Option<NodeId>, obstacle: usize) -> bool {
+        h.is_some_and(|h| self.hist.path_to_root(h).any(|e| self.hist[e].obstacle as usize == obstacle))
+    }
+
+    fn push_hist(&mut self, h: Option<NodeId>, obstacle: usize) -> Option<NodeId> {
+        Some(self.hist.push(HistEntry { obstacle: obstacle as u32, next: h }))
     }
 
     /// Admissible lower bound on the cost of walking `extra` metres beyond `from`–`to`: each
@@ -379,7 +379,7 @@ impl Search<'_> {
         }
         let body = node.stance.body();
         if let Some(b) = self.best
-            && node.cost + self.lower_bound(&body, &target.point, target.rest) >= self.nodes[b as usize].cost
+            && node.cost + self.lower_bound(&body, &target.point, target.rest) >= self.nodes[b].cost
         {
             return true;
         }
@@ -387,17 +387,17 @@ impl Search<'_> {
             Bound::Global => false,
             Bound::Group(g) => {
                 let (point, best) = self.groups[g];
-                best != NONE && node.cost + self.lower_bound(&body, &point, 0.0) >= best
+                best.is_some_and(|best| node.cost + self.lower_bound(&body, &point, 0.0) >= best)
             }
         }
     }
 
     /// Explores every way from node `from` to `target`, recording arrivals.
-    fn reach(&mut self, from: u32, target: Target, hist: u32, bound: Bound, depth: u32) {
+    fn reach(&mut self, from: NodeId, target: Target, hist: Option<NodeId>, bound: Bound, depth: u32) {
         if depth > MAX_DEPTH || self.out_of_budget() {
             return;
         }
-        let node = self.nodes[from as usize];
+        let node = self.nodes[from];
         if self.pruned_by_bound(&node, &target, bound) {
             return;
         }
@@ -451,7 +451,15 @@ impl Search<'_> {
         turn_blocked.unwrap_or(Verdict::Infeasible)
     }
 
-    fn handle(&mut self, from: u32, target: Target, hist: u32, bound: Bound, depth: u32, verdict: Verdict) {
+    fn handle(
+        &mut self,
+        from: NodeId,
+        target: Target,
+        hist: Option<NodeId>,
+        bound: Bound,
+        depth: u32,
+        verdict: Verdict,
+    ) {
         match verdict {
             Verdict::Clear => {
                 let id = self.add_node(from, hist);
@@ -462,8 +470,8 @@ impl Search<'_> {
         }
     }
 
-    fn add_node(&mut self, parent: u32, hist: u32) -> u32 {
-        let par = self.nodes[parent as usize];
+    fn add_node(&mut self, parent: NodeId, hist: Option<NodeId>) -> NodeId {
+        let par = self.nodes[parent];
         let mut stance = par.stance;
         let start = self.steps.len() as u32;
         let mut cost = par.cost;
@@ -472,15 +480,21 @@ impl Search<'_> {
             cost += s.cost;
         }
         self.steps.extend_from_slice(&self.scratch);
-        self.nodes.push(Node { parent, stance, cost, steps_start: start, steps_end: self.steps.len() as u32, hist });
-        (self.nodes.len() - 1) as u32
+        self.nodes.push(Node {
+            parent: Some(parent),
+            stance,
+            cost,
+            steps_start: start,
+            steps_end: self.steps.len() as u32,
+            hist,
+        })
     }
 
-    fn arrive(&mut self, id: u32, target: Target, bound: Bound) {
-        let cost = self.nodes[id as usize].cost;
+    fn arrive(&mut self, id: NodeId, target: Target, bound: Bound) {
+        let cost = self.nodes[id].cost;
         if target.is_goal {
             self.complete.push(id);
-            if self.best.is_none_or(|b| cost < self.nodes[b as usize].cost) {
+            if self.best.is_none_or(|b| cost < self.nodes[b].cost) {
                 self.best = Some(id);
             }
         } else {
@@ -488,7 +502,7 @@ impl Search<'_> {
         }
         if let Bound::Group(g) = bound {
             let best = &mut self.groups[g].1;
-            *best = (*best).min(cost);
+            *best = Some(best.map_or(cost, |b| b.min(cost)));
         }
     }
 
@@ -500,15 +514,15 @@ impl Search<'_> {
     /// paths have similar descendants, and what keeps large rooms from exploding.
     fn reach_best(
         &mut self,
-        from: u32,
+        from: NodeId,
         pivot: Point2<f64>,
         then: &Target,
-        hist: u32,
+        hist: Option<NodeId>,
         depth: u32,
         key: PivotKey,
-    ) -> Option<u32> {
+    ) -> Option<NodeId> {
         let mark = self.arrivals.len();
-        self.groups.push((pivot, NONE));
+        self.groups.push((pivot, None));
         let g = self.groups.len() - 1;
         self.reach(
             from,
@@ -518,11 +532,11 @@ impl Search<'_> {
             depth + 1,
         );
         self.groups.pop();
-        let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a as usize].cost);
+        let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a].cost);
         self.arrivals.truncate(mark);
         let best = best?;
         if self.opts.merge_pivots {
-            let cost = self.nodes[best as usize].cost;
+            let cost = self.nodes[best].cost;
             match self.merged.entry(key) {
                 std::collections::hash_map::Entry::Occupied(mut e) => {
                     if *e.get() <= cost {
@@ -539,13 +553,13 @@ impl Search<'_> {
     }
 
     /// Branches on a hindering obstacle: right, left, over (section 3.1, 5.3, 5.4).
-    fn overcome(&mut self, from: u32, o: usize, target: Target, hist: u32, bound: Bound, depth: u32) {
+    fn overcome(&mut self, from: NodeId, o: usize, target: Target, hist: Option<NodeId>, bound: Bound, depth: u32) {
         if self.hist_contains(hist, o) {
             // Section 5.4: meeting an obstacle twice is a local loop or deadlock.
             return;
         }
         let h = self.push_hist(hist, o);
-        let here = self.nodes[from as usize].stance.body();
+        let here = self.nodes[from].stance.body();
         // Each side has a tight berth (`d` at its smallest) and, where that is degenerate, a
         // roomy one (grown until there is room to turn); the roomy reuses what it shares.
         let sides = [Side::Right, Side::Left].map(|side| {
@@ -569,7 +583,7 @@ impl Search<'_> {
         let order = if way(&sides[1].1[0]) < way(&sides[0].1[0]) { [1, 0] } else { [0, 1] };
         for (side, variants) in order.map(|i| sides[i]) {
             // Arrivals of the first variant at each pivot of its chain.
-            let mut shared: Option<([Point2<f64>; 4], [u32; 4])> = None;
+            let mut shared: Option<(PivotChain, [Option<NodeId>; 4])> = None;
             for (roomy, pivots) in variants.into_iter().enumerate() {
                 let Some((chain, m)) = pivots else { continue };
                 let key = |i: usize| PivotKey {
@@ -578,32 +592,33 @@ impl Search<'_> {
                     corner: i as u8,
                     target: target.id,
                 };
-                let mut arrivals = [NONE; 4];
+                let mut arrivals = [None; 4];
                 // True while every pivot so far is the first variant's, reached by its search.
                 let mut same = shared.is_some();
-                let step = |s: &mut Self, from: u32, hist: u32, j: usize, same: &mut bool| -> Option<u32> {
-                    if *same
-                        && let Some((c, arr)) = shared
-                        && c[j] == chain[j]
-                        && arr[j] != NONE
-                    {
-                        return Some(arr[j]);
-                    }
-                    *same = false;
-                    s.reach_best(from, chain[j], &target, hist, depth, key(j))
-                };
+                let step =
+                    |s: &mut Self, from: NodeId, hist: Option<NodeId>, j: usize, same: &mut bool| -> Option<NodeId> {
+                        if *same
+                            && let Some((c, arr)) = shared
+                            && c[j] == chain[j]
+                            && let Some(a) = arr[j]
+                        {
+                            return Some(a);
+                        }
+                        *same = false;
+                        s.reach_best(from, chain[j], &target, hist, depth, key(j))
+                    };
                 let Some(mut a) = step(self, from, h, 0, &mut same) else { continue };
-                arrivals[0] = a;
+                arrivals[0] = Some(a);
                 let mut next = 1;
                 loop {
-                    let a_hist = self.nodes[a as usize].hist;
-                    let a_stance = self.nodes[a as usize].stance;
+                    let a_hist = self.nodes[a].hist;
+                    let a_stance = self.nodes[a].stance;
                     let verdict = self.evaluate(&a_stance, target);
                     if verdict == Verdict::Blocked(o) && next < m {
                         // Still in the way: round its next corner on this side first.
                         let Some(b) = step(self, a, a_hist, next, &mut same) else { break };
                         a = b;
-                        arrivals[next] = a;
+                        arrivals[next] = Some(a);
                         next += 1;
                         continue;
                     }
@@ -622,7 +637,7 @@ impl Search<'_> {
             self.approach_goal(from, o, &target, h, bound, depth);
         }
         if let Some(c) = self.step_over(from, o, &target, h) {
-            let c_hist = self.nodes[c as usize].hist;
+            let c_hist = self.nodes[c].hist;
             self.reach(c, target, c_hist, bound, depth + 1);
         }
     }
@@ -632,7 +647,15 @@ impl Search<'_> {
     /// the goal has no heading of its own and `o` is within reach of its stance, the goal is
     /// also approached along the clear headings nearest the current bearing on either side,
     /// through a point two steps short of it.
-    fn approach_goal(&mut self, from: u32, o: usize, target: &Target, hist: u32, bound: Bound, depth: u32) {
+    fn approach_goal(
+        &mut self,
+        from: NodeId,
+        o: usize,
+        target: &Target,
+        hist: Option<NodeId>,
+        bound: Bound,
+        depth: u32,
+    ) {
         // The headings the scene's validation tries for a goal without one.
         const HEADINGS: usize = crate::scene::GOAL_HEADINGS;
         let p = self.p;
@@ -642,7 +665,7 @@ impl Search<'_> {
         {
             return;
         }
-        let here = self.nodes[from as usize].stance.body();
+        let here = self.nodes[from].stance.body();
         let bearing = bearing(&here.position(), &self.goal);
         // The clear heading nearest the bearing turning left, and turning right.
         let mut nearest: [Option<(f64, usize)>; 2] = [None, None];
@@ -669,8 +692,8 @@ impl Search<'_> {
             let point = self.goal - Vector2::new(psi.cos(), psi.sin()) * (2.0 * p.max_step_length);
             let key = PivotKey { obstacle: o as u32, side: 4, corner: idx as u8, target: target.id };
             let Some(a) = self.reach_best(from, point, target, hist, depth, key) else { continue };
-            let a_hist = self.nodes[a as usize].hist;
-            let a_stance = self.nodes[a as usize].stance;
+            let a_hist = self.nodes[a].hist;
+            let a_stance = self.nodes[a].stance;
             let verdict = self.evaluate(&a_stance, *target);
             self.handle(a, *target, a_hist, bound, depth + 1, verdict);
         }
@@ -889,13 +912,7 @@ impl Search<'_> {
     /// Ends the search instead of generating a leg of `planned` footsteps that the node budget
     /// cannot hold (a goal kilometres away), rather than filling memory with them.
     fn reserve(&mut self, planned: f64) -> Result<(), LegFail> {
-        if let Some(max) = self.opts.max_nodes
-            && self.generated as f64 + planned > max as f64
-        {
-            self.budget_hit = true;
-            return Err(LegFail::NotApplicable);
-        }
-        Ok(())
+        if self.budget.reserve(self.generated, planned) { Ok(()) } else { Err(LegFail::NotApplicable) }
     }
 
     /// At the goal, turns in place to its heading, if it has one.
@@ -1064,13 +1081,13 @@ impl Search<'_> {
 
     /// Section 4.3 / 5.3 / Fig. 6: stop one step short, put the lead foot forward, cross with
     /// enhanced steps, the crossing foot turned perpendicular to the far side.
-    fn step_over(&mut self, from: u32, o: usize, target: &Target, hist: u32) -> Option<u32> {
+    fn step_over(&mut self, from: NodeId, o: usize, target: &Target, hist: Option<NodeId>) -> Option<NodeId> {
         let p = self.p;
         let obs = self.world.obstacles()[o];
         if self.world.obstacle_type(o) != ObstacleType::StepOver || obs.height >= p.enhanced_swing_height {
             return None;
         }
-        let stance = self.nodes[from as usize].stance;
+        let stance = self.nodes[from].stance;
         self.legs += 1;
         self.scratch.clear();
         let mut st = stance;
@@ -1169,21 +1186,15 @@ impl Search<'_> {
     }
 
     /// Node ids from the root to `id`.
-    fn chain(&self, mut id: u32) -> Vec<u32> {
-        let mut ids = Vec::new();
-        while id != NONE {
-            ids.push(id);
-            id = self.nodes[id as usize].parent;
-        }
-        ids.reverse();
-        ids
+    fn chain(&self, id: NodeId) -> Vec<NodeId> {
+        self.nodes.path_from_root(id)
     }
 
     /// Walks the best path again as a person who can see past a corner would: from each of
     /// its waypoints, straight for any later waypoint in clear view, keeping the cheapest way
     /// to every waypoint (a shortest path over the waypoints, the tree's own legs included).
     /// Returns the footsteps, cost and waypoints when that is cheaper, else `None`.
-    fn shortcut(&mut self, best: u32) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
+    fn shortcut(&mut self, best: NodeId) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
         /// One way to stand at a waypoint other than the tree's own: where, at what cost, and
         /// how — the tree's path up to waypoint `left`, then `steps` through `waypoints`.
         struct Way {
@@ -1204,12 +1215,12 @@ impl Search<'_> {
         let mut other: Vec<Option<Way>> = (0..k).map(|_| None).collect();
         for i in 0..k - 1 {
             // The time budget covers the whole call: past it, the tree's own path stands.
-            if self.opts.timeout_ms.is_some_and(|t| self.started.elapsed().as_secs_f64() * 1e3 > t) {
+            if self.budget.past_deadline() {
                 return None;
             }
             // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
             // leg is the tree's); another arrival may head for any later waypoint.
-            let node = self.nodes[ids[i] as usize];
+            let node = self.nodes[ids[i]];
             let sources = [
                 Some((node.stance, node.cost, i + 2, false)),
                 other[i].as_ref().map(|w| (w.stance, w.cost, i + 1, true)),
@@ -1217,7 +1228,7 @@ impl Search<'_> {
             for (stance, cost, first, via_other) in sources.into_iter().flatten() {
                 for j in first..k.min(i + 1 + SHORTCUT_WINDOW) {
                     let goal = j == k - 1;
-                    let point = if goal { self.goal } else { self.nodes[ids[j] as usize].stance.body().position() };
+                    let point = if goal { self.goal } else { self.nodes[ids[j]].stance.body().position() };
                     if self.evaluate(&stance, Target { point, is_goal: goal, id: 0, rest: 0.0 }) != Verdict::Clear {
                         continue;
                     }
@@ -1227,7 +1238,7 @@ impl Search<'_> {
                         st.set(f.foot, f.pose);
                         c += f.cost;
                     }
-                    let better = other[j].as_ref().is_none_or(|o| c < o.cost) && c < self.nodes[ids[j] as usize].cost;
+                    let better = other[j].as_ref().is_none_or(|o| c < o.cost) && c < self.nodes[ids[j]].cost;
                     if better {
                         let (left, mut steps, mut waypoints) = match other[i].as_ref().filter(|_| via_other) {
                             Some(w) => (w.left, w.steps.clone(), w.waypoints.clone()),
@@ -1240,7 +1251,7 @@ impl Search<'_> {
                 }
             }
             // Another arrival no cheaper than the tree's own is of no use.
-            if other[i + 1].as_ref().is_some_and(|o| o.cost >= self.nodes[ids[i + 1] as usize].cost) {
+            if other[i + 1].as_ref().is_some_and(|o| o.cost >= self.nodes[ids[i + 1]].cost) {
                 other[i + 1] = None;
             }
         }
@@ -1249,25 +1260,18 @@ impl Search<'_> {
         let mut steps = Vec::new();
         let mut waypoints = Vec::new();
         for &id in &ids[..=done.left] {
-            let n = self.nodes[id as usize];
+            let n = self.nodes[id];
             steps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
             waypoints.push(body(&n.stance));
         }
         steps.extend(done.steps);
         waypoints.extend(done.waypoints);
-        (done.cost < self.nodes[best as usize].cost).then_some((steps, done.cost, waypoints))
+        (done.cost < self.nodes[best].cost).then_some((steps, done.cost, waypoints))
     }
 
-    fn finish(
-        self,
-        scene: &Scene,
-        start: Stance,
-        started: Instant,
-        shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>,
-    ) -> Plan {
-        let p = self.p;
-        let mut plan = Plan::empty("humanlike", &p, PlanStatus::NoPath);
-        plan.stats = PlanStats {
+    fn finish(self, scene: &Scene, start: Stance, shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>) -> Plan {
+        let mut plan = PlanBuilder::new("humanlike", &self.p);
+        let stats = PlanStats {
             nodes: self.earlier_steps + self.steps.len(),
             expanded: self.legs,
             paths: self.complete.len(),
@@ -1277,43 +1281,30 @@ impl Search<'_> {
         for &c in self.complete.iter().take(MAX_REPORTED_PATHS) {
             let mut waypoints = vec![[scene.start.x, scene.start.y]];
             for id in self.chain(c).into_iter().skip(1) {
-                let b = self.nodes[id as usize].stance.body();
+                let b = self.nodes[id].stance.body();
                 waypoints.push([b.x, b.y]);
             }
-            plan.paths.push(AlternativePath {
-                cost: self.nodes[c as usize].cost,
-                best: Some(c) == self.best,
-                waypoints,
-            });
+            plan.paths_mut().push(AlternativePath { cost: self.nodes[c].cost, best: Some(c) == self.best, waypoints });
         }
         if let Some(b) = self.best {
-            plan.found = true;
-            plan.cost = self.nodes[b as usize].cost;
-            plan.footsteps.push(Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0));
-            plan.footsteps.push(Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0));
+            let footsteps = plan.found(&start, self.nodes[b].cost);
             match shortcut {
                 Some((steps, cost, waypoints)) => {
-                    plan.cost = cost;
-                    plan.footsteps.extend(steps);
-                    if let Some(best) = plan.paths.iter_mut().find(|a| a.best) {
+                    footsteps.extend(steps);
+                    plan.set_cost(cost);
+                    if let Some(best) = plan.paths_mut().iter_mut().find(|a| a.best) {
                         best.cost = cost;
                         best.waypoints = waypoints;
                     }
                 }
                 None => {
                     for id in self.chain(b) {
-                        let n = self.nodes[id as usize];
-                        plan.footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
+                        let n = self.nodes[id];
+                        footsteps.extend_from_slice(&self.steps[n.steps_start as usize..n.steps_end as usize]);
                     }
                 }
             }
         }
-        plan.status = match (self.budget_hit, plan.found) {
-            (true, _) => PlanStatus::BudgetExhausted,
-            (false, true) => PlanStatus::Found,
-            (false, false) => PlanStatus::NoPath,
-        };
-        plan.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
-        plan
+        plan.finish(&self.budget, stats)
     }
 }

@@ -1,0 +1,105 @@
+//! Turns a search's result into a [`Plan`]: the initial feet, the status, the statistics.
+
+use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, Stance, StepKind};
+use crate::robot::WalkingParams;
+use crate::search::Budget;
+
+/// Builds the plan of one planning run.
+///
+/// ```
+/// use footplan_core::footstep::{PlanStats, PlanStatus, Stance};
+/// use footplan_core::geometry::Pose2;
+/// use footplan_core::search::{Budget, PlanBuilder};
+/// let p = footplan_core::robot::WalkingParams::example();
+/// let mut b = PlanBuilder::new("astar", &p);
+/// b.found(&Stance::from_body(&Pose2::default(), p.stance_width), 0);
+/// let plan = b.finish(&Budget::new(None, None), PlanStats::default());
+/// assert_eq!(plan.status, PlanStatus::Found);
+/// assert_eq!(plan.footsteps.len(), 2);
+/// ```
+#[derive(Debug, Clone)]
+pub struct PlanBuilder {
+    plan: Plan,
+}
+
+impl PlanBuilder {
+    /// A plan of `planner` that found nothing yet.
+    ///
+    /// ```
+    /// let b = footplan_core::search::PlanBuilder::new("humanlike", &footplan_core::robot::WalkingParams::example());
+    /// assert!(b.paths().is_empty());
+    /// ```
+    pub fn new(planner: &str, params: &WalkingParams) -> Self {
+        Self { plan: Plan::empty(planner, params, PlanStatus::NoPath) }
+    }
+
+    /// Marks the plan found at `cost` from the `start` stance, whose two feet open the
+    /// footsteps; returns the footsteps for the planner to extend.
+    ///
+    /// ```
+    /// # use footplan_core::{footstep::Stance, geometry::Pose2};
+    /// let p = footplan_core::robot::WalkingParams::example();
+    /// let mut b = footplan_core::search::PlanBuilder::new("astar", &p);
+    /// assert_eq!(b.found(&Stance::from_body(&Pose2::default(), 0.16), 3).len(), 2);
+    /// ```
+    pub fn found(&mut self, start: &Stance, cost: u32) -> &mut Vec<Footstep> {
+        let plan = &mut self.plan;
+        plan.found = true;
+        plan.cost = cost;
+        plan.footsteps.clear();
+        plan.footsteps.push(Footstep::new(crate::geometry::Foot::Left, start.left, StepKind::Initial, 0.0));
+        plan.footsteps.push(Footstep::new(crate::geometry::Foot::Right, start.right, StepKind::Initial, 0.0));
+        &mut plan.footsteps
+    }
+
+    /// Replaces the plan's cost (a later pass improved it).
+    ///
+    /// ```
+    /// let mut b = footplan_core::search::PlanBuilder::new("humanlike", &footplan_core::robot::WalkingParams::example());
+    /// b.set_cost(4);
+    /// ```
+    pub fn set_cost(&mut self, cost: u32) {
+        self.plan.cost = cost;
+    }
+
+    /// The alternatives reported with the plan.
+    ///
+    /// ```
+    /// let mut b = footplan_core::search::PlanBuilder::new("humanlike", &footplan_core::robot::WalkingParams::example());
+    /// b.paths_mut().push(footplan_core::footstep::AlternativePath { cost: 1, best: true, waypoints: vec![] });
+    /// assert_eq!(b.paths().len(), 1);
+    /// ```
+    pub fn paths_mut(&mut self) -> &mut Vec<AlternativePath> {
+        &mut self.plan.paths
+    }
+
+    /// The alternatives so far.
+    ///
+    /// ```
+    /// # let b = footplan_core::search::PlanBuilder::new("humanlike", &footplan_core::robot::WalkingParams::example());
+    /// assert!(b.paths().is_empty());
+    /// ```
+    pub fn paths(&self) -> &[AlternativePath] {
+        &self.plan.paths
+    }
+
+    /// The plan, its status from the budget (a run that ran out reports so even with a plan:
+    /// the best found so far), `stats` with the planning time read from the budget's clock.
+    ///
+    /// ```
+    /// use footplan_core::footstep::{PlanStats, PlanStatus};
+    /// use footplan_core::search::{Budget, PlanBuilder};
+    /// let b = PlanBuilder::new("greedy", &footplan_core::robot::WalkingParams::example());
+    /// assert_eq!(b.finish(&Budget::new(None, None), PlanStats::default()).status, PlanStatus::NoPath);
+    /// ```
+    pub fn finish(self, budget: &Budget, stats: PlanStats) -> Plan {
+        let mut plan = self.plan;
+        plan.status = match (budget.exhausted().is_some(), plan.found) {
+            (true, _) => PlanStatus::BudgetExhausted,
+            (false, true) => PlanStatus::Found,
+            (false, false) => PlanStatus::NoPath,
+        };
+        plan.stats = PlanStats { planning_time_ms: budget.elapsed_ms(), ..stats };
+        plan
+    }
+}
