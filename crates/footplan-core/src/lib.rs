@@ -11,8 +11,9 @@
 //!   the Table 1 step kinds, the robot as a step model and the one legality rule for a step.
 //! - [`search`]: search plumbing free of the domain: typed node ids, an arena tree, the node
 //!   and time budget, the plan builder.
-//! - [`planner`]: the human-like branching planner, its arena tree and the exhaustive search.
-//! - [`baseline`]: the Kuffner/Chestnutt-style A* (and greedy) footstep planner for comparison.
+//! - [`planner`]: the dispatcher over sibling planners: the human-like branching planner and the
+//!   Kuffner/Chestnutt-style A* (and greedy) baseline [`planner::astar`].
+//! - [`baseline`]: compatibility paths of the A* baseline, now [`planner::astar`].
 //!
 //! ```
 //! use footplan_core::geometry::Pose2;

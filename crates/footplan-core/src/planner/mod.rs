@@ -1,188 +1,20 @@
-//! Footstep planners: the human-like planner of the chapter (sections 3–5), and the shared
-//! plan types and options. The A* / greedy baseline lives in [`crate::baseline`] and is
-//! reached through the same [`plan`] entry point.
+//! The dispatcher over the footstep planners, siblings that never import it: the human-like
+//! planner of the chapter (sections 3–5, `humanlike`) and the A* / greedy baseline
+//! ([`astar`], with its own options). [`plan`] runs the one [`PlanOptions`] chooses. The plan
+//! types live in [`crate::footstep`] and are re-exported here.
 
+pub mod astar;
 mod humanlike;
+mod options;
 mod steps;
 
-use std::str::FromStr;
+pub use options::{PlanError, PlanOptions, PlannerKind, SearchMode};
 
 pub use crate::footstep::{
     AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotStepModel, RobotSummary, Stance, StepKind, StepModel,
     check_plan,
 };
 use crate::scene::Scene;
-
-/// Errors from planner configuration.
-///
-/// ```
-/// let e = footplan_core::planner::PlanError::Config("mesh_lines must be odd".into());
-/// assert!(e.to_string().contains("odd"));
-/// ```
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum PlanError {
-    /// An option is out of range.
-    #[error("invalid planner option: {0}")]
-    Config(String),
-}
-
-/// Which planner to run.
-///
-/// ```
-/// use footplan_core::planner::PlannerKind;
-/// assert_eq!("astar".parse::<PlannerKind>().unwrap(), PlannerKind::AStar);
-/// assert!("dijkstra".parse::<PlannerKind>().is_err());
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum PlannerKind {
-    /// The chapter's human-like planner.
-    #[default]
-    HumanLike,
-    /// Kuffner/Chestnutt-style A* over a fixed set of footstep placements.
-    AStar,
-    /// Greedy best-first variant of the same (Kuffner 2001).
-    Greedy,
-}
-
-impl PlannerKind {
-    /// Name used on the command line and in the plan JSON.
-    ///
-    /// ```
-    /// assert_eq!(footplan_core::planner::PlannerKind::HumanLike.name(), "humanlike");
-    /// ```
-    pub fn name(self) -> &'static str {
-        match self {
-            PlannerKind::HumanLike => "humanlike",
-            PlannerKind::AStar => "astar",
-            PlannerKind::Greedy => "greedy",
-        }
-    }
-}
-
-impl FromStr for PlannerKind {
-    type Err = PlanError;
-    fn from_str(s: &str) -> Result<Self, PlanError> {
-        match s {
-            "humanlike" => Ok(PlannerKind::HumanLike),
-            "astar" => Ok(PlannerKind::AStar),
-            "greedy" => Ok(PlannerKind::Greedy),
-            other => Err(PlanError::Config(format!("planner must be humanlike, astar or greedy, got {other:?}"))),
-        }
-    }
-}
-
-/// How the human-like planner searches its tree.
-///
-/// ```
-/// use footplan_core::planner::SearchMode;
-/// assert_eq!("exhaustive".parse::<SearchMode>().unwrap(), SearchMode::Exhaustive);
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SearchMode {
-    /// Depth-first, pruning branches whose cost so far plus an admissible bound cannot beat
-    /// the best path found: the same best path as `Exhaustive`, far fewer nodes.
-    #[default]
-    BranchAndBound,
-    /// The chapter's plain exhaustive depth-first search (section 5.7): every alternative.
-    Exhaustive,
-}
-
-impl FromStr for SearchMode {
-    type Err = PlanError;
-    fn from_str(s: &str) -> Result<Self, PlanError> {
-        match s {
-            "bnb" | "branch-and-bound" => Ok(SearchMode::BranchAndBound),
-            "exhaustive" => Ok(SearchMode::Exhaustive),
-            other => Err(PlanError::Config(format!("search must be bnb or exhaustive, got {other:?}"))),
-        }
-    }
-}
-
-/// Planner options. `Default` gives the chapter's 27-line mesh and branch-and-bound search.
-///
-/// ```
-/// let o = footplan_core::planner::PlanOptions::default();
-/// assert_eq!(o.mesh_lines, 27);
-/// assert!(o.validate().is_ok());
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlanOptions {
-    /// Which planner runs.
-    pub planner: PlannerKind,
-    /// Collision-mesh lines across the feet (odd, ≥ 3; section 5.2).
-    pub mesh_lines: usize,
-    /// Tree search of the human-like planner.
-    pub search: SearchMode,
-    /// Stop after generating this many footsteps (tree nodes or search states).
-    pub max_nodes: Option<usize>,
-    /// Stop after this many milliseconds of planning.
-    pub timeout_ms: Option<f64>,
-    /// Extra distance kept from obstacles by soles and pivots, metres.
-    pub clearance: f64,
-    /// How close the final body centre must be to the goal, metres.
-    pub goal_tolerance: f64,
-    /// After the search, walk the best path again, heading straight for later waypoints in
-    /// clear view where that is cheaper (human-like look-ahead); off, the plan is the tree's
-    /// best path as the search found it.
-    pub shortcut: bool,
-    /// Keep only the cheapest of the alternatives that reach the same pivot (same corner,
-    /// side and target) anywhere in the tree — section 5.6 applied globally. Off, only
-    /// alternatives within one intermediate path are merged, as in the chapter.
-    pub merge_pivots: bool,
-}
-
-impl Default for PlanOptions {
-    fn default() -> Self {
-        Self {
-            planner: PlannerKind::HumanLike,
-            mesh_lines: 27,
-            search: SearchMode::BranchAndBound,
-            max_nodes: Some(5_000_000),
-            timeout_ms: None,
-            clearance: 0.03,
-            goal_tolerance: 0.02,
-            shortcut: true,
-            merge_pivots: true,
-        }
-    }
-}
-
-impl PlanOptions {
-    /// Checks ranges: odd mesh lines ≥ 3 (at most 1001), positive budgets, sane clearances.
-    ///
-    /// ```
-    /// let mut o = footplan_core::planner::PlanOptions::default();
-    /// o.mesh_lines = 4;
-    /// assert!(o.validate().unwrap_err().to_string().contains("mesh_lines"));
-    /// ```
-    pub fn validate(&self) -> Result<(), PlanError> {
-        if self.mesh_lines < 3 || self.mesh_lines.is_multiple_of(2) || self.mesh_lines > 1001 {
-            return Err(PlanError::Config(format!(
-                "mesh_lines must be an odd number from 3 to 1001, got {}",
-                self.mesh_lines
-            )));
-        }
-        if self.max_nodes == Some(0) {
-            return Err(PlanError::Config("max_nodes must be at least 1".into()));
-        }
-        if let Some(t) = self.timeout_ms
-            && !(t.is_finite() && t > 0.0)
-        {
-            return Err(PlanError::Config(format!("timeout_ms must be a positive number, got {t}")));
-        }
-        if !(self.clearance.is_finite() && (0.0..=0.5).contains(&self.clearance)) {
-            return Err(PlanError::Config(format!("clearance must be within [0, 0.5] m, got {}", self.clearance)));
-        }
-        if !(self.goal_tolerance.is_finite() && self.goal_tolerance > 0.0 && self.goal_tolerance <= 1.0) {
-            return Err(PlanError::Config(format!(
-                "goal_tolerance must be within (0, 1] m, got {}",
-                self.goal_tolerance
-            )));
-        }
-        Ok(())
-    }
-}
 
 /// Plans footsteps through `scene` for the robot described by any [`StepModel`].
 ///
@@ -205,8 +37,8 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     scene.validate_for(model.params())?;
     let plan = match opts.planner {
         PlannerKind::HumanLike => humanlike::plan(scene, model, opts),
-        PlannerKind::AStar => crate::baseline::plan(scene, model, opts, false),
-        PlannerKind::Greedy => crate::baseline::plan(scene, model, opts, true),
+        PlannerKind::AStar => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::AStar))?,
+        PlannerKind::Greedy => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::Greedy))?,
     };
     Ok(plan)
 }
@@ -223,4 +55,23 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
 /// ```
 pub fn plan(scene: &Scene, robot: &crate::robot::Robot, opts: &PlanOptions) -> crate::Result<Plan> {
     plan_with_model(scene, &RobotStepModel::new(robot)?, opts)
+}
+
+/// The A*'s options for a run through [`plan`]: the budget and margins of `opts`, the default
+/// footstep set and lattice (the human-like fields of `opts` do not apply to it).
+///
+/// ```
+/// use footplan_core::planner::{astar::AStarMode, astar_options, PlanOptions};
+/// let o = astar_options(&PlanOptions { clearance: 0.05, ..Default::default() }, AStarMode::Greedy);
+/// assert_eq!((o.clearance, o.mode), (0.05, AStarMode::Greedy));
+/// ```
+pub fn astar_options(opts: &PlanOptions, mode: astar::AStarMode) -> astar::AStarOptions {
+    astar::AStarOptions {
+        mode,
+        max_nodes: opts.max_nodes,
+        timeout_ms: opts.timeout_ms,
+        clearance: opts.clearance,
+        goal_tolerance: opts.goal_tolerance,
+        ..Default::default()
+    }
 }

@@ -1,4 +1,5 @@
 use super::*;
+use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
 use crate::planner::{PlanStatus, check_plan};
 use crate::scene::{Goal, Obstacle};
 
@@ -46,7 +47,7 @@ fn body_displacement_bound_covers_straight_walking() {
 fn open_floor_plan_passes_the_checker() {
     let p = params();
     let s = scene(Goal::new(1.2, 0.0, None), vec![]);
-    let plan = plan(&s, &p, &PlanOptions::default(), false);
+    let plan = plan(&s, &p, &AStarOptions::default()).expect("valid options");
     assert_eq!(plan.status, PlanStatus::Found);
     check_plan(&plan, &s, &p, 0.02).expect("invariants");
     // Straight ahead: ceil(1.2 / L) steps plus the closing one, all straight.
@@ -81,7 +82,7 @@ fn astar_matches_dijkstra() {
     ];
     let set = default_set(&p);
     for s in &scenes {
-        let o = PlanOptions::default();
+        let o = AStarOptions::default();
         let world = CollisionWorld::new(s, &p);
         let run = |h_scale: f64| {
             let budget = Budget::new(o.max_nodes, o.timeout_ms);

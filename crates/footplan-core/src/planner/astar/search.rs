@@ -1,26 +1,5 @@
-//! The section-2 baseline: a Kuffner/Chestnutt-style footstep planner. A fixed set of
-//! statically stable swing-foot placements relative to the stance foot is expanded by A*
-//! (or greedy best-first) search over a lattice of stance-foot states, every step lifted to
-//! the fixed swing height of its posture, checked against the same scene, robot and rules
-//! as the human-like planner ([`crate::collision::CollisionWorld`], [`StepModel`]).
-//!
-//! Search layout: nodes live in a `Vec` arena with parent indices; the open list is a
-//! `BinaryHeap` of `(f, g, index)` entries; a hashed table maps each discretised state
-//! (stance-foot x, y at [`POSITION_RESOLUTION`], heading in [`HEADING_BINS`] bins, which
-//! foot) to its best node. Poses are kept exact (never snapped), so every returned footstep
-//! is the pose that was checked. Expanding a node allocates nothing beyond the growth of the
-//! arena, the open list and the table.
-//!
-//! ```
-//! use footplan_core::baseline;
-//! use footplan_core::planner::{check_plan, PlanOptions};
-//! use footplan_core::scene::Scene;
-//! let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.0,"y":0.2},"obstacles":[]}"#).unwrap();
-//! let model = footplan_core::robot::WalkingParams::example();
-//! let plan = baseline::plan(&scene, &model, &PlanOptions::default(), false);
-//! assert!(plan.found && plan.planner == "astar");
-//! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
-//! ```
+//! The A* (or greedy best-first) search over the lattice of stance-foot states: the open list,
+//! the state table, expansion by the footstep set, the exact two-step end, the plan.
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
@@ -29,289 +8,26 @@ use std::hash::{BuildHasherDefault, Hasher};
 use nalgebra::Point2;
 
 use crate::collision::CollisionWorld;
-use crate::footstep::{EPS, PassOver, StepRules, SwingPosture, check_footstep};
-pub use crate::footstep::{EXTENDED_FORWARD, step_kind};
+use crate::footstep::{
+    EPS, Footstep, PassOver, Plan, PlanStats, Stance, StepKind, StepModel, StepRules, SwingPosture, check_footstep,
+    step_kind,
+};
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
-use crate::planner::{Footstep, Plan, PlanOptions, PlanStats, Stance, StepKind, StepModel};
+use crate::planner::astar::set::mirror;
+use crate::planner::astar::{AStarOptions, FootstepSet};
 use crate::robot::WalkingParams;
 use crate::scene::Scene;
 use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
 
-/// Edge of a lattice cell for the stance foot's position, metres.
-///
-/// ```
-/// assert_eq!(footplan_core::baseline::POSITION_RESOLUTION, 0.01);
-/// ```
-pub const POSITION_RESOLUTION: f64 = 0.01;
-
-/// Number of heading bins of the lattice (over a full turn).
-///
-/// ```
-/// assert_eq!(footplan_core::baseline::HEADING_BINS, 64);
-/// ```
-pub const HEADING_BINS: u32 = 64;
-
-/// Size of the default footstep set.
-///
-/// ```
-/// assert_eq!(footplan_core::baseline::DEFAULT_SET_SIZE, 15);
-/// ```
-pub const DEFAULT_SET_SIZE: usize = 15;
-
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
 
-/// A fixed set of swing-foot placements, each expressed in the frame of a **left** stance
-/// foot (the right foot swings, so `y <= -stance_width`); the placements for a right stance
-/// foot are the mirror images `(x, -y, -theta)`.
-///
-/// ```
-/// use footplan_core::baseline::FootstepSet;
-/// use footplan_core::geometry::{Foot, Pose2};
-/// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.16, 0.2)]);
-/// assert_eq!(set.len(), 1);
-/// let r = set.placement(Foot::Right, 0).unwrap();
-/// assert!((r.y - 0.16).abs() < 1e-12 && (r.theta + 0.2).abs() < 1e-12);
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-pub struct FootstepSet {
-    placements: Vec<Pose2>,
-}
-
-impl FootstepSet {
-    /// A set from placements relative to a left stance foot. Placements the model does not
-    /// accept are skipped when planning (see [`plan_with_set`]).
-    ///
-    /// ```
-    /// use footplan_core::baseline::FootstepSet;
-    /// assert!(FootstepSet::new(vec![]).is_empty());
-    /// ```
-    pub fn new(placements: Vec<Pose2>) -> Self {
-        Self { placements }
-    }
-
-    /// The placements relative to a left stance foot.
-    ///
-    /// ```
-    /// use footplan_core::baseline::default_set;
-    /// let p = footplan_core::robot::WalkingParams::example();
-    /// assert!(default_set(&p).placements().iter().all(|q| q.y <= -p.stance_width + 1e-9));
-    /// ```
-    pub fn placements(&self) -> &[Pose2] {
-        &self.placements
-    }
-
-    /// Number of placements.
-    ///
-    /// ```
-    /// let p = footplan_core::robot::WalkingParams::example();
-    /// assert_eq!(footplan_core::baseline::default_set(&p).len(), 15);
-    /// ```
-    pub fn len(&self) -> usize {
-        self.placements.len()
-    }
-
-    /// True when the set has no placement.
-    ///
-    /// ```
-    /// assert!(!footplan_core::baseline::default_set(&footplan_core::robot::WalkingParams::example()).is_empty());
-    /// ```
-    pub fn is_empty(&self) -> bool {
-        self.placements.is_empty()
-    }
-
-    /// Placement `i` for the given stance (support) foot, in that foot's frame; `None` when
-    /// `i` is out of range.
-    ///
-    /// ```
-    /// use footplan_core::baseline::FootstepSet;
-    /// use footplan_core::geometry::{Foot, Pose2};
-    /// let set = FootstepSet::new(vec![Pose2::new(0.1, -0.2, -0.3)]);
-    /// assert_eq!(set.placement(Foot::Left, 0), Some(Pose2::new(0.1, -0.2, -0.3)));
-    /// assert_eq!(set.placement(Foot::Right, 0), Some(Pose2::new(0.1, 0.2, 0.3)));
-    /// assert_eq!(set.placement(Foot::Right, 1), None);
-    /// ```
-    pub fn placement(&self, support: Foot, i: usize) -> Option<Pose2> {
-        self.placements.get(i).map(|p| mirror(p, support))
-    }
-
-    /// Every placement for the given stance foot, in that foot's frame.
-    ///
-    /// ```
-    /// use footplan_core::baseline::default_set;
-    /// use footplan_core::geometry::Foot;
-    /// let p = footplan_core::robot::WalkingParams::example();
-    /// assert!(default_set(&p).placements_for(Foot::Right).all(|q| q.y >= p.stance_width - 1e-9));
-    /// ```
-    pub fn placements_for(&self, support: Foot) -> impl Iterator<Item = Pose2> + '_ {
-        self.placements.iter().map(move |p| mirror(p, support))
-    }
-}
-
-/// A left-support placement as seen from `support`.
-fn mirror(p: &Pose2, support: Foot) -> Pose2 {
-    match support {
-        Foot::Left => *p,
-        Foot::Right => Pose2::new(p.x, -p.y, -p.theta),
-    }
-}
-
-/// The default 15 placements, drawn from the robot's normal usable stepping area (left stance
-/// foot, right foot swinging; `L = max_step_length`, `s = lateral_range`,
-/// `m = max_twist`, `w = stance_width`; negative twist turns the right foot outward):
-///
-/// - 1: the high step `(R, -w, 0)`, `R = enhanced_reach`, usable only as an enhanced step over
-///   a type-1 obstacle (the fixed high-stepping posture of section 2), when the enhanced area
-///   accepts it — else the forward step `(L/4, -w, 0)`;
-/// - 2–4: forward `L/2, 3L/4, L` beside the stance line `(x, -w, 0)`;
-/// - 5: the short back step `(-L/4, -w, 0)` if the model accepts it, otherwise (the usable
-///   area of the chapter excludes backward steps) the closing step beside the stance foot
-///   `(0, -w, 0)`;
-/// - 6–7: outward side steps `(0, -w - s/2, 0)`, `(0, -w - s, 0)`;
-/// - 8: forward-outward diagonal `(L/2, -w - s/2, 0)`;
-/// - 9–12: turns in place `(0, -w, ∓m/2)`, `(0, -w, ∓m)` (outward, then inward);
-/// - 13–15: turns while stepping `(L/2, -w, -m/2)`, `(L/2, -w, +m/2)`, `(L/2, -w, -m)`.
-///
-/// A candidate rejected by `model.is_usable_step(false, ..)` for either stance foot (or whose
-/// sole would overlap the stance sole) is shrunk towards the side-by-side placement (factors
-/// 0.75, 0.5, 0.25 on the forward, outward and twist parts) until accepted; a candidate no
-/// shrinking rescues, or that duplicates an earlier one, is left out, so the set may have
-/// fewer than 15 placements for a very restricted robot.
-///
-/// Every other set step stays in the normal area, which cannot carry a sole over anything
-/// when `max_step_length` is below the sole length (Saika-3): the high step is what lets the
-/// baseline step over what the human-like planner steps over.
-///
-/// ```
-/// use footplan_core::baseline::default_set;
-/// use footplan_core::geometry::Foot;
-/// use footplan_core::planner::StepModel;
-/// let p = footplan_core::robot::WalkingParams::example();
-/// let set = default_set(&p);
-/// for f in [Foot::Left, Foot::Right] {
-///     assert!(set.placements_for(f).all(|q| p.is_usable_step(false, f, &q) || p.is_usable_step(true, f, &q)));
-/// }
-/// ```
-pub fn default_set(model: &dyn StepModel) -> FootstepSet {
-    let p = model.params();
-    let (l, s, m, w) = (p.max_step_length, p.lateral_range, p.max_twist, p.stance_width);
-    let back = Pose2::new(-l / 4.0, -w, 0.0);
-    let back_slot = if accepts(model, &back) { back } else { Pose2::new(0.0, -w, 0.0) };
-    // The high step (the chapter's fixed high-stepping posture): the only way this set can
-    // carry a foot over an obstacle, so it is usable only as an enhanced crossing step.
-    let high = [1.0, 0.98, 0.95, 0.9]
-        .iter()
-        .map(|k| Pose2::new(p.enhanced_reach * k, -w, 0.0))
-        .find(|q| accepts_high(model, q));
-    let candidates = [
-        Pose2::new(l / 4.0, -w, 0.0),
-        Pose2::new(l / 2.0, -w, 0.0),
-        Pose2::new(3.0 * l / 4.0, -w, 0.0),
-        Pose2::new(l, -w, 0.0),
-        back_slot,
-        Pose2::new(0.0, -w - s / 2.0, 0.0),
-        Pose2::new(0.0, -w - s, 0.0),
-        Pose2::new(l / 2.0, -w - s / 2.0, 0.0),
-        Pose2::new(0.0, -w, -m / 2.0),
-        Pose2::new(0.0, -w, -m),
-        Pose2::new(0.0, -w, m / 2.0),
-        Pose2::new(0.0, -w, m),
-        Pose2::new(l / 2.0, -w, -m / 2.0),
-        Pose2::new(l / 2.0, -w, m / 2.0),
-        Pose2::new(l / 2.0, -w, -m),
-    ];
-    let mut out: Vec<Pose2> = Vec::with_capacity(candidates.len());
-    out.extend(high);
-    // With the high step in, the shortest forward step makes way to keep the set at 15.
-    let skip = usize::from(high.is_some());
-    for c in candidates.into_iter().skip(skip) {
-        for k in [1.0, 0.75, 0.5, 0.25] {
-            let q = Pose2::new(c.x * k, -w + (c.y + w) * k, c.theta * k);
-            if accepts(model, &q) {
-                if !out
-                    .iter()
-                    .any(|o| (o.x - q.x).abs() < EPS && (o.y - q.y).abs() < EPS && (o.theta - q.theta).abs() < EPS)
-                {
-                    out.push(q);
-                }
-                break;
-            }
-        }
-    }
-    FootstepSet::new(out)
-}
-
-/// A left-support placement usable from both stance feet in the enhanced posture only.
-fn accepts_high(model: &dyn StepModel, q: &Pose2) -> bool {
-    q.is_finite()
-        && [Foot::Left, Foot::Right].iter().all(|&f| {
-            let m = mirror(q, f);
-            model.is_usable_step(true, f, &m) && !model.is_usable_step(false, f, &m)
-        })
-}
-
-/// A left-support placement usable from both stance feet (mirrored) and clear of the stance
-/// sole.
-fn accepts(model: &dyn StepModel, q: &Pose2) -> bool {
-    let p = model.params();
-    let origin = sole_corners(&Pose2::default(), p.foot_length, p.foot_width);
-    q.is_finite()
-        && !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, 0.0)
-        && [Foot::Left, Foot::Right].iter().all(|&f| model.is_usable_step(false, f, &mirror(q, f)))
-}
-
-/// Runs the baseline with the [`default_set`]: A* when `greedy` is false (planner name
-/// `"astar"`), greedy best-first otherwise (`"greedy"`). `opts` is assumed validated
-/// ([`PlanOptions::validate`]); `opts.max_nodes` bounds the states generated and
-/// `opts.timeout_ms` the wall-clock time. A* returns a plan only when it reached the goal.
-///
-/// Statistics: `nodes` counts every state generated (the two roots, one per stance foot, each
-/// accepted step, each complete closing), `expanded` the states taken off the open list,
-/// `paths` is 1 for a found plan; there is no collision mesh (`mesh_lines` 0). `Plan::paths`
-/// holds the one path's body-centre waypoints.
-///
-/// The end is exact: from every expanded stance near the goal the planner tries the two
-/// steps into the goal's parallel stance (swing foot to its place, stance foot beside it,
-/// facing the goal heading if one is given, else keeping the stance foot's heading), checked
-/// like every other step; A* stops when such a complete plan is the cheapest open entry.
-///
-/// ```
-/// use footplan_core::{baseline, planner::{PlanOptions, PlanStatus}, scene::Scene};
-/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.5,"y":0},"obstacles":[]}"#).unwrap();
-/// let model = footplan_core::robot::WalkingParams::example();
-/// let a = baseline::plan(&scene, &model, &PlanOptions::default(), false);
-/// let g = baseline::plan(&scene, &model, &PlanOptions::default(), true);
-/// assert_eq!(a.status, PlanStatus::Found);
-/// assert!(g.found && a.cost <= g.cost);
-/// ```
-pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, greedy: bool) -> Plan {
-    plan_with_set(scene, model, opts, greedy, &default_set(model))
-}
-
-/// Runs the baseline with a caller-chosen footstep set. Placements the model rejects for a
-/// stance foot, or whose sole overlaps the stance sole, are skipped for that foot.
-///
-/// ```
-/// use footplan_core::baseline::{plan_with_set, FootstepSet};
-/// use footplan_core::geometry::Pose2;
-/// use footplan_core::planner::PlanOptions;
-/// use footplan_core::scene::Scene;
-/// let p = footplan_core::robot::WalkingParams::example();
-/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.0,"y":0},"obstacles":[]}"#).unwrap();
-/// let set = FootstepSet::new(vec![Pose2::new(p.max_step_length, -p.stance_width, 0.0)]);
-/// let plan = plan_with_set(&scene, &p, &PlanOptions::default(), false, &set);
-/// assert!(plan.found);
-/// ```
-pub fn plan_with_set(
-    scene: &Scene,
-    model: &dyn StepModel,
-    opts: &PlanOptions,
-    greedy: bool,
-    set: &FootstepSet,
-) -> Plan {
+/// Runs the search with `set` and returns the plan (`opts` validated).
+pub(super) fn run(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions, set: &FootstepSet) -> Plan {
     let budget = Budget::new(opts.max_nodes, opts.timeout_ms);
     let p = *model.params();
     let world = CollisionWorld::new(scene, &p);
+    let greedy = opts.mode == super::AStarMode::Greedy;
     let mut search = Search::new(scene, model, opts, greedy, set, &world, budget);
     search.run();
     search.finish(scene)
@@ -409,7 +125,7 @@ struct Search<'a> {
     world: &'a CollisionWorld,
     model: &'a dyn StepModel,
     p: WalkingParams,
-    opts: &'a PlanOptions,
+    opts: &'a AStarOptions,
     greedy: bool,
     goal: Point2<f64>,
     goal_theta: Option<f64>,
@@ -441,7 +157,7 @@ impl<'a> Search<'a> {
     fn new(
         scene: &Scene,
         model: &'a dyn StepModel,
-        opts: &'a PlanOptions,
+        opts: &'a AStarOptions,
         greedy: bool,
         set: &FootstepSet,
         world: &'a CollisionWorld,
@@ -535,9 +251,9 @@ impl<'a> Search<'a> {
             return None;
         }
         // Inside the region (< 1e6 m + margin from the origin) the indices fit in 28 bits.
-        let ix = ((pose.x - self.lo.x) / POSITION_RESOLUTION).round() as u64 & 0x0fff_ffff;
-        let iy = ((pose.y - self.lo.y) / POSITION_RESOLUTION).round() as u64 & 0x0fff_ffff;
-        let bins = f64::from(HEADING_BINS);
+        let ix = ((pose.x - self.lo.x) / self.opts.position_resolution).round() as u64 & 0x0fff_ffff;
+        let iy = ((pose.y - self.lo.y) / self.opts.position_resolution).round() as u64 & 0x0fff_ffff;
+        let bins = f64::from(self.opts.heading_bins);
         let ih = ((wrap_angle(pose.theta) / std::f64::consts::TAU * bins).round().rem_euclid(bins)) as u64;
         Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
     }
@@ -810,7 +526,7 @@ impl<'a> Search<'a> {
                 }
             }
             let cost = self.nodes[sol].g;
-            plan.paths_mut().push(crate::planner::AlternativePath { cost, best: true, waypoints });
+            plan.paths_mut().push(crate::footstep::AlternativePath { cost, best: true, waypoints });
         }
         let stats = PlanStats {
             nodes: self.nodes.len(),
@@ -848,4 +564,5 @@ fn max_displacement(moves: &[Vec<(Pose2, bool)>; 2], w: f64) -> (f64, f64) {
 }
 
 #[cfg(test)]
+#[path = "tests.rs"]
 mod tests;
