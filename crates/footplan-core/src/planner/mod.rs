@@ -6,7 +6,6 @@
 pub mod astar;
 mod humanlike;
 mod options;
-mod steps;
 
 pub use options::{PlanError, PlanOptions, PlannerKind, SearchMode};
 

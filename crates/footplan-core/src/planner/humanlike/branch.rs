@@ -1,0 +1,363 @@
+//! Branching at an obstacle (sections 3.1, 5.3, 5.4): dodge it right and left through pivots round
+//! its corners, approach the goal from another side, or step over it.
+
+use super::*;
+
+/// Where the line from `from` touches the circle of radius `rho` around `v`, passing it on the
+/// right (`sign` = -1) or left (+1). From inside the circle: `v` pushed out by `rho`
+/// perpendicular to `dir`.
+pub(super) fn tangent_point(
+    from: &Point2<f64>,
+    v: &Point2<f64>,
+    rho: f64,
+    sign: f64,
+    dir: &Vector2<f64>,
+) -> Point2<f64> {
+    let d = v - from;
+    let dist = d.norm();
+    if dist <= rho * 1.0001 {
+        let u = if dir.norm() > 1e-12 { dir.normalize() } else { Vector2::new(1.0, 0.0) };
+        return v + Vector2::new(-u.y, u.x) * (sign * rho);
+    }
+    let a = sign * (rho / dist).asin();
+    let (sa, ca) = a.sin_cos();
+    let u = d / dist;
+    let dir = Vector2::new(ca * u.x - sa * u.y, sa * u.x + ca * u.y);
+    from + dir * (dist * dist - rho * rho).sqrt()
+}
+
+/// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
+/// segment is inside).
+pub(super) fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut best = distance_to_outline(a, c).min(distance_to_outline(b, c));
+    for i in 0..4 {
+        let p = c[i];
+        let q = c[(i + 1) % 4];
+        let d1 = cross(&(b - a), &(p - a));
+        let d2 = cross(&(b - a), &(q - a));
+        let d3 = cross(&(q - p), &(a - p));
+        let d4 = cross(&(q - p), &(b - p));
+        if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+            return 0.0;
+        }
+        for (pt, s0, s1) in [(p, a, b), (q, a, b)] {
+            let ab = s1 - s0;
+            let len2 = ab.norm_squared();
+            let t = if len2 > 0.0 { ((pt - s0).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            best = best.min((pt - (s0 + ab * t)).norm());
+        }
+    }
+    best
+}
+
+/// Distance from `q` to a quadrilateral outline (0 inside).
+pub(super) fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut inside = false;
+    let mut best = f64::INFINITY;
+    for i in 0..4 {
+        let a = c[i];
+        let b = c[(i + 1) % 4];
+        let ab = b - a;
+        let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        best = best.min((q - (a + ab * t)).norm());
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    if inside { 0.0 } else { best }
+}
+
+/// Identity of a pivot for merging converging alternatives: which corner of which obstacle,
+/// rounded on which side, on the way to which target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(super) struct PivotKey {
+    obstacle: u32,
+    /// 0 right, 1 left, plus 2 for the roomy berth; 4 for an approach to the goal.
+    side: u8,
+    /// Index along the pivot chain (the heading index for a goal approach).
+    corner: u8,
+    target: u64,
+}
+
+impl PivotKey {
+    /// A well-mixed identity for use as the target id of legs heading to this pivot.
+    pub(super) fn id(&self) -> u64 {
+        let mut h = 0x9E37_79B9_7F4A_7C15u64;
+        for v in [self.obstacle as u64, self.side as u64, self.corner as u64, self.target] {
+            h = crate::footstep::mix64(h ^ v);
+        }
+        h
+    }
+}
+
+/// The pivots of one way round an obstacle, in order.
+pub(super) type PivotChain = [Point2<f64>; 4];
+
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Side {
+    Right,
+    Left,
+}
+
+impl Search<'_> {
+    /// Branches on a hindering obstacle: right, left, over (section 3.1, 5.3, 5.4).
+    pub(super) fn overcome(
+        &mut self,
+        from: NodeId,
+        o: usize,
+        target: Target,
+        hist: Option<NodeId>,
+        bound: Bound,
+        depth: u32,
+    ) {
+        if self.hist_contains(hist, o) {
+            // Section 5.4: meeting an obstacle twice is a local loop or deadlock.
+            return;
+        }
+        let h = self.push_hist(hist, o);
+        let here = self.nodes[from].stance.body();
+        // Each side has a tight berth (`d` at its smallest) and, where that is degenerate, a
+        // roomy one (grown until there is room to turn); the roomy reuses what it shares.
+        let sides = [Side::Right, Side::Left].map(|side| {
+            let tight = self.pivots(&here, o, side, &target.point, false);
+            // A tight pivot less than a step from where the robot stands dodges nothing: the
+            // robot would turn on the spot beside the obstacle.
+            let degenerate = self.roomy_everywhere
+                || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
+            let roomy = if degenerate {
+                self.pivots(&here, o, side, &target.point, true).filter(|r| tight.is_none_or(|t| t.0 != r.0))
+            } else {
+                None
+            };
+            (side, [tight, roomy])
+        });
+        // The side whose way round is shorter goes first, so a good path bounds the search
+        // early (ties keep the chapter's order: right, left, then over).
+        let way = |c: &Option<([Point2<f64>; 4], usize)>| {
+            c.map_or(f64::INFINITY, |(chain, _)| (chain[0] - here.position()).norm() + (target.point - chain[0]).norm())
+        };
+        let order = if way(&sides[1].1[0]) < way(&sides[0].1[0]) { [1, 0] } else { [0, 1] };
+        for (side, variants) in order.map(|i| sides[i]) {
+            // Arrivals of the first variant at each pivot of its chain.
+            let mut shared: Option<(PivotChain, [Option<NodeId>; 4])> = None;
+            for (roomy, pivots) in variants.into_iter().enumerate() {
+                let Some((chain, m)) = pivots else { continue };
+                let key = |i: usize| PivotKey {
+                    obstacle: o as u32,
+                    side: side as u8 | ((roomy as u8) << 1),
+                    corner: i as u8,
+                    target: target.id,
+                };
+                let mut arrivals = [None; 4];
+                // True while every pivot so far is the first variant's, reached by its search.
+                let mut same = shared.is_some();
+                let step =
+                    |s: &mut Self, from: NodeId, hist: Option<NodeId>, j: usize, same: &mut bool| -> Option<NodeId> {
+                        if *same
+                            && let Some((c, arr)) = shared
+                            && c[j] == chain[j]
+                            && let Some(a) = arr[j]
+                        {
+                            return Some(a);
+                        }
+                        *same = false;
+                        s.reach_best(from, chain[j], &target, hist, depth, key(j))
+                    };
+                let Some(mut a) = step(self, from, h, 0, &mut same) else { continue };
+                arrivals[0] = Some(a);
+                let mut next = 1;
+                loop {
+                    let a_hist = self.nodes[a].hist;
+                    let a_stance = self.nodes[a].stance;
+                    let verdict = self.evaluate(&a_stance, target);
+                    if verdict == Verdict::Blocked(o) && next < m {
+                        // Still in the way: round its next corner on this side first.
+                        let Some(b) = step(self, a, a_hist, next, &mut same) else { break };
+                        a = b;
+                        arrivals[next] = Some(a);
+                        next += 1;
+                        continue;
+                    }
+                    // What follows the first variant's own pivots was explored with it.
+                    if !same {
+                        self.handle(a, target, a_hist, bound, depth + 1, verdict);
+                    }
+                    break;
+                }
+                if shared.is_none() {
+                    shared = Some((chain, arrivals));
+                }
+            }
+        }
+        if target.is_goal {
+            self.approach_goal(from, o, &target, h, bound, depth);
+        }
+        if let Some(c) = self.step_over(from, o, &target, h) {
+            let c_hist = self.nodes[c].hist;
+            self.reach(c, target, c_hist, bound, depth + 1);
+        }
+    }
+
+    /// An obstacle beside the goal may block the stance there for the heading the robot
+    /// arrives with, but not for others: a person would then come in from another side. When
+    /// the goal has no heading of its own and `o` is within reach of its stance, the goal is
+    /// also approached along the clear headings nearest the current bearing on either side,
+    /// through a point two steps short of it.
+    pub(super) fn approach_goal(
+        &mut self,
+        from: NodeId,
+        o: usize,
+        target: &Target,
+        hist: Option<NodeId>,
+        bound: Bound,
+        depth: u32,
+    ) {
+        // The headings the scene's validation tries for a goal without one.
+        const HEADINGS: usize = crate::scene::GOAL_HEADINGS;
+        let p = self.p;
+        if self.goal_theta.is_some()
+            || distance_to_outline(&self.goal, &self.world.obstacles()[o].corners)
+                > p.arm_half_diagonal() + p.foot_length + self.opts.clearance
+        {
+            return;
+        }
+        let here = self.nodes[from].stance.body();
+        let bearing = bearing(&here.position(), &self.goal);
+        // The clear heading nearest the bearing turning left, and turning right.
+        let mut nearest: [Option<(f64, usize)>; 2] = [None, None];
+        for k in 0..HEADINGS {
+            let psi = k as f64 * std::f64::consts::TAU / HEADINGS as f64;
+            let st = Stance::from_body(&Pose2::new(self.goal.x, self.goal.y, psi), p.stance_width);
+            if self.world.sole_overlap(&st.left).is_some()
+                || self.world.sole_overlap(&st.right).is_some()
+                || self.world.arms_overlap(&st.left, &st.right).is_some()
+            {
+                continue;
+            }
+            let d = wrap_angle(psi - bearing);
+            let slot = &mut nearest[usize::from(d < 0.0)];
+            if slot.is_none_or(|(best, _)| d.abs() < best) {
+                *slot = Some((d.abs(), k));
+            }
+        }
+        for (k, (_, idx)) in nearest.into_iter().flatten().enumerate() {
+            if k == 1 && nearest[0].is_some_and(|(_, i)| i == idx) {
+                continue;
+            }
+            let psi = idx as f64 * std::f64::consts::TAU / HEADINGS as f64;
+            let point = self.goal - Vector2::new(psi.cos(), psi.sin()) * (2.0 * p.max_step_length);
+            let key = PivotKey { obstacle: o as u32, side: 4, corner: idx as u8, target: target.id };
+            let Some(a) = self.reach_best(from, point, target, hist, depth, key) else { continue };
+            let a_hist = self.nodes[a].hist;
+            let a_stance = self.nodes[a].stance;
+            let verdict = self.evaluate(&a_stance, *target);
+            self.handle(a, *target, a_hist, bound, depth + 1, verdict);
+        }
+    }
+
+    /// Convex hull of an obstacle (drops a reflex corner), counter-clockwise.
+    pub(super) fn hull(&self, o: usize) -> ([Point2<f64>; 4], usize) {
+        let c = self.world.obstacles()[o].corners;
+        let mut out = [Point2::origin(); 4];
+        let mut n = 0;
+        for i in 0..4 {
+            let prev = c[(i + 3) % 4];
+            let next = c[(i + 1) % 4];
+            if cross(&(c[i] - prev), &(next - c[i])) > 0.0 {
+                out[n] = c[i];
+                n += 1;
+            }
+        }
+        (out, n)
+    }
+
+    /// Pivot points for dodging obstacle `o` on `side` (section 5.3, Fig. 8): the first near
+    /// the corner that is extreme on that side as seen from `here`, the next near its
+    /// neighbour on the far side, and so on around the obstacle. Each lies where the line from
+    /// the previous point touches a circle of radius `d` around its corner — `d` out along the
+    /// extended side, as in Fig. 8 — so the gallery leading to it clears the corner. `d` is
+    /// half the diagonal of the double-support polygon (the arms' for type 3) plus the
+    /// clearance, grown where the spot leaves no room to turn or the way there grazes the
+    /// obstacle.
+    pub(super) fn pivots(
+        &self,
+        here: &Pose2,
+        o: usize,
+        side: Side,
+        target: &Point2<f64>,
+        roomy: bool,
+    ) -> Option<([Point2<f64>; 4], usize)> {
+        let (hull, n) = self.hull(o);
+        if n < 3 {
+            return None;
+        }
+        let c = here.position();
+        let to = target - c;
+        let e = if to.norm() > 1e-9 { to.normalize() } else { here.forward() };
+        let angle = |v: &Point2<f64>| {
+            let d = v - c;
+            cross(&e, &d).atan2(e.dot(&d))
+        };
+        let mut k = 0;
+        for i in 1..n {
+            let better = match side {
+                Side::Right => angle(&hull[i]) < angle(&hull[k]),
+                Side::Left => angle(&hull[i]) > angle(&hull[k]),
+            };
+            if better {
+                k = i;
+            }
+        }
+        let along = |i: usize| (hull[i] - c).dot(&e);
+        let step = if along((k + 1) % n) >= along((k + n - 1) % n) { 1 } else { n - 1 };
+        let tall = self.world.obstacle_type(o) == ObstacleType::Tall;
+        let d0 = if tall { self.p.arm_half_diagonal() } else { self.p.support_half_diagonal() } + self.opts.clearance;
+        let half_width = if tall { self.p.arm_span / 2.0 } else { (self.p.stance_width + self.p.foot_width) / 2.0 };
+        let sign = match side {
+            Side::Right => -1.0,
+            Side::Left => 1.0,
+        };
+        let obstacle = &self.world.obstacles()[o].corners;
+        let mut chain = [Point2::origin(); 4];
+        let mut from = c;
+        let mut dir = hull[k] - c;
+        for (j, slot) in chain.iter_mut().enumerate().take(n - 1) {
+            let v = hull[(k + j * step) % n];
+            if j > 0 {
+                dir = v - hull[(k + (j - 1) * step) % n];
+            }
+            let mut rho = d0;
+            let mut chosen = None;
+            while rho <= if roomy { 3.0 } else { 1.0 } * d0 {
+                let q = tangent_point(&from, &v, rho, sign, &dir);
+                chosen.get_or_insert(q);
+                if self.room_to_turn(&q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
+                    chosen = Some(q);
+                    break;
+                }
+                rho += 0.02;
+            }
+            *slot = chosen.unwrap_or(v);
+            from = *slot;
+        }
+        Some((chain, n - 1))
+    }
+
+    /// True when a robot standing at `q` can turn on the spot: no obstacle within the feet's
+    /// turning radius, no type-3 obstacle within the arms'.
+    pub(super) fn room_to_turn(&self, q: &Point2<f64>) -> bool {
+        let feet = self.p.support_half_diagonal() + self.opts.clearance;
+        let arms = self.p.arm_half_diagonal() + self.opts.clearance;
+        let reach = feet.max(arms);
+        let lo = Point2::new(q.x - reach, q.y - reach);
+        let hi = Point2::new(q.x + reach, q.y + reach);
+        let mut clear = true;
+        self.world.for_each_in_box(&lo, &hi, |i| {
+            let limit = if self.world.obstacle_type(i) == ObstacleType::Tall { arms } else { feet };
+            if clear && distance_to_outline(q, &self.world.obstacles()[i].corners) < limit {
+                clear = false;
+            }
+        });
+        clear
+    }
+}

@@ -1,0 +1,343 @@
+//! Legs and turn techniques (section 4.2, Table 1): build the leg to a target with the cheapest
+//! turning technique that works, and find what hinders it: the mesh's hit or a footstep that breaks
+//! the kernel's legality rule.
+
+use super::*;
+
+/// Ways to face a new target, cheapest first (Table 1): extended (on-walk) turning, turning
+/// about the foot on the side of the turn, about the other foot, and turning in place.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Turn {
+    /// No turn: side-step toward a target slightly off the heading.
+    Drift,
+    Extended,
+    Pivot(bool),
+    InPlace,
+}
+
+pub(super) const TURNS: [Turn; 5] = [Turn::Drift, Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
+
+pub(super) fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
+    let d = to - from;
+    d.y.atan2(d.x)
+}
+
+/// The line of motion through the stance's body along its heading, its origin at the point
+/// nearest `target`.
+pub(super) fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
+    let b = st.body();
+    let e = b.forward();
+    let origin = b.position() + e * (target - b.position()).dot(&e);
+    Line::new(origin, b.theta)
+}
+
+/// Identity of a leg for the memo: the exact start stance and target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(super) struct LegKey([u64; 8], bool);
+
+impl LegKey {
+    fn new(st: &Stance, target: &Target) -> Self {
+        let v = [
+            st.left.x,
+            st.left.y,
+            st.left.theta,
+            st.right.x,
+            st.right.y,
+            st.right.theta,
+            target.point.x,
+            target.point.y,
+        ];
+        LegKey(v.map(f64::to_bits), target.is_goal)
+    }
+}
+
+/// A generated leg: where its gallery starts, how many of its steps turn, the mesh's hit.
+pub(super) struct Leg {
+    from: Pose2,
+    turned: usize,
+    hit: Option<crate::collision::MeshHit>,
+}
+
+impl Search<'_> {
+    /// Builds the leg from `stance` to `target` into `scratch` and checks it. Turning
+    /// techniques are tried cheapest first; one whose turn itself collides gives way to the
+    /// next, since branching around an obstacle the robot merely turns into is pointless.
+    pub(super) fn evaluate(&mut self, stance: &Stance, target: Target) -> Verdict {
+        self.legs += 1;
+        // Branches meet the same leg again (both berths of a corner, the shortcut pass
+        // re-walking the tree's legs): a leg depends only on where it starts and ends.
+        let key = LegKey::new(stance, &target);
+        if let Some(&(verdict, lo, hi)) = self.leg_memo.get(&key) {
+            // Reused footsteps still count against the node budget: they enter the tree.
+            self.generated += (hi - lo) as usize;
+            self.scratch.clear();
+            self.scratch.extend_from_slice(&self.memo_steps[lo as usize..hi as usize]);
+            return verdict;
+        }
+        let verdict = self.evaluate_fresh(stance, target);
+        let lo = self.memo_steps.len() as u32;
+        if verdict == Verdict::Clear {
+            self.memo_steps.extend_from_slice(&self.scratch);
+        }
+        self.leg_memo.insert(key, (verdict, lo, self.memo_steps.len() as u32));
+        verdict
+    }
+
+    pub(super) fn evaluate_fresh(&mut self, stance: &Stance, target: Target) -> Verdict {
+        let mut turn_blocked = None;
+        for turn in TURNS {
+            self.scratch.clear();
+            let Ok(leg) = self.build_leg(stance, target, turn) else { continue };
+            self.generated += self.scratch.len();
+            let (verdict, at) = self.first_hindrance(stance, &leg);
+            // Side-stepping is taken only when it clears the way: where it is blocked, the
+            // hindrance is judged on the leg the robot would walk after turning.
+            if turn == Turn::Drift && verdict != Verdict::Clear {
+                continue;
+            }
+            if verdict != Verdict::Clear && at < leg.turned {
+                turn_blocked.get_or_insert(verdict);
+                continue;
+            }
+            return verdict;
+        }
+        self.scratch.clear();
+        turn_blocked.unwrap_or(Verdict::Infeasible)
+    }
+
+    /// Turns toward `target` with the given technique, pushing the turning steps into
+    /// `scratch`. Returns the line of motion, built from the stance after the turn so that both
+    /// feet lie exactly on it, and the foot that should step first.
+    pub(super) fn turn_towards(
+        &mut self,
+        st: &mut Stance,
+        target: &Point2<f64>,
+        turn: Turn,
+    ) -> Result<(Line, Foot), LegFail> {
+        let p = self.p;
+        let r = p.turning_radius();
+        let (first, heading) = steps::choose_turn(st, target, &p, self.opts.goal_tolerance)?;
+        let Some(first) = first else {
+            // Already facing the target: one way only.
+            if turn != Turn::Extended {
+                return Err(LegFail::NotApplicable);
+            }
+            return Ok((line_through(st, target), Foot::Left));
+        };
+        match turn {
+            Turn::Drift => Err(LegFail::NotApplicable),
+            Turn::Extended => {
+                let delta = wrap_angle(heading - st.foot(first).theta);
+                let line = Line::new(*target, heading);
+                let u0 = line.u(&st.foot(first));
+                let s_e = p.extended_step_length.min(-u0);
+                if delta.signum() != first.side() || s_e < 0.5 * p.extended_step_length {
+                    return Err(LegFail::NotApplicable);
+                }
+                // Up to two twists: two on-walk steps, each foot twisting half the turn. The
+                // second lands beside-ahead of the first, on a line through the target (the
+                // tangent from where it lands); the next straight step brings the first onto it.
+                if delta.abs() > p.max_twist && delta.abs() <= 2.0 * p.max_twist {
+                    let f = st.foot(first);
+                    let mid = wrap_angle(f.theta + delta / 2.0);
+                    let lead = Pose2::new(f.x + s_e * mid.cos(), f.y + s_e * mid.sin(), mid);
+                    let beside = lead.compose(&Pose2::new(s_e, first.other().side() * p.stance_width, 0.0));
+                    let other = st.foot(first.other());
+                    if let Some(h) = steps::tangent_heading(&beside.position(), first.other(), target, r) {
+                        let follow = Pose2::new(beside.x, beside.y, h);
+                        let line = Line::new(*target, h);
+                        // The walk then moves the first foot onto the line: a full step, a
+                        // shortened one, or a closing one beside the second.
+                        let u = line.u(&follow);
+                        let nexts = [u + p.max_step_length, 0.0f64.clamp(u, u + p.max_step_length), u]
+                            .map(|v| line.foot_at(first, v, r));
+                        if wrap_angle(h - mid).abs() <= p.max_twist
+                            && line.u(&lead) < u - EPS
+                            && self.model.is_usable_step(false, first.other(), &other.relative(&lead))
+                            && self.model.is_usable_step(false, first, &lead.relative(&follow))
+                            && nexts
+                                .iter()
+                                .all(|n| self.model.is_usable_step(false, first.other(), &follow.relative(n)))
+                        {
+                            steps::push(&mut self.scratch, st, first, lead, StepKind::Extended, p.normal_swing_height);
+                            steps::push(
+                                &mut self.scratch,
+                                st,
+                                first.other(),
+                                follow,
+                                StepKind::Extended,
+                                p.normal_swing_height,
+                            );
+                            return Ok((line, first));
+                        }
+                    }
+                }
+                // Turn beyond one twist about the foot first; the last twist goes on-walk.
+                if delta.abs() > p.max_twist {
+                    let part = wrap_angle(heading - delta.signum() * p.max_twist);
+                    steps::pivot_turn(&mut self.scratch, st, first, part, &p);
+                }
+                let other = st.foot(first.other());
+                let landing = line.foot_at(first, u0 + s_e, r);
+                if !self.model.is_usable_step(false, first.other(), &other.relative(&landing)) {
+                    return Err(LegFail::NotApplicable);
+                }
+                steps::push(&mut self.scratch, st, first, landing, StepKind::Extended, p.normal_swing_height);
+                Ok((line, first.other()))
+            }
+            Turn::Pivot(use_first) => {
+                let pivot = if use_first { first } else { first.other() };
+                let h = if use_first {
+                    heading
+                } else {
+                    steps::tangent_heading(&st.foot(pivot).position(), pivot, target, r)
+                        .ok_or(LegFail::TargetTooClose)?
+                };
+                steps::pivot_turn(&mut self.scratch, st, pivot, h, &p);
+                Ok((line_through(st, target), pivot))
+            }
+            Turn::InPlace => {
+                // The in-place turn drifts the body by millimetres; aim from where it ends up.
+                let mut aim = st.body();
+                for _ in 0..3 {
+                    let mut trial = *st;
+                    let mark = self.scratch.len();
+                    let h = bearing(&aim.position(), target);
+                    steps::turn_in_place(&mut self.scratch, &mut trial, h, &p);
+                    self.scratch.truncate(mark);
+                    aim = trial.body();
+                }
+                let h = bearing(&aim.position(), target);
+                steps::turn_in_place(&mut self.scratch, st, h, &p);
+                Ok((line_through(st, target), Foot::Left))
+            }
+        }
+    }
+
+    /// Ends the search instead of generating a leg of `planned` footsteps that the node budget
+    /// cannot hold (a goal kilometres away), rather than filling memory with them.
+    pub(super) fn reserve(&mut self, planned: f64) -> Result<(), LegFail> {
+        if self.budget.reserve(self.generated, planned) { Ok(()) } else { Err(LegFail::NotApplicable) }
+    }
+
+    /// At the goal, turns in place to its heading, if it has one.
+    pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), LegFail> {
+        if let Some(theta) = self.goal_theta {
+            steps::turn_in_place(&mut self.scratch, st, theta, &self.p);
+            if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
+                return Err(LegFail::GoalDrift);
+            }
+        }
+        Ok(())
+    }
+
+    /// The leg as a side-stepping walk, when the target is off the heading by less than a
+    /// twist and side-stepping costs no more than turning would.
+    pub(super) fn drift_leg(&mut self, stance: &Stance, target: Target) -> Result<Leg, LegFail> {
+        let p = self.p;
+        let (turn, _) = steps::choose_turn(stance, &target.point, &p, self.opts.goal_tolerance)?;
+        let body = stance.body();
+        let d = target.point - body.position();
+        let dist = d.norm();
+        let bearing = d.y.atan2(d.x);
+        if turn.is_none() || wrap_angle(bearing - body.theta).abs() > p.max_twist {
+            return Err(LegFail::NotApplicable);
+        }
+        let from = Pose2::new(body.x, body.y, bearing);
+        let to = Pose2::new(target.point.x, target.point.y, bearing);
+        // Only a clear side-step is taken (see `evaluate`): a hit ends it here.
+        if self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines).is_some() {
+            return Err(LegFail::NotApplicable);
+        }
+        let hit = None;
+        let stop_at = f64::INFINITY;
+        self.reserve(dist / p.max_step_length * 2.0 + 4.0)?;
+        // Turning on-walk costs an extended step's premium on a walk of ⌈dist/step⌉ + 1 steps.
+        let max_steps = (dist / p.max_step_length).ceil() as usize + 3;
+        let mut st = *stance;
+        let model = self.model;
+        let usable = |support: Foot, rel: &Pose2| model.is_usable_step(false, support, rel);
+        if !steps::drift_walk(&mut self.scratch, &mut st, &target.point, &p, usable, stop_at, max_steps) {
+            return Err(LegFail::NotApplicable);
+        }
+        if hit.is_none() && target.is_goal {
+            self.face_goal_heading(&mut st)?;
+        }
+        Ok(Leg { from, turned: 0, hit })
+    }
+
+    /// Generates the leg into `scratch` with turning technique `turn`: face `target`, walk
+    /// there, and at the goal turn to its heading. Returns the body poses bounding the
+    /// collision gallery and how many of the steps belong to the initial turn.
+    pub(super) fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<Leg, LegFail> {
+        if turn == Turn::Drift {
+            return self.drift_leg(stance, target);
+        }
+        let p = self.p;
+        let mut st = *stance;
+        let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
+        let turned = self.scratch.len();
+        let u_start = line.u(&st.left).min(line.u(&st.right)).min(0.0);
+        let from = line.body_at(u_start);
+        let to = line.body_at(0.0);
+        let moving = (to.position() - from.position()).norm() > EPS;
+        let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
+        // A blocked leg is only checked up to a sole's length past the hit: generate no more.
+        let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
+        self.reserve((stop_at.min(0.0) - u_start) / p.max_step_length + 4.0)?;
+        let early = if target.is_goal { 0.0 } else { self.early_close * p.max_step_length };
+        steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, steps::WalkEnds { stop_at, early });
+        if hit.is_none() && target.is_goal {
+            self.face_goal_heading(&mut st)?;
+        }
+        Ok(Leg { from, turned, hit })
+    }
+
+    /// The nearest obstacle hindering the leg in `scratch`: the mesh's nearest hit, unless a
+    /// footstep check (soles, swing sweeps, arms) fails earlier along the leg. Also returns the
+    /// index of the failing footstep (`usize::MAX` for a mesh hit).
+    pub(super) fn first_hindrance(&self, stance: &Stance, leg: &Leg) -> (Verdict, usize) {
+        let from = leg.from;
+        let rear = from.position() - from.forward() * (self.p.foot_length / 2.0);
+        let limit = leg.hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
+        let e = from.forward();
+        match self.verify(stance, 0, self.scratch.len(), None, |s| (s.pose.position() - rear).dot(&e) <= limit) {
+            (Verdict::Clear, _) => (leg.hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
+            v => v,
+        }
+    }
+
+    /// Checks `scratch[lo..hi]` from `stance`: soles on the floor, swing sweeps clear (enhanced
+    /// steps may pass over `allowed`), soles apart, arms clear of type-3 obstacles. Stops at the
+    /// first step for which `keep_going` is false.
+    pub(super) fn verify(
+        &self,
+        stance: &Stance,
+        lo: usize,
+        hi: usize,
+        allowed: Option<usize>,
+        keep_going: impl Fn(&Footstep) -> bool,
+    ) -> (Verdict, usize) {
+        // The berth is kept by pivots and the mesh: soles unpadded, covered by the sweep; the
+        // legs are built from usable placements; only the obstacle stepped over may be crossed.
+        let rules = StepRules {
+            sole_margin: None,
+            pass_over: allowed.map_or(PassOver::Nothing, PassOver::Obstacle),
+            check_area: false,
+            lift: self.p.enhanced_swing_height,
+        };
+        let mut st = *stance;
+        for (k, s) in self.scratch[lo..hi].iter().enumerate() {
+            if !keep_going(s) {
+                break;
+            }
+            let posture = if s.kind == StepKind::Enhanced { SwingPosture::Enhanced } else { SwingPosture::Normal };
+            if let Err(v) = check_footstep(self.world, self.model, &st, s.foot, &s.pose, None, posture, &rules) {
+                let verdict = v.obstacle().map_or(Verdict::Infeasible, Verdict::Blocked);
+                return (verdict, lo + k);
+            }
+            st.set(s.foot, s.pose);
+        }
+        (Verdict::Clear, usize::MAX)
+    }
+}

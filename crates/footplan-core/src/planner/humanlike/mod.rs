@@ -1,0 +1,241 @@
+//! The human-like planner (sections 3 and 5): try the straight line; when an obstacle hinders
+//! it, branch into dodging it on the right, on the left and — for low, thin obstacles —
+//! stepping over it; check every leg again; prune paths that meet an obstacle twice; keep only
+//! the cheapest of alternatives converging on a pivot; pick the cheapest complete path.
+//!
+//! The tree lives in arenas: nodes, footsteps and obstacle histories are ids into three
+//! vectors, so expanding a node allocates nothing.
+//!
+//! Files, one job each: this one holds the tree, the search state and [`plan`]; `bound`
+//! (search and bound), `branch` (branching at obstacles), `legs` (legs and turn techniques, on
+//! the step generators of `steps`), `step_over`, `shortcut`, `assemble` (the plan).
+
+mod assemble;
+mod bound;
+mod branch;
+mod legs;
+mod shortcut;
+mod step_over;
+mod steps;
+
+use std::time::Instant;
+
+use nalgebra::{Point2, Vector2};
+
+use crate::collision::CollisionWorld;
+use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, StepKind, StepModel};
+use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
+use crate::geometry::{Foot, Pose2, cross, wrap_angle};
+use crate::planner::options::{PlanOptions, SearchMode};
+use crate::robot::WalkingParams;
+use crate::scene::{ObstacleType, Scene};
+use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
+use branch::{PivotKey, distance_to_outline};
+use legs::{LegKey, bearing};
+use steps::{LegFail, Line};
+
+/// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
+/// the native stack whatever the scene.
+const MAX_DEPTH: u32 = 192;
+/// Most alternatives reported in `Plan::paths` (all are counted in the stats).
+const MAX_REPORTED_PATHS: usize = 4096;
+/// A leg to a pivot that would end on a step shorter than this fraction of the longest step
+/// closes the stance where it is instead: the pivot is a berth around a corner, not a mark
+/// (first search; see `plan`).
+const EARLY_CLOSE: f64 = 0.5;
+/// How many waypoints ahead the shortcut pass looks from each waypoint.
+const SHORTCUT_WINDOW: usize = 8;
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    parent: Option<NodeId>,
+    stance: Stance,
+    cost: u32,
+    steps_start: u32,
+    steps_end: u32,
+    /// Head of this path's obstacle history (in `hist`).
+    hist: Option<NodeId>,
+}
+
+impl Linked for Node {
+    fn parent(&self) -> Option<NodeId> {
+        self.parent
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct HistEntry {
+    obstacle: u32,
+    next: Option<NodeId>,
+}
+
+impl Linked for HistEntry {
+    fn parent(&self) -> Option<NodeId> {
+        self.next
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Bound {
+    /// Bound on the complete path's cost.
+    Global,
+    /// Bound inside the sub-search for the cheapest way to a pivot (index into `groups`).
+    Group(usize),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Target {
+    point: Point2<f64>,
+    is_goal: bool,
+    /// Stable identity: the goal, or the pivot key's hash — pivot coordinates depend on where
+    /// they were computed from, their identity does not.
+    id: u64,
+    /// Length of the way on from `point` to the goal through the targets still pending (0 for
+    /// the goal): every path below this target walks at least that far after arriving.
+    rest: f64,
+}
+
+impl Target {
+    /// A pivot on the way to `then`.
+    fn via(point: Point2<f64>, id: u64, then: &Target, slack: f64) -> Self {
+        // Arrivals at a pivot stand at most `slack` short of it (see `EARLY_CLOSE`).
+        let rest = ((then.point - point).norm() - slack - 1e-6).max(0.0) + then.rest;
+        Target { point, is_goal: false, id, rest }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Clear,
+    Blocked(usize),
+    Infeasible,
+}
+
+struct Search<'a> {
+    world: &'a CollisionWorld,
+    model: &'a dyn StepModel,
+    p: WalkingParams,
+    opts: &'a PlanOptions,
+    goal: Point2<f64>,
+    goal_theta: Option<f64>,
+    nodes: Arena<Node>,
+    steps: Vec<Footstep>,
+    hist: Arena<HistEntry>,
+    scratch: Vec<Footstep>,
+    arrivals: Vec<NodeId>,
+    /// Per open pivot sub-search: the pivot and the cheapest arrival's cost so far.
+    groups: Vec<(Point2<f64>, Option<u32>)>,
+    complete: Vec<NodeId>,
+    merged: std::collections::HashMap<PivotKey, u32>,
+    leg_memo: std::collections::HashMap<LegKey, (Verdict, u32, u32)>,
+    memo_steps: Vec<Footstep>,
+    best: Option<NodeId>,
+    legs: usize,
+    generated: usize,
+    budget: Budget,
+    /// Try the roomy berth of every corner, not only where the tight one is degenerate.
+    roomy_everywhere: bool,
+    /// Fraction of a step short of a pivot within which a leg closes the stance (`EARLY_CLOSE`
+    /// in the first search, 0 in the later ones).
+    early_close: f64,
+    /// Footsteps of the trees of earlier, narrower searches (reported in the statistics).
+    earlier_steps: usize,
+}
+
+/// Runs the human-like planner. Called through [`crate::planner::plan`].
+pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> Plan {
+    let started = Instant::now();
+    let p = *model.params();
+    let world = CollisionWorld::new(scene, &p);
+    let start = Stance::from_body(&scene.start, p.stance_width);
+    let mut s = Search {
+        world: &world,
+        model,
+        p,
+        opts,
+        goal: scene.goal.position(),
+        goal_theta: scene.goal.theta,
+        nodes: Arena::with_capacity(256),
+        steps: Vec::with_capacity(4096),
+        hist: Arena::with_capacity(256),
+        scratch: Vec::with_capacity(256),
+        arrivals: Vec::with_capacity(64),
+        groups: Vec::with_capacity(32),
+        complete: Vec::with_capacity(64),
+        merged: std::collections::HashMap::new(),
+        leg_memo: std::collections::HashMap::with_capacity(256),
+        memo_steps: Vec::with_capacity(1024),
+        best: None,
+        legs: 0,
+        generated: 0,
+        budget: Budget::starting_at(opts.max_nodes, opts.timeout_ms, started),
+        roomy_everywhere: false,
+        early_close: EARLY_CLOSE,
+        earlier_steps: 0,
+    };
+    let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
+    // The first search closes legs early at pivots and tries a roomy berth only where the
+    // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
+    // alternatives, shape the tree; when it holds no way at all, the search runs again with
+    // pivots reached exactly, then also with roomy berths everywhere.
+    for (k, (early, roomy)) in [(EARLY_CLOSE, false), (0.0, false), (0.0, true)].into_iter().enumerate() {
+        if k > 0 {
+            if s.best.is_some() || s.budget_hit() {
+                break;
+            }
+            s.earlier_steps += s.steps.len();
+            s.restart();
+        }
+        s.early_close = early;
+        s.roomy_everywhere = roomy;
+        let root =
+            s.nodes.push(Node { parent: None, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: None });
+        s.reach(root, goal, None, Bound::Global, 0);
+    }
+    // The pass is bounded by the path's length; it must not turn a finished search into an
+    // exhausted one.
+    let searched_out = s.budget.exhausted();
+    let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
+    s.budget.restore(searched_out);
+    s.finish(scene, start, shortcut)
+}
+
+impl Search<'_> {
+    /// Clears the tree for another search. The legs change with `early_close`, so the memo
+    /// goes too.
+    fn restart(&mut self) {
+        self.leg_memo.clear();
+        self.memo_steps.clear();
+        self.nodes.clear();
+        self.steps.clear();
+        self.hist.clear();
+        self.arrivals.clear();
+        self.groups.clear();
+        self.complete.clear();
+        self.merged.clear();
+        self.best = None;
+    }
+
+    /// The node budget, and the clock every 16 legs.
+    fn out_of_budget(&mut self) -> bool {
+        let due = self.legs.is_multiple_of(16);
+        self.budget.check(self.generated, due)
+    }
+
+    fn budget_hit(&self) -> bool {
+        self.budget.exhausted().is_some()
+    }
+
+    fn hist_contains(&self, h: Option<NodeId>, obstacle: usize) -> bool {
+        h.is_some_and(|h| self.hist.path_to_root(h).any(|e| self.hist[e].obstacle as usize == obstacle))
+    }
+
+    fn push_hist(&mut self, h: Option<NodeId>, obstacle: usize) -> Option<NodeId> {
+        Some(self.hist.push(HistEntry { obstacle: obstacle as u32, next: h }))
+    }
+
+    /// Node ids from the root to `id`.
+    fn chain(&self, id: NodeId) -> Vec<NodeId> {
+        self.nodes.path_from_root(id)
+    }
+}
