@@ -221,9 +221,8 @@ pub fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
 /// ```
 pub fn convex_overlap(a: &[Point2<f64>], b: &[Point2<f64>], margin: f64) -> bool {
     for poly in [a, b] {
-        let n = poly.len();
-        for i in 0..n {
-            let e = poly[(i + 1) % n] - poly[i];
+        for (p, q) in edges(poly) {
+            let e = q - p;
             let len = e.norm();
             if len <= 0.0 {
                 continue;
@@ -244,4 +243,73 @@ fn project(poly: &[Point2<f64>], axis: &Vector2<f64>) -> (f64, f64) {
         let d = p.coords.dot(axis);
         (lo.min(d), hi.max(d))
     })
+}
+
+/// The edges of a closed polygon given by its corners in boundary order: `(corner i, corner
+/// i + 1)`, the last back to the first.
+///
+/// ```
+/// use footplan_core::geometry::edges;
+/// use nalgebra::Point2;
+/// let tri = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.0, 1.0)];
+/// let e: Vec<_> = edges(&tri).collect();
+/// assert_eq!(e.len(), 3);
+/// assert_eq!(e[2], (tri[2], tri[0]));
+/// ```
+pub fn edges(poly: &[Point2<f64>]) -> impl Iterator<Item = (Point2<f64>, Point2<f64>)> + '_ {
+    poly.iter().zip(poly.iter().cycle().skip(1)).map(|(a, b)| (*a, *b))
+}
+
+/// The two sole poses `(left, right)` of the parallel normal stance around the body pose
+/// `mid`: each sole centre `stance_width / 2` to the left (right) of it, both heading
+/// `mid.theta`.
+///
+/// ```
+/// use footplan_core::geometry::{soles_beside, Pose2};
+/// let (l, r) = soles_beside(&Pose2::new(0.0, 0.0, 0.0), 0.2);
+/// assert!((l.y - 0.1).abs() < 1e-12 && (r.y + 0.1).abs() < 1e-12);
+/// ```
+pub fn soles_beside(mid: &Pose2, stance_width: f64) -> (Pose2, Pose2) {
+    let off = mid.left() * (stance_width / 2.0);
+    (Pose2::new(mid.x + off.x, mid.y + off.y, mid.theta), Pose2::new(mid.x - off.x, mid.y - off.y, mid.theta))
+}
+
+/// Convex hull of `pts` by the monotone chain: sorts `pts` in place, writes the hull into
+/// `out` counter-clockwise from the lowest (x, y) point, dropping every point where the
+/// boundary turns by no more than `tol` (collinear points), and returns the vertex count.
+/// `out` needs room for `2 * pts.len()` points; with fewer than three points the sorted
+/// points are copied as they are. The one hull of the crate: the swept soles of a step, the
+/// support polygon, an obstacle's outline.
+///
+/// ```
+/// use footplan_core::geometry::convex_hull_into;
+/// use nalgebra::Point2;
+/// let mut pts = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.5, 0.2), Point2::new(0.5, 1.0)];
+/// let mut out = [Point2::origin(); 8];
+/// let n = convex_hull_into(&mut pts, &mut out, 0.0);
+/// assert_eq!(n, 3);
+/// assert_eq!(out[0], Point2::new(0.0, 0.0));
+/// ```
+pub fn convex_hull_into(pts: &mut [Point2<f64>], out: &mut [Point2<f64>], tol: f64) -> usize {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let n = pts.len();
+    if n < 3 {
+        out[..n].copy_from_slice(pts);
+        return n;
+    }
+    let turn = |o: &Point2<f64>, a: &Point2<f64>, b: &Point2<f64>| cross(&(a - o), &(b - o));
+    let mut len = 0;
+    for pass in 0..2 {
+        let start = len;
+        for k in 0..n {
+            let p = if pass == 0 { pts[k] } else { pts[n - 1 - k] };
+            while len >= start + 2 && turn(&out[len - 2], &out[len - 1], &p) <= tol {
+                len -= 1;
+            }
+            out[len] = p;
+            len += 1;
+        }
+        len -= 1;
+    }
+    len
 }

@@ -602,25 +602,8 @@ impl Hull8 {
     /// assert_eq!(Hull8::of(&mut p).len(), 3);
     /// ```
     pub fn of(pts: &mut [Point2<f64>; 8]) -> Hull8 {
-        pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-        let cross = |o: &Point2<f64>, a: &Point2<f64>, b: &Point2<f64>| -> f64 {
-            let u: Vector2<f64> = a - o;
-            let v: Vector2<f64> = b - o;
-            u.x * v.y - u.y * v.x
-        };
         let mut h = Hull8 { pts: [Point2::origin(); 17], len: 0 };
-        for pass in 0..2 {
-            let start = h.len;
-            for k in 0..8 {
-                let p = if pass == 0 { pts[k] } else { pts[7 - k] };
-                while h.len >= start + 2 && cross(&h.pts[h.len - 2], &h.pts[h.len - 1], &p) <= 1e-15 {
-                    h.len -= 1;
-                }
-                h.pts[h.len] = p;
-                h.len += 1;
-            }
-            h.len -= 1;
-        }
+        h.len = crate::geometry::convex_hull_into(pts, &mut h.pts, 1e-15);
         h
     }
 }

@@ -27,11 +27,8 @@ impl Stance {
     /// assert!((s.right.y - 1.9).abs() < 1e-12);
     /// ```
     pub fn from_body(body: &Pose2, stance_width: f64) -> Stance {
-        let off = body.left() * (stance_width / 2.0);
-        Stance {
-            left: Pose2::new(body.x + off.x, body.y + off.y, body.theta),
-            right: Pose2::new(body.x - off.x, body.y - off.y, body.theta),
-        }
+        let (left, right) = crate::geometry::soles_beside(body, stance_width);
+        Stance { left, right }
     }
 
     /// Body pose: midpoint of the soles, mean heading.

@@ -29,24 +29,9 @@ pub fn convex_hull(mut pts: Vec<Point2<f64>>) -> Vec<Point2<f64>> {
     pts.retain(|p| p.x.is_finite() && p.y.is_finite());
     pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     pts.dedup();
-    if pts.len() < 3 {
-        return pts;
-    }
-    let mut hull: Vec<Point2<f64>> = Vec::with_capacity(pts.len() * 2);
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &Point2<f64>>> =
-            if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
-        for p in iter {
-            while hull.len() >= start + 2
-                && cross(&(hull[hull.len() - 1] - hull[hull.len() - 2]), &(p - hull[hull.len() - 1])) <= 0.0
-            {
-                hull.pop();
-            }
-            hull.push(*p);
-        }
-        hull.pop();
-    }
+    let mut hull = vec![Point2::origin(); 2 * pts.len()];
+    let n = crate::geometry::convex_hull_into(&mut pts, &mut hull, 0.0);
+    hull.truncate(n);
     hull
 }
 

@@ -30,9 +30,7 @@ pub(super) fn tangent_point(
 /// segment is inside).
 pub(super) fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
     let mut best = distance_to_outline(a, c).min(distance_to_outline(b, c));
-    for i in 0..4 {
-        let p = c[i];
-        let q = c[(i + 1) % 4];
+    for (p, q) in edges(c) {
         let d1 = cross(&(b - a), &(p - a));
         let d2 = cross(&(b - a), &(q - a));
         let d3 = cross(&(q - p), &(a - p));
@@ -54,9 +52,7 @@ pub(super) fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Po
 pub(super) fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
     let mut inside = false;
     let mut best = f64::INFINITY;
-    for i in 0..4 {
-        let a = c[i];
-        let b = c[(i + 1) % 4];
+    for (a, b) in edges(c) {
         let ab = b - a;
         let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
         best = best.min((q - (a + ab * t)).norm());
@@ -255,18 +251,19 @@ impl Search<'_> {
         }
     }
 
-    /// Convex hull of an obstacle (drops a reflex corner), counter-clockwise.
+    /// Convex hull of an obstacle (drops a reflex corner), counter-clockwise from its
+    /// earliest corner, as the corners are stored.
     pub(super) fn hull(&self, o: usize) -> ([Point2<f64>; 4], usize) {
         let c = self.world.obstacles()[o].corners;
+        let mut pts = c;
+        let mut chain = [Point2::origin(); 8];
+        let n = convex_hull_into(&mut pts, &mut chain, 0.0).min(4);
+        // The chain starts at the lowest point; the pivots' tie-breaks follow the stored order.
+        let rank = |p: &Point2<f64>| c.iter().position(|q| q == p).unwrap_or(4);
+        let first = (0..n).min_by_key(|&i| rank(&chain[i])).unwrap_or(0);
         let mut out = [Point2::origin(); 4];
-        let mut n = 0;
-        for i in 0..4 {
-            let prev = c[(i + 3) % 4];
-            let next = c[(i + 1) % 4];
-            if cross(&(c[i] - prev), &(next - c[i])) > 0.0 {
-                out[n] = c[i];
-                n += 1;
-            }
+        for (k, slot) in out.iter_mut().enumerate().take(n) {
+            *slot = chain[(first + k) % n];
         }
         (out, n)
     }

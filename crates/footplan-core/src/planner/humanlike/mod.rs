@@ -25,7 +25,7 @@ use nalgebra::{Point2, Vector2};
 use crate::collision::CollisionWorld;
 use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, StepKind, StepModel};
 use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
-use crate::geometry::{Foot, Pose2, cross, wrap_angle};
+use crate::geometry::{Foot, Pose2, convex_hull_into, cross, edges, wrap_angle};
 use crate::planner::options::{PlanOptions, SearchMode};
 use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};

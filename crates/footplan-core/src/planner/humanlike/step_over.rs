@@ -20,9 +20,7 @@ impl Search<'_> {
                 let mut t0 = f64::NEG_INFINITY;
                 let mut t1 = f64::INFINITY;
                 let mut empty = false;
-                for i in 0..3 {
-                    let a = tri[i];
-                    let b = tri[(i + 1) % 3];
+                for (a, b) in edges(&tri) {
                     let edge = b - a;
                     let sgn = if cross(&(tri[1] - tri[0]), &(tri[2] - tri[0])) >= 0.0 { 1.0 } else { -1.0 };
                     // Inside when sgn * cross(edge, x - a) >= 0, with x = base + e t.
@@ -78,9 +76,7 @@ impl Search<'_> {
         let mut far_normal = e;
         let mut best = f64::NEG_INFINITY;
         let mut far_point = hull[0];
-        for i in 0..n {
-            let a = hull[i];
-            let b = hull[(i + 1) % n];
+        for (a, b) in edges(&hull[..n]) {
             let d = b - a;
             let out = Vector2::new(d.y, -d.x).normalize();
             if out.dot(&e) > best {
