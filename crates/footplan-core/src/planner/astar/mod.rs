@@ -29,6 +29,7 @@
 mod options;
 mod search;
 mod set;
+mod state;
 
 pub use options::{AStarMode, AStarOptions};
 pub use set::{DEFAULT_SET_SIZE, FootstepSet, default_set};

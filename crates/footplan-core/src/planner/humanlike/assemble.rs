@@ -12,7 +12,7 @@ impl Search<'_> {
         let mut plan = PlanBuilder::new("humanlike", &self.p);
         let stats = PlanStats {
             nodes: self.earlier_steps + self.steps.len(),
-            expanded: self.legs,
+            expanded: self.segments,
             paths: self.complete.len(),
             mesh_lines: self.opts.mesh_lines,
             planning_time_ms: 0.0,

@@ -76,7 +76,7 @@ pub(super) struct PivotKey {
 }
 
 impl PivotKey {
-    /// A well-mixed identity for use as the target id of legs heading to this pivot.
+    /// A well-mixed identity for use as the target id of segments heading to this pivot.
     pub(super) fn id(&self) -> u64 {
         let mut h = 0x9E37_79B9_7F4A_7C15u64;
         for v in [self.obstacle as u64, self.side as u64, self.corner as u64, self.target] {

@@ -1,19 +1,23 @@
 //! The human-like planner (sections 3 and 5): try the straight line; when an obstacle hinders
 //! it, branch into dodging it on the right, on the left and — for low, thin obstacles —
-//! stepping over it; check every leg again; prune paths that meet an obstacle twice; keep only
+//! stepping over it; check every segment again; prune paths that meet an obstacle twice; keep only
 //! the cheapest of alternatives converging on a pivot; pick the cheapest complete path.
+//!
+//! A *segment* is one walk from a stance to a target: the turn toward it, the straight walk,
+//! at the goal the turn to its heading (the chapter's "leg"; in [`crate::robot`] a leg is a
+//! kinematic chain).
 //!
 //! The tree lives in arenas: nodes, footsteps and obstacle histories are ids into three
 //! vectors, so expanding a node allocates nothing.
 //!
 //! Files, one job each: this one holds the tree, the search state and [`plan`]; `bound`
-//! (search and bound), `branch` (branching at obstacles), `legs` (legs and turn techniques, on
+//! (search and bound), `branch` (branching at obstacles), `segments` (segments and turn techniques, on
 //! the step generators of `steps`), `step_over`, `shortcut`, `assemble` (the plan).
 
 mod assemble;
 mod bound;
 mod branch;
-mod legs;
+mod segments;
 mod shortcut;
 mod step_over;
 mod steps;
@@ -31,15 +35,15 @@ use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
 use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
 use branch::{PivotKey, distance_to_outline};
-use legs::{LegKey, bearing};
-use steps::{LegFail, Line};
+use segments::{SegmentKey, bearing};
+use steps::{Line, SegmentFail};
 
 /// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
 /// the native stack whatever the scene.
 const MAX_DEPTH: u32 = 192;
 /// Most alternatives reported in `Plan::paths` (all are counted in the stats).
 const MAX_REPORTED_PATHS: usize = 4096;
-/// A leg to a pivot that would end on a step shorter than this fraction of the longest step
+/// A segment to a pivot that would end on a step shorter than this fraction of the longest step
 /// closes the stance where it is instead: the pivot is a berth around a corner, not a mark
 /// (first search; see `plan`).
 const EARLY_CLOSE: f64 = 0.5;
@@ -127,15 +131,15 @@ struct Search<'a> {
     groups: Vec<(Point2<f64>, Option<u32>)>,
     complete: Vec<NodeId>,
     merged: std::collections::HashMap<PivotKey, u32>,
-    leg_memo: std::collections::HashMap<LegKey, (Verdict, u32, u32)>,
+    segment_memo: std::collections::HashMap<SegmentKey, (Verdict, u32, u32)>,
     memo_steps: Vec<Footstep>,
     best: Option<NodeId>,
-    legs: usize,
+    segments: usize,
     generated: usize,
     budget: Budget,
     /// Try the roomy berth of every corner, not only where the tight one is degenerate.
     roomy_everywhere: bool,
-    /// Fraction of a step short of a pivot within which a leg closes the stance (`EARLY_CLOSE`
+    /// Fraction of a step short of a pivot within which a segment closes the stance (`EARLY_CLOSE`
     /// in the first search, 0 in the later ones).
     early_close: f64,
     /// Footsteps of the trees of earlier, narrower searches (reported in the statistics).
@@ -163,10 +167,10 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         groups: Vec::with_capacity(32),
         complete: Vec::with_capacity(64),
         merged: std::collections::HashMap::new(),
-        leg_memo: std::collections::HashMap::with_capacity(256),
+        segment_memo: std::collections::HashMap::with_capacity(256),
         memo_steps: Vec::with_capacity(1024),
         best: None,
-        legs: 0,
+        segments: 0,
         generated: 0,
         budget: Budget::starting_at(opts.max_nodes, opts.timeout_ms, started),
         roomy_everywhere: false,
@@ -174,7 +178,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
         earlier_steps: 0,
     };
     let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
-    // The first search closes legs early at pivots and tries a roomy berth only where the
+    // The first search closes segments early at pivots and tries a roomy berth only where the
     // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
     // alternatives, shape the tree; when it holds no way at all, the search runs again with
     // pivots reached exactly, then also with roomy berths everywhere.
@@ -201,10 +205,10 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
 }
 
 impl Search<'_> {
-    /// Clears the tree for another search. The legs change with `early_close`, so the memo
+    /// Clears the tree for another search. The segments change with `early_close`, so the memo
     /// goes too.
     fn restart(&mut self) {
-        self.leg_memo.clear();
+        self.segment_memo.clear();
         self.memo_steps.clear();
         self.nodes.clear();
         self.steps.clear();
@@ -216,9 +220,9 @@ impl Search<'_> {
         self.best = None;
     }
 
-    /// The node budget, and the clock every 16 legs.
+    /// The node budget, and the clock every 16 segments.
     fn out_of_budget(&mut self) -> bool {
-        let due = self.legs.is_multiple_of(16);
+        let due = self.segments.is_multiple_of(16);
         self.budget.check(self.generated, due)
     }
 

@@ -5,7 +5,7 @@ use super::*;
 impl Search<'_> {
     /// Walks the best path again as a person who can see past a corner would: from each of
     /// its waypoints, straight for any later waypoint in clear view, keeping the cheapest way
-    /// to every waypoint (a shortest path over the waypoints, the tree's own legs included).
+    /// to every waypoint (a shortest path over the waypoints, the tree's own segments included).
     /// Returns the footsteps, cost and waypoints when that is cheaper, else `None`.
     pub(super) fn shortcut(&mut self, best: NodeId) -> Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)> {
         /// One way to stand at a waypoint other than the tree's own: where, at what cost, and
@@ -23,7 +23,7 @@ impl Search<'_> {
             let b = st.body();
             [b.x, b.y]
         };
-        // Per waypoint: the tree's own arrival (node `ids[i]`, whose next leg may be a
+        // Per waypoint: the tree's own arrival (node `ids[i]`, whose next segment may be a
         // step-over only the tree can replay) and the cheapest arrival by any other way.
         let mut other: Vec<Option<Way>> = (0..k).map(|_| None).collect();
         for i in 0..k - 1 {
@@ -32,7 +32,7 @@ impl Search<'_> {
                 return None;
             }
             // The tree's arrival at `i` may head for any waypoint after `i + 1` (its own next
-            // leg is the tree's); another arrival may head for any later waypoint.
+            // segment is the tree's); another arrival may head for any later waypoint.
             let node = self.nodes[ids[i]];
             let sources = [
                 Some((node.stance, node.cost, i + 2, false)),

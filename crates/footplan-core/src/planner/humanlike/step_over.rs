@@ -60,7 +60,7 @@ impl Search<'_> {
             return None;
         }
         let stance = self.nodes[from].stance;
-        self.legs += 1;
+        self.segments += 1;
         self.scratch.clear();
         let mut st = stance;
         let (pivot, heading) = steps::choose_turn(&st, &target.point, &p, self.opts.goal_tolerance).ok()?;

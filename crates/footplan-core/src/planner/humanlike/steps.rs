@@ -3,7 +3,7 @@
 //! the in-place turn that ends a plan facing the goal heading.
 //!
 //! Everything here writes into a caller-owned `Vec<Footstep>` so the search never allocates
-//! per node.
+//! per node. (Over 400 lines with its unit tests, ~150 of them.)
 
 use nalgebra::{Point2, Vector2};
 
@@ -11,9 +11,9 @@ use crate::footstep::{Footstep, Stance, StepKind};
 use crate::geometry::{Foot, Pose2, wrap_angle};
 use crate::robot::WalkingParams;
 
-/// Why a leg cannot be generated at all (not an obstacle: geometry or the robot's limits).
+/// Why a segment cannot be generated at all (not an obstacle: geometry or the robot's limits).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum LegFail {
+pub(crate) enum SegmentFail {
     /// The target is inside the turning circle of both feet.
     TargetTooClose,
     /// The final in-place turn would drift off the goal.
@@ -94,7 +94,7 @@ pub(crate) fn choose_turn(
     target: &Point2<f64>,
     p: &WalkingParams,
     goal_tol: f64,
-) -> Result<(Option<Foot>, f64), LegFail> {
+) -> Result<(Option<Foot>, f64), SegmentFail> {
     let body = st.body();
     let to = target - body.position();
     let dist = to.norm();
@@ -114,7 +114,7 @@ pub(crate) fn choose_turn(
             return Ok((Some(pivot), h));
         }
     }
-    Err(LegFail::TargetTooClose)
+    Err(SegmentFail::TargetTooClose)
 }
 
 /// Pivot turn about `pivot` to `heading`, split into chunks no larger than the leg's twist:
@@ -160,7 +160,7 @@ pub(crate) struct WalkEnds {
 }
 
 /// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
-/// leg up to where the mesh found it blocked. When the trailing foot is less than `early`
+/// segment up to where the mesh found it blocked. When the trailing foot is less than `early`
 /// short of `u_end`, it closes beside the other there instead (0 walks all the way).
 pub(crate) fn walk_until(
     steps: &mut Vec<Footstep>,

@@ -1,4 +1,4 @@
-//! Legs and turn techniques (section 4.2, Table 1): build the leg to a target with the cheapest
+//! Segments and turn techniques (section 4.2, Table 1): build the segment to a target with the cheapest
 //! turning technique that works, and find what hinders it: the mesh's hit or a footstep that breaks
 //! the kernel's legality rule.
 
@@ -31,11 +31,11 @@ pub(super) fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
     Line::new(origin, b.theta)
 }
 
-/// Identity of a leg for the memo: the exact start stance and target.
+/// Identity of a segment for the memo: the exact start stance and target.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(super) struct LegKey([u64; 8], bool);
+pub(super) struct SegmentKey([u64; 8], bool);
 
-impl LegKey {
+impl SegmentKey {
     fn new(st: &Stance, target: &Target) -> Self {
         let v = [
             st.left.x,
@@ -47,27 +47,27 @@ impl LegKey {
             target.point.x,
             target.point.y,
         ];
-        LegKey(v.map(f64::to_bits), target.is_goal)
+        SegmentKey(v.map(f64::to_bits), target.is_goal)
     }
 }
 
-/// A generated leg: where its gallery starts, how many of its steps turn, the mesh's hit.
-pub(super) struct Leg {
+/// A generated segment: where its gallery starts, how many of its steps turn, the mesh's hit.
+pub(super) struct Segment {
     from: Pose2,
     turned: usize,
     hit: Option<crate::collision::MeshHit>,
 }
 
 impl Search<'_> {
-    /// Builds the leg from `stance` to `target` into `scratch` and checks it. Turning
+    /// Builds the segment from `stance` to `target` into `scratch` and checks it. Turning
     /// techniques are tried cheapest first; one whose turn itself collides gives way to the
     /// next, since branching around an obstacle the robot merely turns into is pointless.
     pub(super) fn evaluate(&mut self, stance: &Stance, target: Target) -> Verdict {
-        self.legs += 1;
-        // Branches meet the same leg again (both berths of a corner, the shortcut pass
-        // re-walking the tree's legs): a leg depends only on where it starts and ends.
-        let key = LegKey::new(stance, &target);
-        if let Some(&(verdict, lo, hi)) = self.leg_memo.get(&key) {
+        self.segments += 1;
+        // Branches meet the same segment again (both berths of a corner, the shortcut pass
+        // re-walking the tree's segments): a segment depends only on where it starts and ends.
+        let key = SegmentKey::new(stance, &target);
+        if let Some(&(verdict, lo, hi)) = self.segment_memo.get(&key) {
             // Reused footsteps still count against the node budget: they enter the tree.
             self.generated += (hi - lo) as usize;
             self.scratch.clear();
@@ -79,7 +79,7 @@ impl Search<'_> {
         if verdict == Verdict::Clear {
             self.memo_steps.extend_from_slice(&self.scratch);
         }
-        self.leg_memo.insert(key, (verdict, lo, self.memo_steps.len() as u32));
+        self.segment_memo.insert(key, (verdict, lo, self.memo_steps.len() as u32));
         verdict
     }
 
@@ -87,15 +87,15 @@ impl Search<'_> {
         let mut turn_blocked = None;
         for turn in TURNS {
             self.scratch.clear();
-            let Ok(leg) = self.build_leg(stance, target, turn) else { continue };
+            let Ok(segment) = self.build_segment(stance, target, turn) else { continue };
             self.generated += self.scratch.len();
-            let (verdict, at) = self.first_hindrance(stance, &leg);
+            let (verdict, at) = self.first_hindrance(stance, &segment);
             // Side-stepping is taken only when it clears the way: where it is blocked, the
-            // hindrance is judged on the leg the robot would walk after turning.
+            // hindrance is judged on the segment the robot would walk after turning.
             if turn == Turn::Drift && verdict != Verdict::Clear {
                 continue;
             }
-            if verdict != Verdict::Clear && at < leg.turned {
+            if verdict != Verdict::Clear && at < segment.turned {
                 turn_blocked.get_or_insert(verdict);
                 continue;
             }
@@ -113,26 +113,26 @@ impl Search<'_> {
         st: &mut Stance,
         target: &Point2<f64>,
         turn: Turn,
-    ) -> Result<(Line, Foot), LegFail> {
+    ) -> Result<(Line, Foot), SegmentFail> {
         let p = self.p;
         let r = p.turning_radius();
         let (first, heading) = steps::choose_turn(st, target, &p, self.opts.goal_tolerance)?;
         let Some(first) = first else {
             // Already facing the target: one way only.
             if turn != Turn::Extended {
-                return Err(LegFail::NotApplicable);
+                return Err(SegmentFail::NotApplicable);
             }
             return Ok((line_through(st, target), Foot::Left));
         };
         match turn {
-            Turn::Drift => Err(LegFail::NotApplicable),
+            Turn::Drift => Err(SegmentFail::NotApplicable),
             Turn::Extended => {
                 let delta = wrap_angle(heading - st.foot(first).theta);
                 let line = Line::new(*target, heading);
                 let u0 = line.u(&st.foot(first));
                 let s_e = p.extended_step_length.min(-u0);
                 if delta.signum() != first.side() || s_e < 0.5 * p.extended_step_length {
-                    return Err(LegFail::NotApplicable);
+                    return Err(SegmentFail::NotApplicable);
                 }
                 // Up to two twists: two on-walk steps, each foot twisting half the turn. The
                 // second lands beside-ahead of the first, on a line through the target (the
@@ -180,7 +180,7 @@ impl Search<'_> {
                 let other = st.foot(first.other());
                 let landing = line.foot_at(first, u0 + s_e, r);
                 if !self.model.is_usable_step(false, first.other(), &other.relative(&landing)) {
-                    return Err(LegFail::NotApplicable);
+                    return Err(SegmentFail::NotApplicable);
                 }
                 steps::push(&mut self.scratch, st, first, landing, StepKind::Extended, p.normal_swing_height);
                 Ok((line, first.other()))
@@ -191,7 +191,7 @@ impl Search<'_> {
                     heading
                 } else {
                     steps::tangent_heading(&st.foot(pivot).position(), pivot, target, r)
-                        .ok_or(LegFail::TargetTooClose)?
+                        .ok_or(SegmentFail::TargetTooClose)?
                 };
                 steps::pivot_turn(&mut self.scratch, st, pivot, h, &p);
                 Ok((line_through(st, target), pivot))
@@ -214,26 +214,26 @@ impl Search<'_> {
         }
     }
 
-    /// Ends the search instead of generating a leg of `planned` footsteps that the node budget
+    /// Ends the search instead of generating a segment of `planned` footsteps that the node budget
     /// cannot hold (a goal kilometres away), rather than filling memory with them.
-    pub(super) fn reserve(&mut self, planned: f64) -> Result<(), LegFail> {
-        if self.budget.reserve(self.generated, planned) { Ok(()) } else { Err(LegFail::NotApplicable) }
+    pub(super) fn reserve(&mut self, planned: f64) -> Result<(), SegmentFail> {
+        if self.budget.reserve(self.generated, planned) { Ok(()) } else { Err(SegmentFail::NotApplicable) }
     }
 
     /// At the goal, turns in place to its heading, if it has one.
-    pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), LegFail> {
+    pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), SegmentFail> {
         if let Some(theta) = self.goal_theta {
             steps::turn_in_place(&mut self.scratch, st, theta, &self.p);
             if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
-                return Err(LegFail::GoalDrift);
+                return Err(SegmentFail::GoalDrift);
             }
         }
         Ok(())
     }
 
-    /// The leg as a side-stepping walk, when the target is off the heading by less than a
+    /// The segment as a side-stepping walk, when the target is off the heading by less than a
     /// twist and side-stepping costs no more than turning would.
-    pub(super) fn drift_leg(&mut self, stance: &Stance, target: Target) -> Result<Leg, LegFail> {
+    pub(super) fn drift_segment(&mut self, stance: &Stance, target: Target) -> Result<Segment, SegmentFail> {
         let p = self.p;
         let (turn, _) = steps::choose_turn(stance, &target.point, &p, self.opts.goal_tolerance)?;
         let body = stance.body();
@@ -241,13 +241,13 @@ impl Search<'_> {
         let dist = d.norm();
         let bearing = d.y.atan2(d.x);
         if turn.is_none() || wrap_angle(bearing - body.theta).abs() > p.max_twist {
-            return Err(LegFail::NotApplicable);
+            return Err(SegmentFail::NotApplicable);
         }
         let from = Pose2::new(body.x, body.y, bearing);
         let to = Pose2::new(target.point.x, target.point.y, bearing);
         // Only a clear side-step is taken (see `evaluate`): a hit ends it here.
         if self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines).is_some() {
-            return Err(LegFail::NotApplicable);
+            return Err(SegmentFail::NotApplicable);
         }
         let hit = None;
         let stop_at = f64::INFINITY;
@@ -258,20 +258,25 @@ impl Search<'_> {
         let model = self.model;
         let usable = |support: Foot, rel: &Pose2| model.is_usable_step(false, support, rel);
         if !steps::drift_walk(&mut self.scratch, &mut st, &target.point, &p, usable, stop_at, max_steps) {
-            return Err(LegFail::NotApplicable);
+            return Err(SegmentFail::NotApplicable);
         }
         if hit.is_none() && target.is_goal {
             self.face_goal_heading(&mut st)?;
         }
-        Ok(Leg { from, turned: 0, hit })
+        Ok(Segment { from, turned: 0, hit })
     }
 
-    /// Generates the leg into `scratch` with turning technique `turn`: face `target`, walk
+    /// Generates the segment into `scratch` with turning technique `turn`: face `target`, walk
     /// there, and at the goal turn to its heading. Returns the body poses bounding the
     /// collision gallery and how many of the steps belong to the initial turn.
-    pub(super) fn build_leg(&mut self, stance: &Stance, target: Target, turn: Turn) -> Result<Leg, LegFail> {
+    pub(super) fn build_segment(
+        &mut self,
+        stance: &Stance,
+        target: Target,
+        turn: Turn,
+    ) -> Result<Segment, SegmentFail> {
         if turn == Turn::Drift {
-            return self.drift_leg(stance, target);
+            return self.drift_segment(stance, target);
         }
         let p = self.p;
         let mut st = *stance;
@@ -282,7 +287,7 @@ impl Search<'_> {
         let to = line.body_at(0.0);
         let moving = (to.position() - from.position()).norm() > EPS;
         let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
-        // A blocked leg is only checked up to a sole's length past the hit: generate no more.
+        // A blocked segment is only checked up to a sole's length past the hit: generate no more.
         let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
         self.reserve((stop_at.min(0.0) - u_start) / p.max_step_length + 4.0)?;
         let early = if target.is_goal { 0.0 } else { self.early_close * p.max_step_length };
@@ -290,19 +295,19 @@ impl Search<'_> {
         if hit.is_none() && target.is_goal {
             self.face_goal_heading(&mut st)?;
         }
-        Ok(Leg { from, turned, hit })
+        Ok(Segment { from, turned, hit })
     }
 
-    /// The nearest obstacle hindering the leg in `scratch`: the mesh's nearest hit, unless a
-    /// footstep check (soles, swing sweeps, arms) fails earlier along the leg. Also returns the
+    /// The nearest obstacle hindering the segment in `scratch`: the mesh's nearest hit, unless a
+    /// footstep check (soles, swing sweeps, arms) fails earlier along the segment. Also returns the
     /// index of the failing footstep (`usize::MAX` for a mesh hit).
-    pub(super) fn first_hindrance(&self, stance: &Stance, leg: &Leg) -> (Verdict, usize) {
-        let from = leg.from;
+    pub(super) fn first_hindrance(&self, stance: &Stance, segment: &Segment) -> (Verdict, usize) {
+        let from = segment.from;
         let rear = from.position() - from.forward() * (self.p.foot_length / 2.0);
-        let limit = leg.hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
+        let limit = segment.hit.map_or(f64::INFINITY, |h| h.distance + self.p.foot_length);
         let e = from.forward();
         match self.verify(stance, 0, self.scratch.len(), None, |s| (s.pose.position() - rear).dot(&e) <= limit) {
-            (Verdict::Clear, _) => (leg.hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
+            (Verdict::Clear, _) => (segment.hit.map_or(Verdict::Clear, |h| Verdict::Blocked(h.obstacle)), usize::MAX),
             v => v,
         }
     }
@@ -319,7 +324,7 @@ impl Search<'_> {
         keep_going: impl Fn(&Footstep) -> bool,
     ) -> (Verdict, usize) {
         // The berth is kept by pivots and the mesh: soles unpadded, covered by the sweep; the
-        // legs are built from usable placements; only the obstacle stepped over may be crossed.
+        // segments are built from usable placements; only the obstacle stepped over may be crossed.
         let rules = StepRules {
             sole_margin: None,
             pass_over: allowed.map_or(PassOver::Nothing, PassOver::Obstacle),
