@@ -152,14 +152,7 @@ impl PlanOptions {
                 self.mesh_lines
             )));
         }
-        if self.max_nodes == Some(0) {
-            return Err(PlanError::Config("max_nodes must be at least 1".into()));
-        }
-        if let Some(t) = self.timeout_ms
-            && !(t.is_finite() && t > 0.0)
-        {
-            return Err(PlanError::Config(format!("timeout_ms must be a positive number, got {t}")));
-        }
+        check_budget(self.max_nodes, self.timeout_ms)?;
         if !(self.clearance.is_finite() && (0.0..=0.5).contains(&self.clearance)) {
             return Err(PlanError::Config(format!("clearance must be within [0, 0.5] m, got {}", self.clearance)));
         }
@@ -171,4 +164,17 @@ impl PlanOptions {
         }
         Ok(())
     }
+}
+
+/// The budget rule every planner's options share: at least one node, a positive timeout.
+pub(crate) fn check_budget(max_nodes: Option<usize>, timeout_ms: Option<f64>) -> Result<(), PlanError> {
+    if max_nodes == Some(0) {
+        return Err(PlanError::Config("max_nodes must be at least 1".into()));
+    }
+    if let Some(t) = timeout_ms
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(PlanError::Config(format!("timeout_ms must be a positive number, got {t}")));
+    }
+    Ok(())
 }

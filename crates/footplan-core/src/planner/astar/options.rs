@@ -93,14 +93,7 @@ impl AStarOptions {
         if !(1..=64).contains(&self.heading_bins) {
             return Err(PlanError::Config(format!("heading_bins must be from 1 to 64, got {}", self.heading_bins)));
         }
-        if self.max_nodes == Some(0) {
-            return Err(PlanError::Config("max_nodes must be at least 1".into()));
-        }
-        if let Some(t) = self.timeout_ms
-            && !(t.is_finite() && t > 0.0)
-        {
-            return Err(PlanError::Config(format!("timeout_ms must be a positive number, got {t}")));
-        }
+        crate::planner::options::check_budget(self.max_nodes, self.timeout_ms)?;
         if !(self.clearance.is_finite() && self.clearance >= 0.0) {
             return Err(PlanError::Config(format!("clearance must be a non-negative number, got {}", self.clearance)));
         }
