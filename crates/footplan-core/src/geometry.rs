@@ -313,3 +313,92 @@ pub fn convex_hull_into(pts: &mut [Point2<f64>], out: &mut [Point2<f64>], tol: f
     }
     len
 }
+
+/// Heading of the direction from `from` to `to`.
+///
+/// ```
+/// use nalgebra::Point2;
+/// let b = footplan_core::geometry::bearing(&Point2::new(0.0, 0.0), &Point2::new(0.0, 1.0));
+/// assert!((b - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+pub fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
+    let d = to - from;
+    d.y.atan2(d.x)
+}
+
+/// Where the line from `from` touches the circle of radius `rho` around `v`, passing it on the
+/// right (`sign` = -1) or left (+1). From inside the circle: `v` pushed out by `rho`
+/// perpendicular to `dir`.
+///
+/// ```
+/// use footplan_core::geometry::tangent_point;
+/// use nalgebra::{Point2, Vector2};
+/// let q = tangent_point(&Point2::new(0.0, 0.0), &Point2::new(2.0, 0.0), 0.5, 1.0, &Vector2::new(1.0, 0.0));
+/// assert!(((q - Point2::new(2.0, 0.0)).norm() - 0.5).abs() < 1e-12 && q.y > 0.0);
+/// ```
+pub fn tangent_point(from: &Point2<f64>, v: &Point2<f64>, rho: f64, sign: f64, dir: &Vector2<f64>) -> Point2<f64> {
+    let d = v - from;
+    let dist = d.norm();
+    if dist <= rho * 1.0001 {
+        let u = if dir.norm() > 1e-12 { dir.normalize() } else { Vector2::new(1.0, 0.0) };
+        return v + Vector2::new(-u.y, u.x) * (sign * rho);
+    }
+    let a = sign * (rho / dist).asin();
+    let (sa, ca) = a.sin_cos();
+    let u = d / dist;
+    let dir = Vector2::new(ca * u.x - sa * u.y, sa * u.x + ca * u.y);
+    from + dir * (dist * dist - rho * rho).sqrt()
+}
+
+/// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
+/// segment is inside).
+///
+/// ```
+/// use footplan_core::geometry::{segment_outline_distance, sole_corners, Pose2};
+/// use nalgebra::Point2;
+/// let quad = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 2.0, 2.0);
+/// let d = segment_outline_distance(&Point2::new(-3.0, 2.0), &Point2::new(3.0, 2.0), &quad);
+/// assert!((d - 1.0).abs() < 1e-12);
+/// ```
+pub fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut best = distance_to_outline(a, c).min(distance_to_outline(b, c));
+    for (p, q) in edges(c) {
+        let d1 = cross(&(b - a), &(p - a));
+        let d2 = cross(&(b - a), &(q - a));
+        let d3 = cross(&(q - p), &(a - p));
+        let d4 = cross(&(q - p), &(b - p));
+        if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+            return 0.0;
+        }
+        for (pt, s0, s1) in [(p, a, b), (q, a, b)] {
+            let ab = s1 - s0;
+            let len2 = ab.norm_squared();
+            let t = if len2 > 0.0 { ((pt - s0).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            best = best.min((pt - (s0 + ab * t)).norm());
+        }
+    }
+    best
+}
+
+/// Distance from `q` to a quadrilateral outline (0 inside).
+///
+/// ```
+/// use footplan_core::geometry::{distance_to_outline, sole_corners, Pose2};
+/// use nalgebra::Point2;
+/// let quad = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 2.0, 2.0);
+/// assert_eq!(distance_to_outline(&Point2::new(0.5, 0.0), &quad), 0.0);
+/// assert!((distance_to_outline(&Point2::new(3.0, 0.0), &quad) - 2.0).abs() < 1e-12);
+/// ```
+pub fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut inside = false;
+    let mut best = f64::INFINITY;
+    for (a, b) in edges(c) {
+        let ab = b - a;
+        let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        best = best.min((q - (a + ab * t)).norm());
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    if inside { 0.0 } else { best }
+}

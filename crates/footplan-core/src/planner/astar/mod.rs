@@ -35,7 +35,7 @@ pub use options::{AStarMode, AStarOptions};
 pub use set::{DEFAULT_SET_SIZE, FootstepSet, default_set};
 
 use crate::footstep::{Plan, StepModel};
-use crate::planner::PlanError;
+use crate::planner::options::PlanError;
 use crate::scene::Scene;
 
 /// Default edge of a lattice cell for the stance foot's position, metres.

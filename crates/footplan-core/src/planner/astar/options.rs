@@ -1,7 +1,7 @@
 //! The A*'s own options: the footstep set, the lattice, best-first ordering, budget and margins.
 
-use crate::planner::PlanError;
 use crate::planner::astar::{FootstepSet, HEADING_BINS, POSITION_RESOLUTION};
+use crate::planner::options::PlanError;
 
 /// How the open list is ordered.
 ///

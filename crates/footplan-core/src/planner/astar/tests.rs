@@ -1,6 +1,6 @@
 use super::*;
+use crate::footstep::{PlanStatus, check_plan};
 use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
-use crate::planner::{PlanStatus, check_plan};
 use crate::scene::{Goal, Obstacle};
 
 fn params() -> WalkingParams {

@@ -29,13 +29,14 @@ use nalgebra::{Point2, Vector2};
 use crate::collision::CollisionWorld;
 use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, StepKind, StepModel};
 use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
-use crate::geometry::{Foot, Pose2, convex_hull_into, cross, edges, wrap_angle};
+use crate::geometry::{
+    Foot, Pose2, bearing, convex_hull_into, cross, distance_to_outline, edges, segment_outline_distance, tangent_point,
+    wrap_angle,
+};
 use crate::planner::options::{PlanOptions, SearchMode};
 use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
 use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
-use branch::{PivotKey, distance_to_outline};
-use segments::{SegmentKey, bearing};
 use steps::{Line, SegmentFail};
 
 /// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
@@ -113,6 +114,49 @@ enum Verdict {
     Clear,
     Blocked(usize),
     Infeasible,
+}
+
+/// Identity of a segment for the memo: the exact start stance and target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct SegmentKey([u64; 8], bool);
+
+impl SegmentKey {
+    fn new(st: &Stance, target: &Target) -> Self {
+        let v = [
+            st.left.x,
+            st.left.y,
+            st.left.theta,
+            st.right.x,
+            st.right.y,
+            st.right.theta,
+            target.point.x,
+            target.point.y,
+        ];
+        SegmentKey(v.map(f64::to_bits), target.is_goal)
+    }
+}
+
+/// Identity of a pivot for merging converging alternatives: which corner of which obstacle,
+/// rounded on which side, on the way to which target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct PivotKey {
+    obstacle: u32,
+    /// 0 right, 1 left, plus 2 for the roomy berth; 4 for an approach to the goal.
+    side: u8,
+    /// Index along the pivot chain (the heading index for a goal approach).
+    corner: u8,
+    target: u64,
+}
+
+impl PivotKey {
+    /// A well-mixed identity for use as the target id of segments heading to this pivot.
+    fn id(&self) -> u64 {
+        let mut h = 0x9E37_79B9_7F4A_7C15u64;
+        for v in [self.obstacle as u64, self.side as u64, self.corner as u64, self.target] {
+            h = crate::footstep::mix64(h ^ v);
+        }
+        h
+    }
 }
 
 struct Search<'a> {

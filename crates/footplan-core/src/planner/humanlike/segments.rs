@@ -17,11 +17,6 @@ pub(super) enum Turn {
 
 pub(super) const TURNS: [Turn; 5] = [Turn::Drift, Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
 
-pub(super) fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
-    let d = to - from;
-    d.y.atan2(d.x)
-}
-
 /// The line of motion through the stance's body along its heading, its origin at the point
 /// nearest `target`.
 pub(super) fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
@@ -29,26 +24,6 @@ pub(super) fn line_through(st: &Stance, target: &Point2<f64>) -> Line {
     let e = b.forward();
     let origin = b.position() + e * (target - b.position()).dot(&e);
     Line::new(origin, b.theta)
-}
-
-/// Identity of a segment for the memo: the exact start stance and target.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(super) struct SegmentKey([u64; 8], bool);
-
-impl SegmentKey {
-    fn new(st: &Stance, target: &Target) -> Self {
-        let v = [
-            st.left.x,
-            st.left.y,
-            st.left.theta,
-            st.right.x,
-            st.right.y,
-            st.right.theta,
-            target.point.x,
-            target.point.y,
-        ];
-        SegmentKey(v.map(f64::to_bits), target.is_goal)
-    }
 }
 
 /// A generated segment: where its gallery starts, how many of its steps turn, the mesh's hit.

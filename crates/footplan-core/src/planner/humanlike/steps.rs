@@ -371,7 +371,7 @@ mod tests {
 
     /// Every step of `steps` from `start` lies in the model's normal usable area.
     fn all_usable(start: &Stance, steps: &[Footstep], params: &WalkingParams) -> bool {
-        use crate::planner::StepModel;
+        use crate::footstep::StepModel;
         let mut st = *start;
         steps.iter().all(|s| {
             let rel = st.foot(s.foot.other()).relative(&s.pose);
@@ -406,7 +406,7 @@ mod tests {
     fn drift_walk_side_steps_onto_the_target() {
         let params = p();
         let usable = |support: Foot, rel: &Pose2| {
-            use crate::planner::StepModel;
+            use crate::footstep::StepModel;
             params.is_usable_step(false, support, rel)
         };
         for (x, y) in [(1.0, 0.2), (0.8, -0.3), (0.1, 0.25), (1.5, 0.02)] {
