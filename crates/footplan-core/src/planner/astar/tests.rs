@@ -1,5 +1,6 @@
 use super::*;
-use crate::planner::check_plan;
+use crate::footstep::{PlanStatus, check_plan};
+use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
 use crate::scene::{Goal, Obstacle};
 
 fn params() -> WalkingParams {
@@ -46,7 +47,7 @@ fn body_displacement_bound_covers_straight_walking() {
 fn open_floor_plan_passes_the_checker() {
     let p = params();
     let s = scene(Goal::new(1.2, 0.0, None), vec![]);
-    let plan = plan(&s, &p, &PlanOptions::default(), false);
+    let plan = plan(&s, &p, &AStarOptions::default()).expect("valid options");
     assert_eq!(plan.status, PlanStatus::Found);
     check_plan(&plan, &s, &p, 0.02).expect("invariants");
     // Straight ahead: ceil(1.2 / L) steps plus the closing one, all straight.
@@ -57,12 +58,12 @@ fn open_floor_plan_passes_the_checker() {
 #[test]
 fn open_list_pops_lowest_f_then_deepest() {
     let mut h = BinaryHeap::new();
-    h.push(Open { f: 2.0, g: 0, idx: 0 });
-    h.push(Open { f: 1.0, g: 0, idx: 1 });
-    h.push(Open { f: 1.0, g: 3, idx: 2 });
-    assert_eq!(h.pop().map(|o| o.idx), Some(2));
-    assert_eq!(h.pop().map(|o| o.idx), Some(1));
-    assert_eq!(h.pop().map(|o| o.idx), Some(0));
+    h.push(Open { f: 2.0, g: 0, idx: NodeId::from_index(0) });
+    h.push(Open { f: 1.0, g: 0, idx: NodeId::from_index(1) });
+    h.push(Open { f: 1.0, g: 3, idx: NodeId::from_index(2) });
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(2)));
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(1)));
+    assert_eq!(h.pop().map(|o| o.idx), Some(NodeId::from_index(0)));
 }
 
 /// A* with the heuristic against the same search without it (Dijkstra): an inadmissible
@@ -81,14 +82,14 @@ fn astar_matches_dijkstra() {
     ];
     let set = default_set(&p);
     for s in &scenes {
-        let o = PlanOptions::default();
+        let o = AStarOptions::default();
         let world = CollisionWorld::new(s, &p);
         let run = |h_scale: f64| {
-            let started = Instant::now();
-            let mut search = Search::new(s, &p, &o, false, &set, &world, started);
+            let budget = Budget::new(o.max_nodes, o.timeout_ms);
+            let mut search = Search::new(s, &p, &o, false, &set, &world, budget);
             search.h_scale = h_scale;
             search.run();
-            search.finish(s, started)
+            search.finish(s)
         };
         let (a, d) = (run(1.0), run(0.0));
         assert!(a.found && d.found, "{:?}", s.goal);
