@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
 import pytest
+
+import footplan
 
 from conftest import SCENES, boxed_in_scene, corridor_scene
 
@@ -70,6 +73,113 @@ def test_bundled_room(tmp_path):
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_bundled_room_by_name_from_any_folder(tmp_path):
+    # The README's quick start: a bundled scene by name, from a folder without the repository.
+    r = run("plan", "room20", "--plot", "room.png", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "room.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    by_path = run("plan", SCENES / "room20.json", "--json")
+    by_name = run("plan", "room20", "--json", cwd=tmp_path)
+    assert json.loads(by_name.stdout)["footsteps"] == json.loads(by_path.stdout)["footsteps"]
+
+
+def test_unknown_scene_name_lists_the_bundled(tmp_path):
+    assert_one_line_error(run("plan", "room99", cwd=tmp_path), "room20")
+
+
+def test_scenes_lists_bundled(tmp_path):
+    r = run("scenes", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    listed = [line.split()[0] for line in r.stdout.splitlines()]
+    assert listed == footplan.scenes.names() and "room20" in listed
+
+
+def test_bare_command_prints_usage():
+    r = run()
+    assert r.returncode == 2
+    assert r.stderr.startswith("usage: footplan")
+    for name in ("plan", "batch", "scenes", "area"):
+        assert f"    {name} " in r.stderr, r.stderr
+
+
+def test_version():
+    r = run("--version")
+    assert r.returncode == 0
+    assert r.stdout.strip() == f"footplan {footplan.__version__}"
+
+
+def test_help_states_defaults_rules_and_the_time_warning():
+    text = " ".join(run("plan", "--help").stdout.split())
+    d = footplan.PLAN_DEFAULTS
+    assert f"odd integer >= 3" in text and f"(default: {d['mesh_lines']})" in text
+    assert f"(default: {d['clearance']})" in text and f"(default: {d['goal_tolerance']})" in text
+    assert f"(default: {d['max_nodes']})" in text
+    assert "tens of seconds" in text  # astar / greedy
+    for name in d:  # every core option has its flag
+        assert "--" + name.replace("_", "-") in text, name
+
+
+def test_options_reach_the_planner(scene_file):
+    args = ("--clearance", 0.06, "--goal-tolerance", 0.05, "--no-shortcut", "--no-merge-pivots")
+    r = run("plan", scene_file, "--json", *args)
+    assert r.returncode == 0, r.stderr
+    want = footplan.plan(footplan.Scene.load(scene_file), clearance=0.06, goal_tolerance=0.05,
+                         shortcut=False, merge_pivots=False)
+    assert footplan.Plan.from_json(r.stdout).footsteps == want.footsteps
+
+
+def test_even_mesh_lines_rejected(scene_file):
+    assert_one_line_error(run("plan", scene_file, "--mesh-lines", 4), "odd integer >= 3")
+
+
+def test_plot_into_missing_folder_fails_before_planning(scene_file, tmp_path):
+    r = run("plan", scene_file, "--plot", tmp_path / "no" / "such" / "plan.png")
+    assert_one_line_error(r, "does not exist")
+    assert r.stdout == ""  # nothing planned, nothing printed
+
+
+def _scene_folder(tmp_path):
+    folder = tmp_path / "rooms"
+    folder.mkdir()
+    for name in ("fig13_room", "room20"):
+        (folder / f"{name}.json").write_text(footplan.scenes.load(name).to_json())
+    (folder / "broken.json").write_text('{"start": ')
+    return folder
+
+
+def test_batch_jsonl(tmp_path):
+    folder = _scene_folder(tmp_path)
+    out = tmp_path / "plans.jsonl"
+    r = run("batch", folder, "--out", out, "--workers", 2, "--mesh-lines", 3)
+    assert r.returncode == 1, r.stderr  # one scene could not be read
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [os.path.basename(row["source"]) for row in rows] == ["broken.json", "fig13_room.json", "room20.json"]
+    assert rows[0]["error"] and "invalid scene JSON" in rows[0]["error"] and rows[0]["plan"] is None
+    for row in rows[1:]:
+        assert row["error"] is None and row["found"] is True
+        scene = footplan.Scene.load(row["source"])
+        assert footplan.Plan.from_dict(row["plan"]).footsteps == footplan.plan(scene, mesh_lines=3).footsteps
+    assert "scenes: 3, found: 2" in r.stdout
+
+
+def test_batch_glob_and_parquet(tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet")
+    folder = _scene_folder(tmp_path)
+    out = tmp_path / "plans.parquet"
+    r = run("batch", str(folder / "*_*.json"), "--out", out)
+    assert r.returncode == 0, r.stderr
+    table = pq.read_table(out).to_pylist()
+    assert [os.path.basename(t["source"]) for t in table] == ["fig13_room.json"]
+    assert table[0]["error"] is None and table[0]["cost"] == footplan.Plan.from_json(table[0]["plan"]).cost
+
+
+def test_batch_checks_the_output_first(tmp_path):
+    folder = _scene_folder(tmp_path)
+    assert_one_line_error(run("batch", folder, "--out", tmp_path / "none" / "p.jsonl"), "does not exist")
+    assert_one_line_error(run("batch", folder, "--out", tmp_path / "p.csv"), ".jsonl or .parquet")
+    assert_one_line_error(run("batch", tmp_path / "nothing*.json", "--out", tmp_path / "p.jsonl"), "no scene files")
+
+
 def test_no_plan_exits_1(tmp_path):
     f = tmp_path / "wall.json"
     f.write_text(boxed_in_scene().to_json())
@@ -100,7 +210,6 @@ def test_area(tmp_path):
 @pytest.mark.parametrize(
     "args, fragment",
     [
-        ((), "required"),
         (("fly",), "invalid choice"),
         (("plan",), "SCENE"),
         (("plan", "x.json", "--mesh-lines", "zero"), "--mesh-lines"),
@@ -173,7 +282,7 @@ def test_main_in_process(scene_file, capsys):
     assert "found: yes" in capsys.readouterr().out
     assert main(["plan", str(scene_file), "--mesh-lines", "4"]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("footplan: error: ") and err.count("\n") == 1 and "mesh_lines" in err
+    assert err.startswith("footplan: error: ") and err.count("\n") == 1 and "--mesh-lines" in err
 
 
 def test_closed_pipe_is_not_an_error(scene_file, capsys, monkeypatch):

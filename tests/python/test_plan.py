@@ -179,9 +179,95 @@ def test_bad_options(simple_scene, kwargs, exc):
     assert isinstance(info.value, ValueError)
 
 
-def test_negative_mesh_lines_is_a_type_error(simple_scene):
-    with pytest.raises(OverflowError):
-        footplan.plan(simple_scene, mesh_lines=-1)
+@pytest.mark.parametrize(
+    "kwargs, fragment",
+    [
+        (dict(mesh_lines=-1), "mesh_lines must be a positive integer, got -1"),
+        (dict(mesh_lines="27"), "mesh_lines must be an integer"),
+        (dict(planner="dijkstra"), "planner must be one of 'humanlike', 'astar', 'greedy', got 'dijkstra'"),
+        (dict(search="bfs"), "search must be one of 'bnb', 'exhaustive', got 'bfs'"),
+        (dict(planner=3), "planner must be a string"),
+        (dict(clearance="wide"), "clearance must be a number"),
+        (dict(clearance=0.9), "clearance"),
+        (dict(goal_tolerance=0.0), "goal_tolerance"),
+        (dict(shortcut=1), "shortcut must be True or False"),
+        (dict(merge_pivot=True), "unknown plan option 'merge_pivot' (expected one of planner, search"),
+    ],
+)
+def test_option_errors_name_the_rule(simple_scene, kwargs, fragment):
+    with pytest.raises(footplan.PlanError) as info:
+        footplan.plan(simple_scene, **kwargs)
+    assert fragment in str(info.value)
+
+
+def test_defaults_are_the_cores(simple_scene):
+    d = footplan.PLAN_DEFAULTS
+    assert list(d) == ["planner", "search", "mesh_lines", "max_nodes", "timeout_ms", "clearance",
+                       "goal_tolerance", "shortcut", "merge_pivots"]
+    assert d["planner"] in footplan.CHOICES["planner"] and d["search"] in footplan.CHOICES["search"]
+    # Every default, given explicitly, plans exactly as leaving it out (None: no limit).
+    given = {k: v for k, v in d.items() if v is not None}
+    assert footplan.plan(simple_scene, **given).footsteps == footplan.plan(simple_scene).footsteps
+    none = {k: None for k in d}
+    assert footplan.plan(simple_scene, **none).footsteps == footplan.plan(simple_scene).footsteps
+
+
+def _random_rooms(n: int, seed: int):
+    """Seeded random 4 m walks among 8 boxes of mixed heights (those the robot can stand in)."""
+    import random
+
+    rng = random.Random(seed)
+    out = []
+    while len(out) < n:
+        obstacles = []
+        for _ in range(8):
+            cx, cy = rng.uniform(0.5, 3.5), rng.uniform(-1.2, 1.2)
+            w, d, a = rng.uniform(0.05, 0.6), rng.uniform(0.05, 0.6), rng.uniform(-3.0, 3.0)
+            c, s = math.cos(a), math.sin(a)
+            corners = [[cx + c * x - s * y, cy + s * x + c * y]
+                       for x, y in ((-w / 2, -d / 2), (w / 2, -d / 2), (w / 2, d / 2), (-w / 2, d / 2))]
+            obstacles.append((corners, rng.choice([0.03, 0.2, 0.5, 1.5])))
+        scene = footplan.Scene(start=(0, 0, 0), goal=(4.0, rng.uniform(-1, 1)), obstacles=obstacles)
+        try:
+            scene.validate_for()
+        except footplan.SceneError:
+            continue
+        out.append(scene)
+    return out
+
+
+def test_shortcut_and_merging_reach_the_planner():
+    rooms = _random_rooms(40, seed=1)
+    base = [footplan.plan(s, mesh_lines=3) for s in rooms]
+    plain = [footplan.plan(s, mesh_lines=3, shortcut=False) for s in rooms]
+    unmerged = [footplan.plan(s, mesh_lines=3, merge_pivots=False) for s in rooms]
+    # The shortcut pass only takes cheaper ways; off, the tree's best path stands.
+    assert all(b.cost <= p.cost for b, p in zip(base, plain) if b.found and p.found)
+    assert any(b.footsteps != p.footsteps for b, p in zip(base, plain))
+    assert any(b.stats["nodes"] != u.stats["nodes"] for b, u in zip(base, unmerged))
+
+
+def test_every_option_is_passed_on():
+    scene = footplan.scenes.load("room20")
+    base = footplan.plan(scene)
+    wide = footplan.plan(scene, clearance=0.1)
+    assert wide.found and wide.footsteps != base.footsteps
+    loose = footplan.plan(scene, goal_tolerance=0.3)
+    left, right = ({s.foot: s for s in loose.footsteps}[f] for f in ("left", "right"))
+    mid = ((left.x + right.x) / 2, (left.y + right.y) / 2)
+    assert math.hypot(mid[0] - scene.goal["x"], mid[1] - scene.goal["y"]) <= 0.3 + 1e-9
+    assert footplan.plan(scene, mesh_lines=3).stats["mesh_lines"] == 3
+
+
+def test_footsteps_table_keeps_the_foot(simple_scene):
+    p = footplan.plan(simple_scene)
+    t = p.footsteps_table()
+    assert t.dtype.names == ("foot", "x", "y", "theta", "kind", "cost", "swing_height")
+    assert len(t) == len(p)
+    assert list(t["foot"]) == [s.foot for s in p.footsteps]
+    assert list(t["kind"]) == [s.kind for s in p.footsteps]
+    assert np.array_equal(np.stack([t["x"], t["y"], t["theta"]], axis=1), p.footsteps_array())
+    assert int(t["cost"].sum()) == p.cost
 
 
 def test_room20_plans(params):

@@ -69,3 +69,44 @@ def test_type3_hatched():
     assert 3 in types
     hatched = [patch for patch in ax.patches[: len(types)] if patch.get_hatch()]
     assert len(hatched) == types.count(3)
+
+
+def _legend_inside_saved_figure(ax, tmp_path) -> bool:
+    """Saves the figure as the README does (no bbox_inches) and tells whether the whole legend
+    lies inside the image."""
+    fig = ax.figure
+    fig.savefig(tmp_path / "fig.png")  # draws: the layout engine has placed everything
+    renderer = fig.canvas.get_renderer()
+    box = ax.get_legend().get_window_extent(renderer)
+    fig_box = fig.bbox
+    return box.x0 >= fig_box.x0 - 0.5 and box.x1 <= fig_box.x1 + 0.5 and box.y0 >= fig_box.y0 - 0.5 \
+        and box.y1 <= fig_box.y1 + 0.5
+
+
+def test_plan_legend_not_cut_off(tmp_path):
+    # The README's `plot.plan(result, scene).figure.savefig("room.png")` keeps its legend.
+    scene = footplan.scenes.load("room20")
+    ax = plot.plan(footplan.plan(scene), scene)
+    assert _legend_inside_saved_figure(ax, tmp_path)
+
+
+def test_area_legend_not_cut_off(robot, tmp_path):
+    ax = plot.stepping_area(footplan.stepping_area(robot, posture="enhanced"))
+    assert _legend_inside_saved_figure(ax, tmp_path)
+
+
+def test_legend_of_a_plain_figure_is_cut_off(tmp_path):
+    # The check above can fail: the same legend on axes of a figure without a layout engine
+    # sticks out of the image.
+    scene = footplan.scenes.load("room20")
+    fig, ax = plt.subplots(figsize=(7, 7))
+    plot.plan(footplan.plan(scene), scene, ax=ax)
+    assert not _legend_inside_saved_figure(ax, tmp_path)
+
+
+def test_title_counts_paths_in_words():
+    scene = footplan.scenes.load("room20")
+    p = footplan.plan(scene)
+    title = plot.plan(p, scene).get_title()
+    n = p.stats["paths"]
+    assert f"{n} path{'' if n == 1 else 's'}," in title

@@ -39,8 +39,8 @@ pub use stability::{convex_hull, is_statically_stable, support_polygon};
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};
 use legs::{Ik, Leg, iso};
 
-const SAIKA3_URDF: &str = include_str!("../../../../assets/saika3.urdf");
-const SAIKA3_SIDECAR: &str = include_str!("../../../../assets/saika3.footplan.json");
+const SAIKA3_URDF: &str = include_str!("../../assets/saika3.urdf");
+const SAIKA3_SIDECAR: &str = include_str!("../../assets/saika3.footplan.json");
 
 /// Tolerance for "on the boundary counts as usable" (m, rad).
 const USABLE_TOL: f64 = 1e-6;

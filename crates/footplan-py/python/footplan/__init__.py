@@ -2,19 +2,23 @@
 
 After Ayaz et al., "A Human-Like Approach to Footstep Planning" (2007). The planning, the
 robot analysis and the scene handling are implemented in Rust (``footplan._core``); this
-package re-exports them and adds plotting (:mod:`footplan.plot`) and a command line
-(:mod:`footplan.cli`).
+package re-exports them and adds the bundled scenes (:mod:`footplan.scenes`), batches
+(:func:`plan_many`), plotting (:mod:`footplan.plot`) and a command line (:mod:`footplan.cli`).
 
 >>> import footplan
 >>> robot = footplan.Robot.saika3()
 >>> area = footplan.stepping_area(robot)
 >>> area.classes.shape == (len(area.ys), len(area.xs))
 True
+>>> footplan.plan(footplan.scenes.load("room20"), robot).found
+True
 """
 
 from ._core import (
+    CHOICES,
     JOINT_LIMITED,
     ON_OTHER_FOOT,
+    PLAN_DEFAULTS,
     STABLE_REACHABLE,
     UNSTABLE,
     Footstep,
@@ -30,12 +34,17 @@ from ._core import (
     plan,
     stepping_area,
 )
+from . import scenes
+from .batch import BatchResult, plan_many
 
 __all__ = [
+    "CHOICES",
     "JOINT_LIMITED",
     "ON_OTHER_FOOT",
+    "PLAN_DEFAULTS",
     "STABLE_REACHABLE",
     "UNSTABLE",
+    "BatchResult",
     "Footstep",
     "FootplanError",
     "Plan",
@@ -47,5 +56,7 @@ __all__ = [
     "SteppingArea",
     "__version__",
     "plan",
+    "plan_many",
+    "scenes",
     "stepping_area",
 ]

@@ -8,6 +8,11 @@ import numpy.typing as npt
 
 __version__: str
 
+#: The core's default plan options, keyed like ``plan``'s keywords (None: no limit).
+PLAN_DEFAULTS: Dict[str, Any]
+#: The allowed names of every string option ("planner", "search", "posture", "foot").
+CHOICES: Dict[str, List[str]]
+
 STABLE_REACHABLE: int
 JOINT_LIMITED: int
 ON_OTHER_FOOT: int
@@ -50,6 +55,7 @@ class Robot:
     def link_pose(self, link: str, q: _Vector) -> npt.NDArray[np.float64]: ...
     def forward_kinematics(self, q: _Vector) -> Dict[str, npt.NDArray[np.float64]]: ...
     def center_of_mass(self, q: _Vector) -> npt.NDArray[np.float64]: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 class SteppingArea:
     @property
@@ -81,12 +87,13 @@ class SteppingArea:
 
 def stepping_area(
     robot: Optional[Robot] = None,
-    posture: str = "normal",
-    support: str = "left",
-    size: float = 0.4,
-    resolution: float = 0.01,
-    foot_turn: float = 0.0,
-) -> SteppingArea: ...
+    posture: Optional[str] = None,
+    support: Optional[str] = None,
+    size: Optional[float] = None,
+    resolution: Optional[float] = None,
+    foot_turn: Optional[float] = None,
+) -> SteppingArea:
+    """None keeps the core's default (normal posture, left support, 0.4 m at 0.01 m, no turn)."""
 
 class Scene:
     def __init__(
@@ -112,6 +119,7 @@ class Scene:
     def obstacle_types(self, robot: Optional[Robot] = None) -> List[int]: ...
     def validate_for(self, robot: Optional[Robot] = None) -> None: ...
     def __len__(self) -> int: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 class Footstep:
     @property
@@ -130,6 +138,10 @@ class Footstep:
     def swing_height(self) -> float: ...
 
 class Plan:
+    @staticmethod
+    def from_json(text: str) -> "Plan": ...
+    @staticmethod
+    def from_dict(doc: Dict[str, Any]) -> "Plan": ...
     @property
     def found(self) -> bool: ...
     @property
@@ -141,6 +153,7 @@ class Plan:
     @property
     def footsteps(self) -> List[Footstep]: ...
     def footsteps_array(self) -> npt.NDArray[np.float64]: ...
+    def footsteps_table(self) -> npt.NDArray[np.void]: ...
     @property
     def stats(self) -> Dict[str, Any]: ...
     @property
@@ -148,14 +161,29 @@ class Plan:
     @property
     def robot(self) -> Dict[str, float]: ...
     def to_json(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
     def __len__(self) -> int: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 def plan(
     scene: Scene,
     robot: Optional[Robot] = None,
-    mesh_lines: int = 27,
-    planner: str = "humanlike",
-    search: str = "bnb",
+    *,
+    planner: Optional[str] = None,
+    search: Optional[str] = None,
+    mesh_lines: Optional[int] = None,
     max_nodes: Optional[int] = None,
     timeout_ms: Optional[float] = None,
-) -> Plan: ...
+    clearance: Optional[float] = None,
+    goal_tolerance: Optional[float] = None,
+    shortcut: Optional[bool] = None,
+    merge_pivots: Optional[bool] = None,
+) -> Plan:
+    """Every option left at None keeps the core's default (``PLAN_DEFAULTS``)."""
+
+def plan_batch(
+    scenes: Sequence[Scene],
+    robot: Optional[Robot] = None,
+    workers: Optional[int] = None,
+    **options: Any,
+) -> List[Tuple[Optional[Plan], Optional[str]]]: ...

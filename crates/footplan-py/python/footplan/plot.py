@@ -51,11 +51,13 @@ def _pyplot():
     return plt
 
 
-def _axes(ax: Optional["Axes"]) -> "Axes":
+def _axes(ax: Optional["Axes"], figsize: Tuple[float, float] = (7.0, 7.0)) -> "Axes":
+    """`ax`, or the axes of a new figure whose constrained layout keeps the legend (drawn
+    outside the axes, on the right) inside the saved image, even without bbox_inches="tight"."""
     if ax is not None:
         return ax
     plt = _pyplot()
-    _, ax = plt.subplots(figsize=(7, 7))
+    _, ax = plt.subplots(figsize=figsize, layout="constrained")
     return ax
 
 
@@ -175,7 +177,7 @@ def plan(
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch, Polygon
 
-    ax = _axes(ax)
+    ax = _axes(ax, (10.0, 7.0))
     types = scene.obstacle_types(robot)
     used_types = set()
     for obstacle, kind in zip(scene.obstacles, types):
@@ -245,8 +247,9 @@ def plan(
 
     stats = plan.stats
     if plan.found:
+        paths = stats.get("paths", 0)
         title = (f"{plan.planner}: cost {plan.cost}, {max(len(plan.footsteps) - 2, 0)} steps, "
-                 f"{stats.get('nodes', 0)} nodes, {stats.get('paths', 0)} paths, "
+                 f"{stats.get('nodes', 0)} nodes, {paths} path{'' if paths == 1 else 's'}, "
                  f"{stats.get('planning_time_ms', 0.0):.1f} ms")
     else:
         title = f"{plan.planner}: no plan ({plan.status}), {stats.get('nodes', 0)} nodes"
