@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -144,3 +145,27 @@ def test_getters_feed_the_constructor():
     assert again == s
     no_ids = [{"id": None, "corners": o["corners"], "height": o["height"]} for o in s.obstacles]
     assert footplan.Scene(start=s.start, goal=s.goal, obstacles=no_ids).obstacles[0]["id"] == 1
+
+
+def test_bundled_scenes_by_name_from_any_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    names = footplan.scenes.names()
+    assert "room20" in names and names == sorted(names)
+    room = footplan.scenes.load("room20")
+    assert len(room) == 20
+    assert footplan.scenes.resolve("room20") == footplan.scenes.path("room20")
+    with pytest.raises(footplan.SceneError) as info:
+        footplan.scenes.load("room21")
+    assert "room20" in str(info.value)  # the message lists the bundled names
+
+
+def test_a_file_wins_over_a_bundled_name(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "room20").write_text(footplan.scenes.load("fig13_room").to_json())
+    assert footplan.scenes.resolve("room20") == Path("room20")
+
+
+def test_repr_is_readable():
+    r = repr(footplan.scenes.load("room20"))
+    assert r.startswith("Scene(name='20-obstacle room") and "Some(" not in r
+    assert "name=None" in repr(footplan.Scene(start=(0, 0), goal=(1, 0)))
