@@ -12,7 +12,6 @@ import footplan  # noqa: E402
 from footplan import plot  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
 
 
 def stepping_areas() -> None:
@@ -26,15 +25,15 @@ def stepping_areas() -> None:
 
 
 def room() -> None:
-    scene = footplan.Scene.load(ROOT / "assets" / "scenes" / "room20.json")
-    result = footplan.plan(scene, mesh_lines=27)
-    fig, ax = plt.subplots(figsize=(10, 8))
-    plot.plan(result, scene, ax=ax)
+    # As the README's caption says: room20 at the default settings, drawn by plot.plan's own
+    # figure (its layout keeps the legend inside the image).
+    scene = footplan.scenes.load("room20")
+    result = footplan.plan(scene)
+    fig = plot.plan(result, scene).figure
     fig.savefig(HERE / "room20.png", dpi=90, bbox_inches="tight")
     plt.close(fig)
 
 
 if __name__ == "__main__":
     stepping_areas()
-    if (ROOT / "assets" / "scenes" / "room20.json").is_file():
-        room()
+    room()
