@@ -73,6 +73,8 @@ def test_progress_counter_without_tqdm(monkeypatch, capsys):
 
 def test_ray_backend_equals_local(rooms):
     ray = pytest.importorskip("ray")
+    if not hasattr(ray, "init"):  # e.g. Ray's own /tmp/ray folder seen as a namespace package
+        pytest.skip("ray is not installed")
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
         local = footplan.plan_many(rooms, mesh_lines=3, progress=False)
@@ -81,3 +83,11 @@ def test_ray_backend_equals_local(rooms):
         ray.shutdown()
     assert [r.index for r in remote] == [r.index for r in local]
     assert [_key(r.plan) for r in remote] == [_key(r.plan) for r in local]
+
+
+def test_progress_bar_with_tqdm(capsys):
+    pytest.importorskip("tqdm")
+    footplan.plan_many(["room20", "fig13_room"], progress=True, chunk_size=1)
+    assert "2/2" in capsys.readouterr().err
+    footplan.plan_many(["room20"], progress=False)
+    assert capsys.readouterr().err == ""

@@ -82,6 +82,9 @@ class _Progress:
 def _ray_remote():
     import ray
 
+    if not hasattr(ray, "remote"):  # a folder named ray on sys.path, not the package
+        raise ImportError("ray is not installed")
+
     @ray.remote
     def plan_chunk(chunk: List[Scene], robot: Optional[Robot], options: dict) -> List[Tuple[Optional[Plan], Optional[str]]]:
         # One Ray task uses one CPU (Ray's default accounting): one Rust thread.
