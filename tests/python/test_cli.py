@@ -119,6 +119,12 @@ def test_help_states_defaults_rules_and_the_time_warning():
         assert "--" + name.replace("_", "-") in text, name
 
 
+def test_area_help_states_the_cores_defaults():
+    text = " ".join(run("area", "--help").stdout.split())
+    d = footplan.AREA_DEFAULTS
+    assert f"(default: {d['posture']})" in text and f"(default: {d['support']})" in text
+
+
 def test_options_reach_the_planner(scene_file):
     args = ("--clearance", 0.06, "--goal-tolerance", 0.05, "--no-shortcut", "--no-merge-pivots")
     r = run("plan", scene_file, "--json", *args)

@@ -296,3 +296,13 @@ def test_gil_released_while_planning(simple_scene):
     for t in threads:
         t.join()
     assert out[0].cost == out[1].cost and out[0].found
+
+
+def test_area_defaults_are_the_cores(robot):
+    d = footplan.AREA_DEFAULTS
+    assert list(d) == ["posture", "support", "size", "resolution", "foot_turn"]
+    plain, explicit = footplan.stepping_area(robot), footplan.stepping_area(robot, **d)
+    assert (plain.posture, plain.support) == (d["posture"], d["support"])
+    assert np.array_equal(plain.classes, explicit.classes) and np.array_equal(plain.xs, explicit.xs)
+    with pytest.raises(footplan.RobotError, match="posture must be one of 'normal', 'enhanced', got 'crouched'"):
+        footplan.stepping_area(robot, posture="crouched")

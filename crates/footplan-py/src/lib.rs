@@ -32,6 +32,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ON_OTHER_FOOT", CellClass::OnOtherFoot as i8)?;
     m.add("UNSTABLE", CellClass::Unstable as i8)?;
     m.add("PLAN_DEFAULTS", options::plan_defaults(py)?)?;
+    m.add("AREA_DEFAULTS", options::area_defaults(py)?)?;
     m.add("CHOICES", options::plan_choices(py)?)?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<robot::PySteppingArea>()?;

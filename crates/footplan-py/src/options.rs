@@ -11,7 +11,7 @@ use pyo3::types::{PyDict, PyString};
 
 use footplan_core::geometry::Foot;
 use footplan_core::planner::{PlanOptions, PlannerKind, SearchMode};
-use footplan_core::robot::Posture;
+use footplan_core::robot::{Posture, SteppingAreaOptions};
 
 use crate::convert::{Choice, Chosen};
 use crate::errors::{PlanError, RobotError};
@@ -134,6 +134,19 @@ pub(crate) fn plan_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("goal_tolerance", o.goal_tolerance)?;
     d.set_item("shortcut", o.shortcut)?;
     d.set_item("merge_pivots", o.merge_pivots)?;
+    Ok(d)
+}
+
+/// The core's default stepping-area options (`SteppingAreaOptions::default()`), keyed like
+/// `stepping_area`'s keywords.
+pub(crate) fn area_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let o = SteppingAreaOptions::default();
+    let d = PyDict::new(py);
+    d.set_item("posture", Posture::name_of(o.posture))?;
+    d.set_item("support", Foot::name_of(o.support))?;
+    d.set_item("size", o.size)?;
+    d.set_item("resolution", o.resolution)?;
+    d.set_item("foot_turn", o.foot_turn)?;
     Ok(d)
 }
 

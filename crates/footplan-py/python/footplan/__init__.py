@@ -15,6 +15,7 @@ True
 """
 
 from ._core import (
+    AREA_DEFAULTS,
     CHOICES,
     JOINT_LIMITED,
     ON_OTHER_FOOT,
@@ -38,6 +39,7 @@ from . import scenes
 from .batch import BatchResult, plan_many
 
 __all__ = [
+    "AREA_DEFAULTS",
     "CHOICES",
     "JOINT_LIMITED",
     "ON_OTHER_FOOT",

@@ -10,6 +10,8 @@ __version__: str
 
 #: The core's default plan options, keyed like ``plan``'s keywords (None: no limit).
 PLAN_DEFAULTS: Dict[str, Any]
+#: The core's default stepping-area options, keyed like ``stepping_area``'s keywords.
+AREA_DEFAULTS: Dict[str, Any]
 #: The allowed names of every string option ("planner", "search", "posture", "foot").
 CHOICES: Dict[str, List[str]]
 
@@ -93,7 +95,7 @@ def stepping_area(
     resolution: Optional[float] = None,
     foot_turn: Optional[float] = None,
 ) -> SteppingArea:
-    """None keeps the core's default (normal posture, left support, 0.4 m at 0.01 m, no turn)."""
+    """Every option left at None keeps the core's default (``AREA_DEFAULTS``)."""
 
 class Scene:
     def __init__(

@@ -351,11 +351,13 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
 
 
 def _configure_area(p: argparse.ArgumentParser) -> None:
+    from . import AREA_DEFAULTS as D, CHOICES
+
     _robot_argument(p)
-    p.add_argument("--posture", choices=["normal", "enhanced"], default="normal",
-                   help="normal (Fig. 2) or enhanced, the lowered hip of Fig. 4 (default: normal)")
-    p.add_argument("--support", choices=["left", "right"], default="left",
-                   help="the supporting foot; the other one steps (default: left)")
+    p.add_argument("--posture", choices=CHOICES["posture"], default=None,
+                   help=f"normal (Fig. 2) or enhanced, the lowered hip of Fig. 4 (default: {D['posture']})")
+    p.add_argument("--support", choices=CHOICES["foot"], default=None,
+                   help=f"the supporting foot; the other one steps (default: {D['support']})")
     _plot_argument(p, "the stepping area")
 
 
