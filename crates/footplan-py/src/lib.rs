@@ -21,6 +21,19 @@ use pyo3::prelude::*;
 
 use footplan_core::robot::CellClass;
 
+// The names the single-file binding had at its root, so that a module written against it
+// (`crate::PyRobot`, `crate::PyResultExt`, ...) still finds them.
+#[allow(unused_imports)]
+pub(crate) use convert::{homogeneous, joint_vector, to_py_value, value_to_py};
+#[allow(unused_imports)]
+pub(crate) use errors::{FootplanError, PlanError, PyResultExt, RobotError, SceneError, ToPyErr};
+#[allow(unused_imports)]
+pub(crate) use plan::{PyFootstep, PyPlan};
+#[allow(unused_imports)]
+pub(crate) use robot::{PyRobot, PySteppingArea, robot_or_default, saika3};
+#[allow(unused_imports)]
+pub(crate) use scene::PyScene;
+
 /// The compiled core of the `footplan` Python package.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -34,12 +47,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PLAN_DEFAULTS", options::plan_defaults(py)?)?;
     m.add("AREA_DEFAULTS", options::area_defaults(py)?)?;
     m.add("CHOICES", options::plan_choices(py)?)?;
-    m.add_class::<robot::PyRobot>()?;
-    m.add_class::<robot::PySteppingArea>()?;
+    m.add_class::<PyRobot>()?;
+    m.add_class::<PySteppingArea>()?;
     m.add_function(wrap_pyfunction!(robot::stepping_area, m)?)?;
-    m.add_class::<scene::PyScene>()?;
-    m.add_class::<plan::PyFootstep>()?;
-    m.add_class::<plan::PyPlan>()?;
+    m.add_class::<PyScene>()?;
+    m.add_class::<PyFootstep>()?;
+    m.add_class::<PyPlan>()?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(batch::plan_batch, m)?)?;
     Ok(())

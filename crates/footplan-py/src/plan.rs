@@ -16,7 +16,7 @@ use crate::scene::PyScene;
 #[pyclass(name = "Footstep", module = "footplan", frozen)]
 #[derive(Clone)]
 pub(crate) struct PyFootstep {
-    inner: Footstep,
+    pub(crate) inner: Footstep,
 }
 
 #[pymethods]
