@@ -12,8 +12,8 @@ use super::{
 };
 use crate::geometry::{Foot, Pose2};
 
-const SAIKA3_URDF: &str = include_str!("../../../../assets/saika3.urdf");
-const SAIKA3_SIDECAR: &str = include_str!("../../../../assets/saika3.footplan.json");
+const SAIKA3_URDF: &str = include_str!("../../assets/saika3.urdf");
+const SAIKA3_SIDECAR: &str = include_str!("../../assets/saika3.footplan.json");
 
 impl Robot {
     /// Loads a URDF file and, if present, the sidecar `<stem>.footplan.json` beside it.

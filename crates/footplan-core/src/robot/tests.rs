@@ -55,9 +55,9 @@ fn figures_report() {
 #[test]
 #[ignore]
 fn calibration_sweep() {
-    let urdf = include_str!("../../../../assets/saika3.urdf");
+    let urdf = include_str!("../../assets/saika3.urdf");
     let base: serde_json::Value =
-        serde_json::from_str(include_str!("../../../../assets/saika3.footplan.json")).expect("json");
+        serde_json::from_str(include_str!("../../assets/saika3.footplan.json")).expect("json");
     let kn: Vec<f64> =
         std::env::var("KN").unwrap_or("0.8,0.85,0.9,0.95".into()).split(',').map(|v| v.parse().expect("f")).collect();
     let ke: Vec<f64> =
@@ -123,11 +123,11 @@ fn dls_agrees_with_the_closed_form() {
 #[test]
 fn non_intersecting_hip_axes_fall_back_to_damped_least_squares() {
     // Offset the knees 1 cm forward: the closed form no longer applies.
-    let urdf = include_str!("../../../../assets/saika3.urdf").replace(
+    let urdf = include_str!("../../assets/saika3.urdf").replace(
         "<origin xyz=\"0 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
         "<origin xyz=\"0.01 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>\n    <limit lower=\"0\"",
     );
-    let r = Robot::from_urdf_str(&urdf, Some(include_str!("../../../../assets/saika3.footplan.json"))).expect("loads");
+    let r = Robot::from_urdf_str(&urdf, Some(include_str!("../../assets/saika3.footplan.json"))).expect("loads");
     assert!(!r.has_closed_form_ik());
     let w = r.stance_width();
     for target in [Pose2::new(0.1, -w, 0.0), Pose2::new(0.05, -w - 0.03, 0.2)] {
