@@ -809,3 +809,16 @@ fn format_document_example_is_valid() {
     assert_eq!(types, vec![1, 2, 3]);
     s.validate_for(&p).unwrap();
 }
+
+/// Issue 12, finding 6: `footplan plan /dev/zero` grew past 3 GB. The read stops at the limit.
+#[test]
+fn scene_from_dev_zero_fails_fast_at_the_input_limit() {
+    let started = std::time::Instant::now();
+    let e = Scene::load_with_limit("/dev/zero", 1 << 20).unwrap_err();
+    assert!(e.to_string().contains("1048576-byte input limit"), "{e}");
+    assert!(e.to_string().starts_with("cannot read scene file /dev/zero: "), "{e}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(2));
+    // The default limit applies to `load` too.
+    let e = Scene::load("/dev/zero").unwrap_err();
+    assert!(e.to_string().contains("input limit"), "{e}");
+}

@@ -21,6 +21,7 @@ pub mod baseline;
 pub mod collision;
 pub mod error;
 pub mod geometry;
+pub mod input;
 pub mod planner;
 pub mod robot;
 pub mod scene;

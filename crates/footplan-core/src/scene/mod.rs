@@ -290,18 +290,27 @@ impl Scene {
         json::parse(text)
     }
 
-    /// Reads and parses a scene file. An I/O error names the path.
+    /// Reads and parses a scene file of at most [`crate::input::max_input_bytes`] bytes. An
+    /// I/O error names the path.
     ///
     /// ```
     /// let e = footplan_core::scene::Scene::load("/nonexistent/scene.json").unwrap_err();
     /// assert!(e.to_string().contains("/nonexistent/scene.json"));
     /// ```
     pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
-            path: one_line(&path.display().to_string()),
-            message: one_line(&e.to_string()),
-        })?;
+        Scene::load_with_limit(path, crate::input::max_input_bytes())
+    }
+
+    /// Reads and parses a scene file of at most `max_bytes` bytes: a larger file (or a device
+    /// such as `/dev/zero`) is refused after reading `max_bytes + 1` bytes.
+    ///
+    /// ```
+    /// let e = footplan_core::scene::Scene::load_with_limit("/dev/zero", 1000).unwrap_err();
+    /// assert!(e.to_string().contains("1000-byte input limit"));
+    /// ```
+    pub fn load_with_limit(path: impl AsRef<Path>, max_bytes: u64) -> Result<Scene, SceneError> {
+        let text = crate::input::read_text(path, max_bytes)
+            .map_err(|e| SceneError::Io { path: e.path().to_string(), message: e.reason() })?;
         Scene::from_json(&text)
     }
 
