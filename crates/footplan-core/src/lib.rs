@@ -24,6 +24,7 @@ pub mod geometry;
 pub mod input;
 pub mod planner;
 pub mod robot;
+pub mod route;
 pub mod scene;
 
 pub use error::{Error, Result};
