@@ -221,9 +221,8 @@ pub fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
 /// ```
 pub fn convex_overlap(a: &[Point2<f64>], b: &[Point2<f64>], margin: f64) -> bool {
     for poly in [a, b] {
-        let n = poly.len();
-        for i in 0..n {
-            let e = poly[(i + 1) % n] - poly[i];
+        for (p, q) in edges(poly) {
+            let e = q - p;
             let len = e.norm();
             if len <= 0.0 {
                 continue;
@@ -244,4 +243,162 @@ fn project(poly: &[Point2<f64>], axis: &Vector2<f64>) -> (f64, f64) {
         let d = p.coords.dot(axis);
         (lo.min(d), hi.max(d))
     })
+}
+
+/// The edges of a closed polygon given by its corners in boundary order: `(corner i, corner
+/// i + 1)`, the last back to the first.
+///
+/// ```
+/// use footplan_core::geometry::edges;
+/// use nalgebra::Point2;
+/// let tri = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.0, 1.0)];
+/// let e: Vec<_> = edges(&tri).collect();
+/// assert_eq!(e.len(), 3);
+/// assert_eq!(e[2], (tri[2], tri[0]));
+/// ```
+pub fn edges(poly: &[Point2<f64>]) -> impl Iterator<Item = (Point2<f64>, Point2<f64>)> + '_ {
+    poly.iter().zip(poly.iter().cycle().skip(1)).map(|(a, b)| (*a, *b))
+}
+
+/// The two sole poses `(left, right)` of the parallel normal stance around the body pose
+/// `mid`: each sole centre `stance_width / 2` to the left (right) of it, both heading
+/// `mid.theta`.
+///
+/// ```
+/// use footplan_core::geometry::{soles_beside, Pose2};
+/// let (l, r) = soles_beside(&Pose2::new(0.0, 0.0, 0.0), 0.2);
+/// assert!((l.y - 0.1).abs() < 1e-12 && (r.y + 0.1).abs() < 1e-12);
+/// ```
+pub fn soles_beside(mid: &Pose2, stance_width: f64) -> (Pose2, Pose2) {
+    let off = mid.left() * (stance_width / 2.0);
+    (Pose2::new(mid.x + off.x, mid.y + off.y, mid.theta), Pose2::new(mid.x - off.x, mid.y - off.y, mid.theta))
+}
+
+/// Convex hull of `pts` by the monotone chain: sorts `pts` in place, writes the hull into
+/// `out` counter-clockwise from the lowest (x, y) point, dropping every point where the
+/// boundary turns by no more than `tol` (collinear points), and returns the vertex count.
+/// `out` needs room for `2 * pts.len()` points; with fewer than three points the sorted
+/// points are copied as they are. The one hull of the crate: the swept soles of a step, the
+/// support polygon, an obstacle's outline.
+///
+/// ```
+/// use footplan_core::geometry::convex_hull_into;
+/// use nalgebra::Point2;
+/// let mut pts = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.5, 0.2), Point2::new(0.5, 1.0)];
+/// let mut out = [Point2::origin(); 8];
+/// let n = convex_hull_into(&mut pts, &mut out, 0.0);
+/// assert_eq!(n, 3);
+/// assert_eq!(out[0], Point2::new(0.0, 0.0));
+/// ```
+pub fn convex_hull_into(pts: &mut [Point2<f64>], out: &mut [Point2<f64>], tol: f64) -> usize {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let n = pts.len();
+    if n < 3 {
+        out[..n].copy_from_slice(pts);
+        return n;
+    }
+    let turn = |o: &Point2<f64>, a: &Point2<f64>, b: &Point2<f64>| cross(&(a - o), &(b - o));
+    let mut len = 0;
+    for pass in 0..2 {
+        let start = len;
+        for k in 0..n {
+            let p = if pass == 0 { pts[k] } else { pts[n - 1 - k] };
+            while len >= start + 2 && turn(&out[len - 2], &out[len - 1], &p) <= tol {
+                len -= 1;
+            }
+            out[len] = p;
+            len += 1;
+        }
+        len -= 1;
+    }
+    len
+}
+
+/// Heading of the direction from `from` to `to`.
+///
+/// ```
+/// use nalgebra::Point2;
+/// let b = footplan_core::geometry::bearing(&Point2::new(0.0, 0.0), &Point2::new(0.0, 1.0));
+/// assert!((b - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+pub fn bearing(from: &Point2<f64>, to: &Point2<f64>) -> f64 {
+    let d = to - from;
+    d.y.atan2(d.x)
+}
+
+/// Where the line from `from` touches the circle of radius `rho` around `v`, passing it on the
+/// right (`sign` = -1) or left (+1). From inside the circle: `v` pushed out by `rho`
+/// perpendicular to `dir`.
+///
+/// ```
+/// use footplan_core::geometry::tangent_point;
+/// use nalgebra::{Point2, Vector2};
+/// let q = tangent_point(&Point2::new(0.0, 0.0), &Point2::new(2.0, 0.0), 0.5, 1.0, &Vector2::new(1.0, 0.0));
+/// assert!(((q - Point2::new(2.0, 0.0)).norm() - 0.5).abs() < 1e-12 && q.y > 0.0);
+/// ```
+pub fn tangent_point(from: &Point2<f64>, v: &Point2<f64>, rho: f64, sign: f64, dir: &Vector2<f64>) -> Point2<f64> {
+    let d = v - from;
+    let dist = d.norm();
+    if dist <= rho * 1.0001 {
+        let u = if dir.norm() > 1e-12 { dir.normalize() } else { Vector2::new(1.0, 0.0) };
+        return v + Vector2::new(-u.y, u.x) * (sign * rho);
+    }
+    let a = sign * (rho / dist).asin();
+    let (sa, ca) = a.sin_cos();
+    let u = d / dist;
+    let dir = Vector2::new(ca * u.x - sa * u.y, sa * u.x + ca * u.y);
+    from + dir * (dist * dist - rho * rho).sqrt()
+}
+
+/// Distance between segment `a`–`b` and a quadrilateral outline (0 when they cross or the
+/// segment is inside).
+///
+/// ```
+/// use footplan_core::geometry::{segment_outline_distance, sole_corners, Pose2};
+/// use nalgebra::Point2;
+/// let quad = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 2.0, 2.0);
+/// let d = segment_outline_distance(&Point2::new(-3.0, 2.0), &Point2::new(3.0, 2.0), &quad);
+/// assert!((d - 1.0).abs() < 1e-12);
+/// ```
+pub fn segment_outline_distance(a: &Point2<f64>, b: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut best = distance_to_outline(a, c).min(distance_to_outline(b, c));
+    for (p, q) in edges(c) {
+        let d1 = cross(&(b - a), &(p - a));
+        let d2 = cross(&(b - a), &(q - a));
+        let d3 = cross(&(q - p), &(a - p));
+        let d4 = cross(&(q - p), &(b - p));
+        if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+            return 0.0;
+        }
+        for (pt, s0, s1) in [(p, a, b), (q, a, b)] {
+            let ab = s1 - s0;
+            let len2 = ab.norm_squared();
+            let t = if len2 > 0.0 { ((pt - s0).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            best = best.min((pt - (s0 + ab * t)).norm());
+        }
+    }
+    best
+}
+
+/// Distance from `q` to a quadrilateral outline (0 inside).
+///
+/// ```
+/// use footplan_core::geometry::{distance_to_outline, sole_corners, Pose2};
+/// use nalgebra::Point2;
+/// let quad = sole_corners(&Pose2::new(0.0, 0.0, 0.0), 2.0, 2.0);
+/// assert_eq!(distance_to_outline(&Point2::new(0.5, 0.0), &quad), 0.0);
+/// assert!((distance_to_outline(&Point2::new(3.0, 0.0), &quad) - 2.0).abs() < 1e-12);
+/// ```
+pub fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
+    let mut inside = false;
+    let mut best = f64::INFINITY;
+    for (a, b) in edges(c) {
+        let ab = b - a;
+        let t = ((q - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        best = best.min((q - (a + ab * t)).norm());
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    if inside { 0.0 } else { best }
 }

@@ -7,8 +7,13 @@
 //! - [`scene`]: obstacles, start and goal, JSON format, validation, obstacle classification.
 //! - [`collision`]: the chapter's mesh of segments between two stances, tested against a BVH of
 //!   obstacle edges with parry.
-//! - [`planner`]: the human-like branching planner, its arena tree and the exhaustive search.
-//! - [`baseline`]: the Kuffner/Chestnutt-style A* (and greedy) footstep planner for comparison.
+//! - [`footstep`]: the footstep kernel below every planner: stance, footstep and plan types,
+//!   the Table 1 step kinds, the robot as a step model and the one legality rule for a step.
+//! - [`search`]: search plumbing free of the domain: typed node ids, an arena tree, the node
+//!   and time budget, the plan builder.
+//! - [`planner`]: the dispatcher over sibling planners: the human-like branching planner and the
+//!   Kuffner/Chestnutt-style A* (and greedy) baseline [`planner::astar`].
+//! - [`baseline`]: compatibility paths of the A* baseline, now [`planner::astar`].
 //!
 //! ```
 //! use footplan_core::geometry::Pose2;
@@ -20,11 +25,13 @@
 pub mod baseline;
 pub mod collision;
 pub mod error;
+pub mod footstep;
 pub mod geometry;
 pub mod input;
 pub mod planner;
 pub mod robot;
 pub mod route;
 pub mod scene;
+pub mod search;
 
 pub use error::{Error, Result};
