@@ -241,6 +241,32 @@ impl CollisionWorld {
     /// assert!(w.mesh_first_hit(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(3.0, 0.0, 0.0), 27).is_none());
     /// ```
     pub fn mesh_first_hit(&self, from: &Pose2, to: &Pose2, lines: usize) -> Option<MeshHit> {
+        self.mesh_first_hit_within(from, to, lines, &ScanLimit::NONE).unwrap_or_default()
+    }
+
+    /// [`CollisionWorld::mesh_first_hit`] that gives up where its caller's budget would: it scans
+    /// no farther than `limit.max_distance` along the gallery and stops once `limit.deadline`
+    /// has passed (checked between pieces of the gallery). A hit within the distance is the
+    /// same nearest hit as the unlimited scan finds; `Err` says what stopped the scan.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::{CollisionWorld, ScanLimit, ScanStop}, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[10,-0.2],[10.2,-0.2],[10.2,0.2],[10,0.2]],"height":0.3}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let (from, to) = (Pose2::new(0.0, 0.0, 0.0), Pose2::new(20.0, 0.0, 0.0));
+    /// let near = ScanLimit { max_distance: 5.0, deadline: None };
+    /// assert_eq!(w.mesh_first_hit_within(&from, &to, 27, &near), Err(ScanStop::Distance));
+    /// let far = ScanLimit { max_distance: 50.0, deadline: None };
+    /// assert_eq!(w.mesh_first_hit_within(&from, &to, 27, &far).unwrap().unwrap().obstacle, 0);
+    /// ```
+    pub fn mesh_first_hit_within(
+        &self,
+        from: &Pose2,
+        to: &Pose2,
+        lines: usize,
+        limit: &ScanLimit,
+    ) -> Result<Option<MeshHit>, ScanStop> {
         let p = &self.params;
         let lines = lines.max(2);
         let e = from.forward();
@@ -250,7 +276,7 @@ impl CollisionWorld {
         let end = to.position() + e * half;
         let len = (end - start).dot(&e);
         if len <= 0.0 {
-            return None;
+            return Ok(None);
         }
         let dir = e * len;
         let feet_half = (p.stance_width + p.foot_width) / 2.0;
@@ -268,6 +294,12 @@ impl CollisionWorld {
             let mut best: Option<MeshHit> = None;
             let mut c0 = 0.0;
             while c0 < len {
+                if c0 > limit.max_distance {
+                    return Err(ScanStop::Distance);
+                }
+                if limit.deadline.is_some_and(|d| c0 > 0.0 && std::time::Instant::now() >= d) {
+                    return Err(ScanStop::Deadline);
+                }
                 let c1 = if len - c0 < 1.5 * piece { len } else { c0 + piece };
                 let (a, b) = (start + e * c0, start + e * c1);
                 let gallery = [a - n * outer, b - n * outer, b + n * outer, a + n * outer];
@@ -277,7 +309,7 @@ impl CollisionWorld {
                 }
                 c0 = c1;
             }
-            best
+            Ok(best)
         })
     }
 
@@ -456,6 +488,37 @@ impl CollisionWorld {
         let arms = self.arm_box(left, right);
         self.first_overlap(&arms, |i| self.types[i] == ObstacleType::Tall)
     }
+}
+
+/// How far a bounded mesh scan may go: see [`CollisionWorld::mesh_first_hit_within`].
+///
+/// ```
+/// assert!(footplan_core::collision::ScanLimit::NONE.max_distance.is_infinite());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScanLimit {
+    /// Metres along the gallery beyond which the scan does not start another piece.
+    pub max_distance: f64,
+    /// The instant after which the scan does not start another piece.
+    pub deadline: Option<std::time::Instant>,
+}
+
+impl ScanLimit {
+    /// No limit.
+    pub const NONE: ScanLimit = ScanLimit { max_distance: f64::INFINITY, deadline: None };
+}
+
+/// Why a bounded mesh scan stopped before the end of its gallery.
+///
+/// ```
+/// assert_ne!(footplan_core::collision::ScanStop::Distance, footplan_core::collision::ScanStop::Deadline);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScanStop {
+    /// The gallery goes on past `max_distance` with no hit before it.
+    Distance,
+    /// The deadline passed.
+    Deadline,
 }
 
 /// How many longest steps of gallery [`CollisionWorld::mesh_first_hit`] scans at a time.

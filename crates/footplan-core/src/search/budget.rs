@@ -1,6 +1,27 @@
 //! The node and time budget of a search, checked in one place.
 
-use std::time::Instant;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+/// Bumped by [`cancel_all`]; a budget made before the bump counts as exhausted.
+static CANCEL_EPOCH: AtomicU64 = AtomicU64::new(0);
+
+/// Stops every plan running in this process at its next budget check (within about a
+/// millisecond of search): each returns its best plan so far with status `budget_exhausted`.
+/// Plans started afterwards are not affected. This is what Ctrl-C in the command line and in
+/// Python calls.
+///
+/// ```
+/// use footplan_core::search::{cancel_all, Budget, Exhausted};
+/// let mut b = Budget::new(None, None);
+/// cancel_all();
+/// assert!(b.check(0, false));
+/// assert_eq!(b.exhausted(), Some(Exhausted::Cancelled));
+/// assert!(!Budget::new(None, None).check(0, false));
+/// ```
+pub fn cancel_all() {
+    CANCEL_EPOCH.fetch_add(1, Ordering::SeqCst);
+}
 
 /// Which part of a [`Budget`] ran out.
 ///
@@ -13,6 +34,8 @@ pub enum Exhausted {
     Nodes,
     /// The clock.
     Time,
+    /// [`cancel_all`] was called.
+    Cancelled,
 }
 
 /// A node budget and a wall-clock deadline. Once either runs out the budget stays exhausted
@@ -31,6 +54,7 @@ pub struct Budget {
     timeout_ms: Option<f64>,
     started: Instant,
     exhausted: Option<Exhausted>,
+    epoch: u64,
 }
 
 impl Budget {
@@ -50,7 +74,7 @@ impl Budget {
     /// assert!(!b.past_deadline());
     /// ```
     pub fn starting_at(max_nodes: Option<usize>, timeout_ms: Option<f64>, started: Instant) -> Self {
-        Self { max_nodes, timeout_ms, started, exhausted: None }
+        Self { max_nodes, timeout_ms, started, exhausted: None, epoch: CANCEL_EPOCH.load(Ordering::SeqCst) }
     }
 
     /// True once exhausted. Otherwise tests `nodes` against the node budget, and the clock
@@ -66,10 +90,71 @@ impl Budget {
         }
         if self.max_nodes.is_some_and(|m| nodes >= m) {
             self.exhausted = Some(Exhausted::Nodes);
+        } else if self.cancelled() {
+            self.exhausted = Some(Exhausted::Cancelled);
         } else if clock_due && self.past_deadline() {
             self.exhausted = Some(Exhausted::Time);
         }
         self.exhausted.is_some()
+    }
+
+    /// True once [`cancel_all`] was called after this budget was made (one atomic load).
+    ///
+    /// ```
+    /// assert!(!footplan_core::search::Budget::new(None, None).cancelled());
+    /// ```
+    pub fn cancelled(&self) -> bool {
+        CANCEL_EPOCH.load(Ordering::Relaxed) != self.epoch
+    }
+
+    /// The instant the clock runs out, if there is a time budget.
+    ///
+    /// ```
+    /// assert!(footplan_core::search::Budget::new(None, Some(5.0)).deadline().is_some());
+    /// ```
+    pub fn deadline(&self) -> Option<Instant> {
+        self.timeout_ms.map(|t| self.started + Duration::from_secs_f64((t / 1e3).clamp(0.0, 1e9)))
+    }
+
+    /// How many more nodes the node budget holds beyond `nodes` (`None`: no node budget).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::search::Budget::new(Some(10), None).remaining_nodes(4), Some(6));
+    /// ```
+    pub fn remaining_nodes(&self, nodes: usize) -> Option<usize> {
+        self.max_nodes.map(|m| m.saturating_sub(nodes))
+    }
+
+    /// Marks the budget exhausted by `what` (a phase that found out on its own, e.g. a scan
+    /// that passed the deadline), unless it already is.
+    ///
+    /// ```
+    /// use footplan_core::search::{Budget, Exhausted};
+    /// let mut b = Budget::new(None, Some(1.0));
+    /// b.mark(Exhausted::Time);
+    /// assert_eq!(b.exhausted(), Some(Exhausted::Time));
+    /// ```
+    pub fn mark(&mut self, what: Exhausted) {
+        self.exhausted.get_or_insert(what);
+    }
+
+    /// The clock or a cancellation, checked now: true (and exhausted) when either ran out.
+    /// For loops that generate many cheap items between node checks.
+    ///
+    /// ```
+    /// let mut b = footplan_core::search::Budget::new(None, None);
+    /// assert!(!b.interrupted());
+    /// ```
+    pub fn interrupted(&mut self) -> bool {
+        if self.exhausted.is_some_and(|e| e != Exhausted::Nodes) {
+            return true;
+        }
+        if self.cancelled() {
+            self.mark(Exhausted::Cancelled);
+        } else if self.past_deadline() {
+            self.mark(Exhausted::Time);
+        }
+        self.exhausted.is_some_and(|e| e != Exhausted::Nodes)
     }
 
     /// Claims room for `planned` more nodes beyond `nodes`: false (and exhausted) when the
@@ -91,13 +176,14 @@ impl Budget {
         true
     }
 
-    /// True when a deadline was set and has passed (does not mark the budget exhausted).
+    /// True when a deadline was set and has passed, or the plan was cancelled (does not mark
+    /// the budget exhausted).
     ///
     /// ```
     /// assert!(!footplan_core::search::Budget::new(None, None).past_deadline());
     /// ```
     pub fn past_deadline(&self) -> bool {
-        self.timeout_ms.is_some_and(|t| self.elapsed_ms() > t)
+        self.timeout_ms.is_some_and(|t| self.elapsed_ms() > t) || self.cancelled()
     }
 
     /// Milliseconds since the clock started.

@@ -17,7 +17,7 @@ mod builder;
 
 use std::num::NonZeroU32;
 
-pub use budget::{Budget, Exhausted};
+pub use budget::{Budget, Exhausted, cancel_all};
 pub use builder::PlanBuilder;
 
 /// Index of a node in an [`Arena`]; `Option<NodeId>` is as small as a `u32` and says "none"

@@ -3,6 +3,8 @@
 //! the kernel's legality rule.
 
 use super::*;
+use crate::collision::{MeshHit, ScanLimit, ScanStop};
+use crate::search::Exhausted;
 
 /// Ways to face a new target, cheapest first (Table 1): extended (on-walk) turning, turning
 /// about the foot on the side of the turn, about the other foot, and turning in place.
@@ -183,8 +185,30 @@ impl Search<'_> {
                     aim = trial.body();
                 }
                 let h = bearing(&aim.position(), target);
+                self.reserve(steps::turn_in_place_steps(st, h, &p) as f64)?;
                 steps::turn_in_place(&mut self.scratch, st, h, &p);
                 Ok((line_through(st, target), Foot::Left))
+            }
+        }
+    }
+
+    /// The mesh's first hit between two body poses, scanning no farther than the node budget
+    /// could walk (at `steps_per_metre` footsteps per longest step's length) and not past the
+    /// deadline. A gallery too long for the budget fails as [`Self::reserve`] would on it; a scan
+    /// past the deadline marks the clock run out. So a huge obstacle or a far goal costs no more
+    /// than the budget, and within the budget the hit is the same as an unlimited scan's.
+    fn scan(&mut self, from: &Pose2, to: &Pose2, steps_per_metre: f64) -> Result<Option<MeshHit>, SegmentFail> {
+        let p = &self.p;
+        let max_distance = self.budget.remaining_nodes(self.generated).map_or(f64::INFINITY, |r| {
+            (r as f64 - 4.0).max(0.0) * p.max_step_length / steps_per_metre + 2.0 * p.foot_length
+        });
+        let limit = ScanLimit { max_distance, deadline: self.budget.deadline() };
+        match self.world.mesh_first_hit_within(from, to, self.opts.mesh_lines, &limit) {
+            Ok(hit) => Ok(hit),
+            Err(ScanStop::Distance) => self.reserve(f64::INFINITY).map(|()| None),
+            Err(ScanStop::Deadline) => {
+                self.budget.mark(Exhausted::Time);
+                Err(SegmentFail::NotApplicable)
             }
         }
     }
@@ -198,6 +222,7 @@ impl Search<'_> {
     /// At the goal, turns in place to its heading, if it has one.
     pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), SegmentFail> {
         if let Some(theta) = self.goal_theta {
+            self.reserve(steps::turn_in_place_steps(st, theta, &self.p) as f64)?;
             steps::turn_in_place(&mut self.scratch, st, theta, &self.p);
             if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
                 return Err(SegmentFail::GoalDrift);
@@ -221,7 +246,7 @@ impl Search<'_> {
         let from = Pose2::new(body.x, body.y, bearing);
         let to = Pose2::new(target.point.x, target.point.y, bearing);
         // Only a clear side-step is taken (see `evaluate`): a hit ends it here.
-        if self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines).is_some() {
+        if self.scan(&from, &to, 2.0)?.is_some() {
             return Err(SegmentFail::NotApplicable);
         }
         let hit = None;
@@ -261,12 +286,16 @@ impl Search<'_> {
         let from = line.body_at(u_start);
         let to = line.body_at(0.0);
         let moving = (to.position() - from.position()).norm() > EPS;
-        let hit = if moving { self.world.mesh_first_hit(&from, &to, self.opts.mesh_lines) } else { None };
+        let hit = if moving { self.scan(&from, &to, 1.0)? } else { None };
         // A blocked segment is only checked up to a sole's length past the hit: generate no more.
         let stop_at = hit.map_or(f64::INFINITY, |h| u_start - p.foot_length / 2.0 + h.distance + p.foot_length);
         self.reserve((stop_at.min(0.0) - u_start) / p.max_step_length + 4.0)?;
         let early = if target.is_goal { 0.0 } else { self.early_close * p.max_step_length };
-        steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, steps::WalkEnds { stop_at, early });
+        let ends = steps::WalkEnds { stop_at, early, deadline: self.budget.deadline() };
+        if !steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, ends) {
+            self.budget.mark(Exhausted::Time);
+            return Err(SegmentFail::NotApplicable);
+        }
         if hit.is_none() && target.is_goal {
             self.face_goal_heading(&mut st)?;
         }
@@ -307,9 +336,15 @@ impl Search<'_> {
             lift: self.p.enhanced_swing_height,
         };
         let mut st = *stance;
+        let deadline = self.budget.deadline();
         for (k, s) in self.scratch[lo..hi].iter().enumerate() {
             if !keep_going(s) {
                 break;
+            }
+            // A walk of millions of steps must not outrun the clock: past the deadline the
+            // segment counts as infeasible, and the search stops at its next budget check.
+            if k % 4096 == 4095 && (deadline.is_some_and(|d| Instant::now() >= d) || self.budget.cancelled()) {
+                return (Verdict::Infeasible, lo + k);
             }
             let posture = if s.kind == StepKind::Enhanced { SwingPosture::Enhanced } else { SwingPosture::Normal };
             if let Err(v) = check_footstep(self.world, self.model, &st, s.foot, &s.pose, None, posture, &rules) {

@@ -147,7 +147,7 @@ pub(crate) fn walk(
     prefer: Foot,
     p: &WalkingParams,
 ) {
-    walk_until(steps, st, line, u_end, prefer, p, WalkEnds { stop_at: f64::INFINITY, early: 0.0 });
+    walk_until(steps, st, line, u_end, prefer, p, WalkEnds { stop_at: f64::INFINITY, early: 0.0, deadline: None });
 }
 
 /// Where [`walk_until`] may end short of its target coordinate.
@@ -157,11 +157,18 @@ pub(crate) struct WalkEnds {
     pub stop_at: f64,
     /// Close the stance where it is once the trailing foot is less than this short of the end.
     pub early: f64,
+    /// Give up once this instant has passed (checked every few thousand steps: a walk toward a
+    /// goal hundreds of kilometres away must not outrun the time budget).
+    pub deadline: Option<std::time::Instant>,
 }
+
+/// How many footsteps a walk generates between looks at the clock.
+const CLOCK_EVERY: usize = 4096;
 
 /// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
 /// segment up to where the mesh found it blocked. When the trailing foot is less than `early`
-/// short of `u_end`, it closes beside the other there instead (0 walks all the way).
+/// short of `u_end`, it closes beside the other there instead (0 walks all the way). Returns
+/// false when it stopped because the deadline passed.
 pub(crate) fn walk_until(
     steps: &mut Vec<Footstep>,
     st: &mut Stance,
@@ -170,15 +177,18 @@ pub(crate) fn walk_until(
     prefer: Foot,
     p: &WalkingParams,
     ends: WalkEnds,
-) {
-    let WalkEnds { stop_at, early } = ends;
+) -> bool {
+    let WalkEnds { stop_at, early, deadline } = ends;
     let mut u_end = u_end;
     let r = p.turning_radius();
     let s = p.max_step_length;
     let mut last: Option<Foot> = None;
     // Bounded: every iteration advances a foot by a full step or lands it at u_end.
     let max_iter = 4 + 2 * ((u_end - line.u(&st.left).min(line.u(&st.right))).abs() / s).ceil() as usize;
-    for _ in 0..max_iter {
+    for i in 0..max_iter {
+        if i % CLOCK_EVERY == CLOCK_EVERY - 1 && deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+            return false;
+        }
         let ul = line.u(&st.left);
         let ur = line.u(&st.right);
         let on_line = |f: Foot| {
@@ -188,7 +198,7 @@ pub(crate) fn walk_until(
         };
         let done = |u: f64| u >= u_end - 1e-9;
         if done(ul) && done(ur) && on_line(Foot::Left) && on_line(Foot::Right) {
-            return;
+            return true;
         }
         let mover = if (ul - ur).abs() >= 1e-9 {
             if ul < ur { Foot::Left } else { Foot::Right }
@@ -204,7 +214,7 @@ pub(crate) fn walk_until(
         // taking a short step past it and needing another to close.
         if u_other < u_end && u_end - u_other < early && on_line(mover.other()) {
             if on_line(mover) && (line.u(&st.foot(mover)) - u_other).abs() < 1e-9 {
-                return;
+                return true;
             }
             u_end = u_other;
         }
@@ -212,9 +222,21 @@ pub(crate) fn walk_until(
         push(steps, st, mover, line.foot_at(mover, u_new, r), StepKind::Straight, p.normal_swing_height);
         last = Some(mover);
         if u_new >= stop_at {
-            return;
+            return true;
         }
     }
+    true
+}
+
+/// How many two-step chunks [`turn_in_place`] takes to turn by `delta` (0 for no turn).
+fn turn_chunks(delta: f64, p: &WalkingParams) -> usize {
+    if delta.abs() < 1e-9 { 0 } else { (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize }
+}
+
+/// How many footsteps [`turn_in_place`] takes from `st` to `heading`: what a caller reserves
+/// from the node budget before turning.
+pub(crate) fn turn_in_place_steps(st: &Stance, heading: f64, p: &WalkingParams) -> usize {
+    2 * turn_chunks(wrap_angle(heading - st.body().theta), p)
 }
 
 /// Turns in place to `heading` keeping the body centre put: each chunk is two half-turns,
@@ -226,7 +248,7 @@ pub(crate) fn turn_in_place(steps: &mut Vec<Footstep>, st: &mut Stance, heading:
     if delta.abs() < 1e-9 {
         return;
     }
-    let chunks = (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize;
+    let chunks = turn_chunks(delta, p);
     let inner = if delta > 0.0 { Foot::Left } else { Foot::Right };
     let half = delta / chunks as f64 / 2.0;
     for k in 0..chunks {
@@ -386,7 +408,7 @@ mod tests {
         let start = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), params.stance_width);
         // 0.36 m is two full steps and a short one of 0.02 m: closing early drops it.
         let line = Line::new(Point2::new(0.36, 0.0), 0.0);
-        let ends = |early| WalkEnds { stop_at: f64::INFINITY, early };
+        let ends = |early| WalkEnds { stop_at: f64::INFINITY, early, deadline: None };
         let (mut full, mut short) = (vec![], vec![]);
         let (mut a, mut b) = (start, start);
         walk_until(&mut full, &mut a, &line, 0.0, Foot::Left, &params, ends(0.0));

@@ -1,0 +1,60 @@
+//! Budgets hold in every phase of planning (issue 12, findings 2 and 4): a node budget is not
+//! overshot by a turn, and a time budget is not outrun by a walk toward a goal hundreds of
+//! kilometres away or along an obstacle a thousand kilometres long. The time bounds here are
+//! generous (twice the budget plus 50 ms, for a loaded CI machine); before the fix these plans
+//! took 7 to 20 times their budget.
+
+use std::time::Instant;
+
+use footplan_core::planner::{PlanOptions, PlanStatus, plan};
+use footplan_core::robot::Robot;
+use footplan_core::scene::Scene;
+
+fn robot() -> Robot {
+    Robot::saika3().expect("bundled robot")
+}
+
+fn timed(scene: &str, max_nodes: Option<usize>, timeout_ms: Option<f64>) -> (footplan_core::planner::Plan, f64) {
+    let scene = Scene::from_json(scene).expect("valid scene");
+    let opts = PlanOptions { max_nodes, timeout_ms, ..PlanOptions::default() };
+    let started = Instant::now();
+    let p = plan(&scene, &robot(), &opts).expect("plans");
+    (p, started.elapsed().as_secs_f64() * 1e3)
+}
+
+#[test]
+fn a_goal_849_km_ahead_stops_at_the_time_budget() {
+    let (p, ms) =
+        timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":849000,"y":0},"obstacles":[]}"#, None, Some(200.0));
+    assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    assert!(ms < 2.0 * 200.0 + 50.0, "{ms:.0} ms under a 200 ms budget");
+}
+
+#[test]
+fn a_goal_100_km_ahead_stops_at_a_20_ms_budget() {
+    let (p, ms) =
+        timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":100000,"y":0},"obstacles":[]}"#, None, Some(20.0));
+    assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    assert!(ms < 2.0 * 20.0 + 50.0, "{ms:.0} ms under a 20 ms budget");
+}
+
+#[test]
+fn an_obstacle_a_thousand_km_long_costs_no_more_than_the_budget() {
+    // Found by the fuzzer: pivots at the far corner of this wall made galleries 1e6 m long.
+    let scene = r#"{"start":{"x":0.3,"y":1.5,"theta":0},"goal":{"x":4.2,"y":1.5},"obstacles":[
+        {"id":1,"corners":[[2.0,0.2],[2.3,0.2],[2.3,1000000.0],[2.0,1000000.0]],"height":1.0}]}"#;
+    let (p, ms) = timed(scene, Some(20_000), Some(50.0));
+    assert!(!p.found || p.stats.nodes <= 20_000);
+    assert!(ms < 2.0 * 50.0 + 50.0, "{ms:.0} ms under a 50 ms budget");
+    // Without a clock, the node budget alone bounds the scan.
+    let (_, ms) = timed(scene, Some(20_000), None);
+    assert!(ms < 1000.0, "{ms:.0} ms under a 20,000-node budget");
+}
+
+#[test]
+fn a_turn_in_place_respects_a_tiny_node_budget() {
+    let (p, _) =
+        timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":0,"y":0,"theta":3.0},"obstacles":[]}"#, Some(5), None);
+    assert!(p.stats.nodes <= 5, "{} nodes under a 5-node budget", p.stats.nodes);
+    assert_eq!(p.status, PlanStatus::BudgetExhausted);
+}
