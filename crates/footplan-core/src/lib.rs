@@ -27,6 +27,7 @@ pub mod collision;
 pub mod error;
 pub mod footstep;
 pub mod geometry;
+pub mod input;
 pub mod planner;
 pub mod robot;
 pub mod route;
