@@ -7,11 +7,13 @@
 //!
 //! One file per concern: `errors` (exceptions), `convert` (Python values, arrays, option
 //! strings), `options` (keyword arguments → `PlanOptions`, the core's defaults), `robot`,
-//! `scene`, `plan`, `batch` (many scenes on Rust threads).
+//! `scene`, `plan`, `batch` (many scenes on Rust threads), `interrupt` (Ctrl-C during a plan,
+//! streamed output).
 
 mod batch;
 mod convert;
 mod errors;
+mod interrupt;
 mod options;
 mod plan;
 mod robot;

@@ -8,6 +8,7 @@ use footplan_core::planner::{Footstep, Plan};
 
 use crate::convert::{py_to_value, to_py_value, value_to_py};
 use crate::errors::{FootplanError, PyResultExt};
+use crate::interrupt::{PyTextWriter, interruptible};
 use crate::options::plan_options;
 use crate::robot::{PyRobot, robot_or_default};
 use crate::scene::PyScene;
@@ -180,6 +181,15 @@ impl PyPlan {
     fn to_json(&self) -> String {
         self.inner.to_json()
     }
+    /// Writes the plan's JSON (the text of `to_json`) to a text file object such as
+    /// `sys.stdout`, in 64 KiB pieces: a plan of millions of footsteps is never one string.
+    fn write_json(&self, file: Bound<'_, PyAny>) -> PyResult<()> {
+        let mut w = PyTextWriter::new(file);
+        self.inner
+            .write_json(&mut w)
+            .and_then(|()| std::io::Write::flush(&mut w))
+            .map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))
+    }
     /// The plan's JSON document as Python objects (dicts, lists, numbers, strings).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         value_to_py(py, &self.inner.to_value())
@@ -249,6 +259,6 @@ pub(crate) fn plan(
     let robot = robot_or_default(robot)?;
     let opts = plan_options(options)?;
     let scene = &scene.get().inner;
-    let result = py.detach(|| footplan_core::planner::plan(scene, &robot, &opts)).py()?;
+    let result = interruptible(py, || footplan_core::planner::plan(scene, &robot, &opts))?.py()?;
     Ok(PyPlan::new(result))
 }

@@ -265,7 +265,25 @@ impl Plan {
     /// assert_eq!(v["found"], false);
     /// ```
     pub fn to_json(&self) -> String {
-        self.to_value().to_string()
+        let mut out = Vec::with_capacity(512 + 128 * self.footsteps.len());
+        // Writing into memory cannot fail, and serde_json writes UTF-8 only.
+        let _ = self.write_json(&mut out);
+        String::from_utf8(out).unwrap_or_default()
+    }
+
+    /// Streams the plan's JSON (the same text as [`Plan::to_json`]) into `w` without building
+    /// it in memory first: a plan of millions of footsteps costs the writer's buffer, not a
+    /// copy of the document. Pass a buffered writer.
+    ///
+    /// ```
+    /// use footplan_core::planner::{Plan, PlanStatus};
+    /// let p = Plan::empty("astar", &footplan_core::robot::WalkingParams::example(), PlanStatus::NoPath);
+    /// let mut out = Vec::new();
+    /// p.write_json(&mut out).unwrap();
+    /// assert_eq!(String::from_utf8(out).unwrap(), p.to_json());
+    /// ```
+    pub fn write_json<W: std::io::Write>(&self, w: W) -> std::io::Result<()> {
+        serde_json::to_writer(w, &PlanDoc(self)).map_err(std::io::Error::other)
     }
 
     /// The plan as a `serde_json::Value` in the documented shape.
@@ -276,26 +294,55 @@ impl Plan {
     /// assert_eq!(p.to_value()["status"], "no_path");
     /// ```
     pub fn to_value(&self) -> serde_json::Value {
-        use serde_json::json;
-        let steps: Vec<_> = self
-            .footsteps
-            .iter()
-            .map(|f| {
-                json!({
-                    "foot": f.foot.name(), "x": f.pose.x, "y": f.pose.y, "theta": f.pose.theta,
-                    "kind": f.kind.name(), "cost": f.cost, "swing_height": f.swing_height,
-                })
-            })
-            .collect();
-        json!({
-            "found": self.found,
-            "status": self.status.name(),
-            "planner": self.planner,
-            "cost": self.cost,
-            "robot": self.robot,
-            "footsteps": steps,
-            "stats": self.stats,
-            "paths": self.paths,
-        })
+        serde_json::to_value(PlanDoc(self)).unwrap_or(serde_json::Value::Null)
+    }
+}
+
+/// The documented JSON shape of a plan (docs/plan-format.md): the one place it is written.
+struct PlanDoc<'a>(&'a Plan);
+
+impl Serialize for PlanDoc<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let p = self.0;
+        let mut m = s.serialize_map(Some(8))?;
+        m.serialize_entry("found", &p.found)?;
+        m.serialize_entry("status", p.status.name())?;
+        m.serialize_entry("planner", &p.planner)?;
+        m.serialize_entry("cost", &p.cost)?;
+        m.serialize_entry("robot", &p.robot)?;
+        m.serialize_entry("footsteps", &StepsDoc(&p.footsteps))?;
+        m.serialize_entry("stats", &p.stats)?;
+        m.serialize_entry("paths", &p.paths)?;
+        m.end()
+    }
+}
+
+/// Footsteps flattened to `foot, x, y, theta, kind, cost, swing_height`, streamed one by one.
+struct StepsDoc<'a>(&'a [Footstep]);
+
+impl Serialize for StepsDoc<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{SerializeMap, SerializeSeq};
+        struct One<'a>(&'a Footstep);
+        impl Serialize for One<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                let f = self.0;
+                let mut m = s.serialize_map(Some(7))?;
+                m.serialize_entry("foot", f.foot.name())?;
+                m.serialize_entry("x", &f.pose.x)?;
+                m.serialize_entry("y", &f.pose.y)?;
+                m.serialize_entry("theta", &f.pose.theta)?;
+                m.serialize_entry("kind", f.kind.name())?;
+                m.serialize_entry("cost", &f.cost)?;
+                m.serialize_entry("swing_height", &f.swing_height)?;
+                m.end()
+            }
+        }
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for f in self.0 {
+            seq.serialize_element(&One(f))?;
+        }
+        seq.end()
     }
 }

@@ -93,7 +93,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     _warn_slow(args)
     result = footplan.plan(scene, robot, **_options(args))
     if args.json:
-        print(result.to_json())
+        result.write_json(sys.stdout)
+        sys.stdout.write("\n")
     else:
         stats = result.stats
         steps = max(len(result.footsteps) - 2, 0) if result.found else 0
@@ -315,6 +316,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         # `footplan plan ... | head`: the reader has all it wanted; nothing to report.
         _silence_stdout()
         return 141
+    except KeyboardInterrupt:
+        # Ctrl-C: the core's searches were stopped; one line, the shell's status for SIGINT.
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
     except _UsageError as e:
         message = _one_line(e)
     except OSError as e:  # unreadable or unwritable files
