@@ -24,5 +24,6 @@ pub mod geometry;
 pub mod planner;
 pub mod robot;
 pub mod scene;
+pub mod walking;
 
 pub use error::{Error, Result};

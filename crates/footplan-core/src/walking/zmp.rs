@@ -1,0 +1,105 @@
+//! Support polygons and the ZMP reference: on one foot the reference sits at the support
+//! sole's centre; on both it moves (in the initial double support only in its second half),
+//! by a quintic blend, along the segment from the previous
+//! support centre to the next — a segment inside the convex hull of the two soles.
+
+use nalgebra::Point2;
+
+use super::smoothstep5;
+use super::timing::{Phase, PhaseKind, TimedPlan, idx};
+use crate::geometry::Foot;
+use crate::robot::support_polygon;
+
+/// The support polygon of a phase (counter-clockwise): the support sole on one foot, the
+/// convex hull of both soles on two.
+///
+/// ```
+/// # let plan = footplan_core::walking::timing::example_plan();
+/// let t = footplan_core::walking::TimedPlan::from_plan(&plan, &Default::default()).unwrap();
+/// let hull = footplan_core::walking::zmp::phase_polygon(&t.phases[0], 0.18, 0.1);
+/// let sole = footplan_core::walking::zmp::phase_polygon(&t.phases[1], 0.18, 0.1);
+/// assert!(hull.len() >= 4 && sole.len() == 4);
+/// ```
+pub fn phase_polygon(phase: &Phase, length: f64, width: f64) -> Vec<Point2<f64>> {
+    match (phase.kind, phase.support) {
+        (PhaseKind::Single, Some(f)) => support_polygon(&[phase.sole(f)], length, width),
+        _ => support_polygon(&[phase.left, phase.right], length, width),
+    }
+}
+
+/// Signed distance from `p` to the boundary of the convex counter-clockwise polygon `poly`:
+/// positive inside, negative outside (for outside points, the largest violated edge distance,
+/// a lower bound of the true distance).
+///
+/// ```
+/// use nalgebra::Point2;
+/// use footplan_core::walking::zmp::signed_margin;
+/// let sq = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0)];
+/// assert!((signed_margin(&Point2::new(0.25, 0.5), &sq) - 0.25).abs() < 1e-12);
+/// assert!(signed_margin(&Point2::new(1.5, 0.5), &sq) < 0.0);
+/// ```
+pub fn signed_margin(p: &Point2<f64>, poly: &[Point2<f64>]) -> f64 {
+    let n = poly.len();
+    if n < 3 {
+        return f64::NEG_INFINITY;
+    }
+    let mut m = f64::INFINITY;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let e = b - a;
+        let len = e.norm();
+        if len <= 0.0 {
+            continue;
+        }
+        m = m.min((e.x * (p.y - a.y) - e.y * (p.x - a.x)) / len);
+    }
+    m
+}
+
+/// The point the ZMP rests on at the end of phase `k`.
+fn anchor(timed: &TimedPlan, k: usize) -> Point2<f64> {
+    let ph = &timed.phases[k];
+    match ph.support {
+        Some(f) => centre(ph, f),
+        // The final stance: midway between the soles.
+        None => {
+            let (l, r) = (timed.last[idx(Foot::Left)], timed.last[idx(Foot::Right)]);
+            Point2::new(0.5 * (l.x + r.x), 0.5 * (l.y + r.y))
+        }
+    }
+}
+
+fn centre(ph: &Phase, f: Foot) -> Point2<f64> {
+    let s = ph.sole(f);
+    Point2::new(s.x, s.y)
+}
+
+/// The ZMP reference at time `t` in phase `k` (see the module docs).
+///
+/// ```
+/// use footplan_core::walking::{TimedPlan, zmp::reference};
+/// let t = TimedPlan::from_plan(&footplan_core::walking::timing::example_plan(), &Default::default()).unwrap();
+/// let p0 = reference(&t, 0, 0.0);
+/// assert!(p0.y.abs() < 1e-12); // midway between the feet at the start
+/// let p1 = reference(&t, 1, t.phases[1].t0);
+/// assert_eq!(p1.y, t.phases[1].left.y); // on the left foot while the right swings
+/// ```
+pub fn reference(timed: &TimedPlan, k: usize, t: f64) -> Point2<f64> {
+    let ph = &timed.phases[k];
+    let end = anchor(timed, k);
+    if ph.kind == PhaseKind::Single {
+        return end;
+    }
+    let start = if k == 0 {
+        let (l, r) = (timed.initial[0], timed.initial[1]);
+        Point2::new(0.5 * (l.x + r.x), 0.5 * (l.y + r.y))
+    } else {
+        anchor(timed, k - 1)
+    };
+    let d = ph.t1 - ph.t0;
+    // The first transfer waits half the initial double support: the preview controller
+    // starts from rest and would otherwise jerk the ZMP at t = 0 towards a transfer it sees
+    // coming too soon.
+    let s = if k == 0 { smoothstep5((t - ph.t0 - 0.5 * d) / (0.5 * d)) } else { smoothstep5((t - ph.t0) / d) };
+    start + (end - start) * s
+}

@@ -1,0 +1,201 @@
+//! Integration and property tests of the walking pipeline: timing, swings over obstacles,
+//! the preview-control CoM pattern and the whole-body legs, on the bundled robot.
+
+mod common;
+use common::robot;
+
+use footplan::geometry::{Pose2, convex_overlap, sole_corners};
+use footplan::planner::{Plan, PlanOptions, StepKind, plan};
+use footplan::scene::{Obstacle, Scene, generate::random_room};
+use footplan::walking::{SwingProfile, WalkOptions, WalkPattern};
+use proptest::prelude::*;
+
+fn options() -> WalkOptions {
+    WalkOptions::for_robot(robot()).expect("options from the URDF")
+}
+
+fn room20() -> (Scene, Plan) {
+    let scene = Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/room20.json")).expect("room20");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    (scene, p)
+}
+
+/// Independent 3-D check: the prism `sole × [z, z + ankle]` against every obstacle prism
+/// `corners × [0, height]`, by the obstacle's triangles and the separating-axis test.
+fn prism_hits(sole: [f64; 4], o: &WalkOptions, obstacles: &[Obstacle]) -> usize {
+    let c = sole_corners(&Pose2::new(sole[0], sole[1], sole[3]), o.swing.foot_length, o.swing.foot_width);
+    obstacles
+        .iter()
+        .filter(|ob| sole[2] < ob.height && ob.triangles().iter().any(|t| convex_overlap(t, &c, 0.0)))
+        .count()
+}
+
+/// Every invariant of a walk; returns the smallest ZMP margin.
+fn check_walk(w: &WalkPattern, scene: &Scene, o: &WalkOptions) -> Result<f64, String> {
+    let mut min_margin = f64::INFINITY;
+    for k in 0..w.t.len() {
+        for sole in [w.left[k], w.right[k]] {
+            if prism_hits(sole, o, &scene.obstacles) > 0 {
+                return Err(format!("sole box meets an obstacle at t = {:.2}: {sole:?}", w.t[k]));
+            }
+        }
+        min_margin = min_margin.min(w.zmp_margin[k]);
+    }
+    let c = w.checks();
+    if c.sole_intersections != 0 || c.zmp_excursions != 0 {
+        return Err(format!("checks: {c:?}"));
+    }
+    if min_margin <= 0.0 {
+        return Err(format!("ZMP margin {min_margin}"));
+    }
+    // The ZMP of the CoM motion, recomputed from the samples: cart-table with vertical motion.
+    for k in 0..w.t.len() {
+        let f = w.com[k][2] / (footplan::walking::GRAVITY + w.com_acc[k][2]);
+        let zx = w.com[k][0] - f * w.com_acc[k][0];
+        if (zx - w.zmp[k][0]).abs() > 1e-12 {
+            return Err(format!("ZMP sample {k} inconsistent with the CoM"));
+        }
+    }
+    // Each swing leaves and lands exactly on its footstep.
+    for (s, tr) in w.timed.steps.iter().zip(&w.swings.swings) {
+        let a = tr.sole_at(s.lift_off);
+        let b = tr.sole_at(s.touch_down);
+        if a != [s.from.x, s.from.y, 0.0, s.from.theta] || b != [s.to.x, s.to.y, 0.0, s.to.theta] {
+            return Err(format!("swing of footstep {} does not start and end on its soles", s.index));
+        }
+    }
+    Ok(min_margin)
+}
+
+#[test]
+fn room20_walks_with_zmp_inside_and_soles_clear() {
+    let (scene, p) = room20();
+    let o = options();
+    let w = WalkPattern::generate(&p, &scene, &o).expect("pattern");
+    let margin = check_walk(&w, &scene, &o).expect("invariants");
+    let c = w.checks();
+    eprintln!(
+        "room20: {} steps, {:.2} s, {} samples, ZMP margin {:.4} m, tracking max {:.4} m rms {:.4} m, sole clearance {:?}",
+        w.timed.steps.len(),
+        w.timed.duration,
+        c.samples,
+        margin,
+        c.max_tracking_error,
+        c.rms_tracking_error,
+        c.min_sole_clearance
+    );
+    // Enhanced steps step over their obstacle with the Fig. 5 profile, at least 0.12 m up.
+    for (s, tr) in w.timed.steps.iter().zip(&w.swings.swings) {
+        if s.kind == StepKind::Enhanced {
+            assert!(tr.profile.height() >= 0.12 - 1e-12);
+        }
+        if !tr.obstacles_under.is_empty() {
+            assert!(matches!(tr.profile, SwingProfile::StepOver { .. }));
+            assert!(tr.profile.height() >= tr.obstacle_height + o.swing.clearance - 1e-12);
+        }
+    }
+}
+
+/// A low thin bar across a corridor of tall walls: only stepping over reaches the goal.
+fn bar_corridor() -> (Scene, Plan) {
+    use footplan::scene::Goal;
+    let obstacles = vec![
+        common::rect(1, 1.0, 0.0, 0.05, 1.0, 0.0, 0.05),
+        common::rect(2, 1.0, 0.8, 2.0, 0.6, 0.0, 1.0),
+        common::rect(3, 1.0, -0.8, 2.0, 0.6, 0.0, 1.0),
+    ];
+    let scene = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(2.0, 0.0, None), obstacles).expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    (scene, p)
+}
+
+#[test]
+fn the_bar_is_stepped_over_with_the_stated_clearance() {
+    let (scene, p) = bar_corridor();
+    let o = options();
+    let w = WalkPattern::generate(&p, &scene, &o).expect("pattern");
+    let margin = check_walk(&w, &scene, &o).expect("invariants");
+    let over: Vec<_> = w.swings.swings.iter().filter(|s| s.obstacles_under.contains(&1)).collect();
+    assert_eq!(over.len(), 2, "both feet cross the bar");
+    for s in &over {
+        assert!(matches!(s.profile, SwingProfile::StepOver { .. }));
+        assert!(s.profile.height() >= 0.12 - 1e-12, "the chapter's 0.12 m lift");
+    }
+    let c = w.checks();
+    let clearance = c.min_sole_clearance.expect("soles pass over the bar");
+    assert!(clearance >= o.swing.clearance - 1e-9, "{clearance}");
+    eprintln!(
+        "bar corridor: sole clearance {clearance:.4} m over the 0.05 m bar, ZMP margin {margin:.4} m, tracking max {:.4} m",
+        c.max_tracking_error
+    );
+}
+
+#[test]
+fn a_bell_over_the_bar_would_be_caught() {
+    // The checker is not vacuous: a low bell over the bar meets it.
+    let (scene, p) = bar_corridor();
+    let o = options();
+    let mut w = WalkPattern::generate(&p, &scene, &o).expect("pattern");
+    let Some(k) = w.swings.swings.iter().position(|s| !s.obstacles_under.is_empty()) else {
+        panic!("the plan steps over the bar");
+    };
+    w.swings.swings[k].profile = SwingProfile::Bell { apex: 0.02 };
+    let s = &w.swings.swings[k];
+    let hits = (0..=200)
+        .map(|i| s.sole_at(s.t0 + (s.t1 - s.t0) * i as f64 / 200.0))
+        .filter(|sole| prism_hits(*sole, &o, &scene.obstacles) > 0)
+        .count();
+    assert!(hits > 0);
+}
+
+/// Plans and walks one random room; `None` when the planner finds no plan.
+fn walk_random(seed: u64, count: usize) -> Option<Result<(f64, usize), String>> {
+    let params = robot().walking_params().expect("params");
+    let scene = random_room(count, seed, 0.5, &params).ok()?;
+    let opts = PlanOptions { timeout_ms: Some(2_000.0), ..Default::default() };
+    let p = plan(&scene, robot(), &opts).ok()?;
+    if !p.found {
+        return None;
+    }
+    let o = options();
+    Some(match WalkPattern::generate(&p, &scene, &o) {
+        Ok(w) => {
+            let overs = w.swings.swings.iter().filter(|s| !s.obstacles_under.is_empty()).count();
+            check_walk(&w, &scene, &o).map(|m| (m, overs))
+        }
+        Err(e) => Err(format!("seed {seed}: {e}")),
+    })
+}
+
+/// The batch target: 0 sole–obstacle intersections and 0 ZMP excursions over random plans.
+/// `FOOTPLAN_WALK_BATCH=200 cargo test --release --test walking random_batch` runs the full
+/// 200; CI runs the default sample.
+#[test]
+fn random_batch() {
+    let n: u64 = std::env::var("FOOTPLAN_WALK_BATCH").ok().and_then(|v| v.parse().ok()).unwrap_or(12);
+    let (mut walked, mut min_margin, mut step_overs) = (0, f64::INFINITY, 0);
+    for seed in 0..n {
+        if let Some(r) = walk_random(1000 + seed, 20) {
+            let (m, overs) = r.unwrap_or_else(|e| panic!("seed {}: {e}", 1000 + seed));
+            min_margin = min_margin.min(m);
+            step_overs += overs;
+            walked += 1;
+        }
+    }
+    eprintln!(
+        "random batch: {walked} of {n} rooms walked ({step_overs} step-overs), 0 intersections, 0 excursions, min ZMP margin {min_margin:.4} m"
+    );
+    assert!(walked * 2 >= n as usize, "too few plans found: {walked} of {n}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 8, .. ProptestConfig::default() })]
+    #[test]
+    fn random_plans_keep_soles_clear_and_zmp_inside(seed in any::<u64>(), count in 4usize..16) {
+        if let Some(r) = walk_random(seed, count) {
+            prop_assert!(r.is_ok(), "{:?}", r);
+        }
+    }
+}
