@@ -199,3 +199,66 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn whole_body_legs_reproduce_the_soles_and_the_com() {
+    use footplan::geometry::Foot;
+    use footplan::walking::WholeBody;
+    for (scene, p) in [room20()] {
+        let o = options();
+        let w = WalkPattern::generate(&p, &scene, &o).expect("pattern");
+        let r = robot();
+        let m = WholeBody::new(r).expect("legs").solve(&w).expect("reachable");
+        assert_eq!(m.q.len(), w.t.len());
+        // Independent FK: the robot's own sole_pose (root frame, planar) composed with the pelvis,
+        // and the foot height from the link pose and the ankle height.
+        let mut worst: f64 = 0.0;
+        for k in (0..w.t.len()).step_by(7) {
+            let [px, py, pz, yaw] = m.pelvis[k];
+            for (foot, want, link) in [(Foot::Left, w.left[k], "l_foot"), (Foot::Right, w.right[k], "r_foot")] {
+                let s = r.sole_pose(foot, &m.q[k]).expect("fk");
+                let (c, sn) = (yaw.cos(), yaw.sin());
+                let x = px + c * s.x - sn * s.y;
+                let y = py + sn * s.x + c * s.y;
+                let z = pz + r.link_pose(link, &m.q[k]).expect("fk").translation.vector.z - r.ankle_height();
+                let dyaw = footplan::geometry::wrap_angle(yaw + s.theta - want[3]);
+                worst =
+                    worst.max((x - want[0]).abs()).max((y - want[1]).abs()).max((z - want[2]).abs()).max(dyaw.abs());
+            }
+        }
+        assert!(worst < 1e-6, "FK of the joint angles misses the soles by {worst}");
+        assert!(m.max_com_residual < 1e-6, "CoM residual {}", m.max_com_residual);
+        eprintln!(
+            "whole body: {} samples, sole residual {:.1e}, CoM residual {:.1e}",
+            m.q.len(),
+            m.max_sole_residual,
+            m.max_com_residual
+        );
+    }
+}
+
+#[test]
+fn a_sole_out_of_reach_is_a_clear_error() {
+    use footplan::walking::{WalkingError, WholeBody};
+    let (scene, p) = room20();
+    let mut w = WalkPattern::generate(&p, &scene, &options()).expect("pattern");
+    // Lift the left sole 0.5 m at one sample: no leg reaches that.
+    let k = w.t.len() / 2;
+    w.left[k][2] = 0.5;
+    let e = WholeBody::new(robot()).expect("legs").solve(&w).unwrap_err();
+    assert!(matches!(e, WalkingError::Unreachable { foot: "left", .. }), "{e}");
+    assert!(e.to_string().contains(&format!("t = {:.3}", w.t[k])), "{e}");
+}
+#[test]
+fn the_step_over_legs_are_solved_or_refused_by_name() {
+    // Saika-3's trailing leg meets its hip-pitch or ankle-pitch limit while the foot lifts
+    // behind the body to cross the bar: the solver must say which joint, never return angles.
+    use footplan::walking::{WalkingError, WholeBody};
+    let (scene, p) = bar_corridor();
+    let w = WalkPattern::generate(&p, &scene, &options()).expect("pattern");
+    match WholeBody::new(robot()).expect("legs").solve(&w) {
+        Ok(m) => assert!(m.max_sole_residual < 1e-6),
+        Err(WalkingError::Unreachable { reason, .. }) => assert!(reason.contains("joint '"), "{reason}"),
+        Err(e) => panic!("unexpected error {e}"),
+    }
+}

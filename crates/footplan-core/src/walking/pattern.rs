@@ -293,10 +293,10 @@ impl WalkPattern {
     }
 }
 
-/// The CoM height: the normal height, lowered to the enhanced height for the swings of
-/// enhanced steps. It goes down between the middle of the previous swing and the enhanced
-/// lift-off, and back up between the enhanced touch-down and the middle of the next swing,
-/// each by a quintic blend (bounded vertical acceleration, counted in the ZMP).
+/// The CoM height: the normal height, lowered to the enhanced height for enhanced steps. It
+/// goes down between the previous touch-down and the middle of the first enhanced swing, and
+/// back up between the last enhanced touch-down and the middle of the next swing, each by a
+/// quintic blend (bounded vertical acceleration, counted in the ZMP).
 struct HeightProfile {
     /// (time, height) knots; between two knots of different height, a quintic blend.
     knots: Vec<(f64, f64)>,
@@ -311,11 +311,12 @@ impl HeightProfile {
             let h = if enh { low } else { normal };
             let mid = 0.5 * (t0 + t1);
             let prev_enh = i > 0 && ss[i - 1].2;
-            let next_enh = ss.get(i + 1).is_some_and(|s| s.2);
-            let start = if !enh && prev_enh { mid } else { t0 };
-            let end = if !enh && next_enh { mid } else { t1 };
+            // Down from the previous touch-down to the middle of the first enhanced swing (the
+            // far reach comes at its touch-down), up from the last enhanced touch-down to the
+            // middle of the next swing.
+            let start = if enh != prev_enh { mid } else { t0 };
             knots.push((start, h));
-            knots.push((end, h));
+            knots.push((t1.max(start), h));
         }
         knots.push((timed.duration, normal));
         Self { knots }

@@ -98,12 +98,21 @@ pub enum SwingProfile {
         /// Peak sole height, metres.
         apex: f64,
     },
-    /// Up to `height`, across, down (Fig. 5), `lift_fraction` of the time up and down each.
+    /// Up to `height`, across, down (Fig. 5). In normalised swing time the sole rises over
+    /// `rise`, comes down over `fall` and travels over `travel` (each `[from, to]`). Fig. 5
+    /// itself is straight up over `[0, a]`, across over `[a, 1 − a]`, straight down over
+    /// `[1 − a, 1]`; when the obstacle is far enough from both soles the travel spans the
+    /// whole swing and the sole rises just before it is over the obstacle and comes down just
+    /// after (kinder to the trailing leg, which would otherwise lift its foot far behind).
     StepOver {
-        /// Sole height while crossing, metres.
+        /// Sole height while over the obstacle, metres.
         height: f64,
-        /// Fraction of the swing spent lifting, and again lowering.
-        lift_fraction: f64,
+        /// Rise window.
+        rise: [f64; 2],
+        /// Descent window.
+        fall: [f64; 2],
+        /// Horizontal travel window.
+        travel: [f64; 2],
     },
 }
 
@@ -111,7 +120,7 @@ impl SwingProfile {
     /// The highest sole height of the swing.
     ///
     /// ```
-    /// let p = footplan_core::walking::SwingProfile::StepOver { height: 0.12, lift_fraction: 0.3 };
+    /// let p = footplan_core::walking::SwingProfile::StepOver { height: 0.12, rise: [0.0, 0.3], fall: [0.7, 1.0], travel: [0.3, 0.7] };
     /// assert_eq!(p.height(), 0.12);
     /// ```
     pub fn height(&self) -> f64 {
@@ -168,15 +177,25 @@ impl SwingTrajectory {
                 let b = tau * (1.0 - tau);
                 (smoothstep5(tau), apex * 64.0 * b * b * b)
             }
-            SwingProfile::StepOver { height, lift_fraction: a } => {
-                let up = smoothstep5(tau / a);
-                let down = smoothstep5((1.0 - tau) / a);
-                (smoothstep5((tau - a) / (1.0 - 2.0 * a)), height * up.min(down))
+            SwingProfile::StepOver { height, rise, fall, travel } => {
+                let up = smoothstep5((tau - rise[0]) / (rise[1] - rise[0]));
+                let down = 1.0 - smoothstep5((tau - fall[0]) / (fall[1] - fall[0]));
+                (smoothstep5((tau - travel[0]) / (travel[1] - travel[0])), height * up.min(down))
             }
         };
         let p = lerp_pose(&self.from, &self.to, u);
         [p.x, p.y, z, p.theta]
     }
+}
+
+/// The normalised time at which [`smoothstep5`] reaches `u` (bisection; it is increasing).
+fn inverse_smoothstep5(u: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if smoothstep5(mid) < u { lo = mid } else { hi = mid }
+    }
+    lo
 }
 
 /// The pose a fraction `u` of the way along the straight path from `a` to `b` (yaw by the
@@ -240,7 +259,7 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
             return Err(WalkingError::LandsOnObstacle { step: s.index, foot: s.foot.name(), obstacle: o.id });
         }
     }
-    let under = obstacles_under(&s.from, &s.to, obstacles, l, w);
+    let (under, u_enter, u_exit) = obstacles_under(&s.from, &s.to, obstacles, l, w);
     let obstacle_height = under.iter().map(|o| o.height).fold(0.0, f64::max);
     // Taller than the ankle top, the obstacle could meet the shank beside the lifted foot.
     if let Some(o) = under.iter().find(|o| o.height >= opts.ankle_height) {
@@ -253,9 +272,21 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
     let profile = if under.is_empty() {
         SwingProfile::Bell { apex: planned }
     } else {
-        SwingProfile::StepOver {
-            height: planned.max(obstacle_height + opts.clearance),
-            lift_fraction: opts.lift_fraction,
+        let a = opts.lift_fraction;
+        let height = planned.max(obstacle_height + opts.clearance);
+        // Travelling all swing long, the sole is over an obstacle only between the times its
+        // path fractions u_enter and u_exit are reached: rise just before, descend just after,
+        // if there is room for a rise of at least a third of `a`; else Fig. 5 proper.
+        let (te, tx) = (inverse_smoothstep5(u_enter) - 1e-9, (inverse_smoothstep5(u_exit) + 1e-9).min(1.0));
+        if te >= a / 3.0 && 1.0 - tx >= a / 3.0 && te < tx {
+            SwingProfile::StepOver {
+                height,
+                rise: [(te - a).max(0.0), te],
+                fall: [tx, (tx + a).min(1.0)],
+                travel: [0.0, 1.0],
+            }
+        } else {
+            SwingProfile::StepOver { height, rise: [0.0, a], fall: [1.0 - a, 1.0], travel: [a, 1.0 - a] }
         }
     };
     Ok(SwingTrajectory {
@@ -269,10 +300,18 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
     })
 }
 
-/// Obstacles overlapping the sole anywhere on its straight path from `a` to `b`. The path is
-/// sampled so that no sole corner moves more than 5 mm between samples, each sampled sole
-/// grown by that much on every side: a superset of the swept region, never an undercount.
-fn obstacles_under<'a>(a: &Pose2, b: &Pose2, obstacles: &'a [Obstacle], l: f64, w: f64) -> Vec<&'a Obstacle> {
+/// Obstacles overlapping the sole anywhere on its straight path from `a` to `b`, and the
+/// path fractions `(u_enter, u_exit)` between which the sole may be over one (1 and 0 when
+/// none). The path is sampled so that no sole corner moves more than 5 mm between samples,
+/// each sampled sole grown by that much on every side, and the fractions widened by one
+/// sample: a superset of the swept region, never an undercount.
+fn obstacles_under<'a>(
+    a: &Pose2,
+    b: &Pose2,
+    obstacles: &'a [Obstacle],
+    l: f64,
+    w: f64,
+) -> (Vec<&'a Obstacle>, f64, f64) {
     const STEP: f64 = 0.005;
     let half_diag = 0.5 * (l * l + w * w).sqrt();
     let dist = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
@@ -291,19 +330,27 @@ fn obstacles_under<'a>(a: &Pose2, b: &Pose2, obstacles: &'a [Obstacle], l: f64, 
         })
         .collect();
     let mut hit: Vec<&Obstacle> = Vec::new();
+    let (mut first, mut last) = (None, 0);
     if near.is_empty() {
-        return hit;
+        return (hit, 1.0, 0.0);
     }
     for k in 0..=n {
         let p = lerp_pose(a, b, k as f64 / n as f64);
         let c = sole_corners(&p, l + grow, w + grow);
         for o in &near {
-            if !hit.iter().any(|h| std::ptr::eq(*h, *o)) && o.overlaps_polygon(&c) {
-                hit.push(o);
+            if o.overlaps_polygon(&c) {
+                first.get_or_insert(k);
+                last = k;
+                if !hit.iter().any(|h| std::ptr::eq(*h, *o)) {
+                    hit.push(o);
+                }
             }
         }
     }
-    hit
+    match first {
+        Some(f) => (hit, f.saturating_sub(1) as f64 / n as f64, ((last + 1).min(n)) as f64 / n as f64),
+        None => (hit, 1.0, 0.0),
+    }
 }
 
 /// The obstacle (if any) that the leg prism `sole × [z, z + ankle]` at sole pose
