@@ -19,6 +19,8 @@ use footplan_core::planner::{Footstep, Plan, PlanOptions, PlannerKind, SearchMod
 use footplan_core::robot::{CellClass, Posture, Robot, SteppingArea, SteppingAreaOptions};
 use footplan_core::scene::Scene;
 
+mod walking;
+
 create_exception!(footplan, FootplanError, PyValueError, "Base class of every footplan error (a ValueError).");
 create_exception!(footplan, RobotError, FootplanError, "The robot model could not be loaded or analysed.");
 create_exception!(footplan, SceneError, FootplanError, "The scene is malformed or inconsistent with the robot.");
@@ -828,5 +830,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyFootstep>()?;
     m.add_class::<PyPlan>()?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
+    walking::register(m)?;
     Ok(())
 }

@@ -274,17 +274,51 @@ impl WalkPattern {
             let e = ((z.x - self.zmp_ref[k][0]).powi(2) + (z.y - self.zmp_ref[k][1]).powi(2)).sqrt();
             c.max_tracking_error = c.max_tracking_error.max(e);
             sq += e * e;
-            for sole in [self.left[k], self.right[k]] {
-                if sole_box_hit(sole, l, w, ankle, obstacles).is_some() {
+        }
+        // Soles: a standing sole once per phase, a swinging sole at every sample against the
+        // obstacles whose boxes meet its swing's bounding box.
+        for (i, ph) in self.timed.phases.iter().enumerate() {
+            let swinging = (ph.kind == PhaseKind::Single).then(|| ph.step.map(|s| self.timed.steps[s].foot)).flatten();
+            let ks = self.phase.partition_point(|&p| p < i)..self.phase.partition_point(|&p| p <= i);
+            for foot in [Foot::Left, Foot::Right] {
+                if Some(foot) == swinging {
+                    continue;
+                }
+                let s = ph.sole(foot);
+                if sole_box_hit([s.x, s.y, 0.0, s.theta], l, w, ankle, obstacles).is_some() {
+                    c.sole_intersections += ks.len();
+                }
+            }
+            let Some(foot) = swinging else { continue };
+            let track = |k: usize| if foot == Foot::Left { self.left[k] } else { self.right[k] };
+            let r = 0.5 * (l * l + w * w).sqrt();
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for k in ks.clone() {
+                let s = track(k);
+                lo = [lo[0].min(s[0] - r), lo[1].min(s[1] - r)];
+                hi = [hi[0].max(s[0] + r), hi[1].max(s[1] + r)];
+            }
+            let near: Vec<crate::scene::Obstacle> = obstacles
+                .iter()
+                .filter(|o| {
+                    let (a, b) = o.aabb();
+                    b.x > lo[0] && a.x < hi[0] && b.y > lo[1] && a.y < hi[1]
+                })
+                .cloned()
+                .collect();
+            if near.is_empty() {
+                continue;
+            }
+            for k in ks {
+                let sole = track(k);
+                if sole_box_hit(sole, l, w, ankle, &near).is_some() {
                     c.sole_intersections += 1;
                 }
-                if sole[2] > 0.0 {
-                    let corners =
-                        crate::geometry::sole_corners(&crate::geometry::Pose2::new(sole[0], sole[1], sole[3]), l, w);
-                    for o in obstacles.iter().filter(|o| o.overlaps_polygon(&corners)) {
-                        let gap = sole[2] - o.height;
-                        c.min_sole_clearance = Some(c.min_sole_clearance.map_or(gap, |g: f64| g.min(gap)));
-                    }
+                let corners =
+                    crate::geometry::sole_corners(&crate::geometry::Pose2::new(sole[0], sole[1], sole[3]), l, w);
+                for o in near.iter().filter(|o| o.overlaps_polygon(&corners)) {
+                    let gap = sole[2] - o.height;
+                    c.min_sole_clearance = Some(c.min_sole_clearance.map_or(gap, |g: f64| g.min(gap)));
                 }
             }
         }

@@ -168,16 +168,18 @@ impl PreviewController {
         let mut x = Vector3::new(x0[0] - o, x0[1], x0[2]);
         let mut err_sum = 0.0;
         let last = refs.last().copied().unwrap_or(0.0) - o;
+        // The reference shifted and padded with its last value once, so the preview sum is a
+        // plain dot product of two slices.
+        let mut padded: Vec<f64> = Vec::with_capacity(n + self.gd.len() + 1);
+        padded.extend(refs.iter().map(|r| r - o));
+        padded.resize(n + self.gd.len() + 1, last);
         for k in 0..n {
             let p = (self.c * x)[0];
             states.push([x[0] + o, x[1], x[2]]);
             zmp.push(p + o);
-            err_sum += p - (refs[k] - o);
-            let ahead = refs.get(k + 1..).unwrap_or(&[]);
-            let mut pv = 0.0;
-            for (j, g) in self.gd.iter().enumerate() {
-                pv += g * ahead.get(j).map_or(last, |r| r - o);
-            }
+            err_sum += p - padded[k];
+            let ahead = &padded[k + 1..k + 1 + self.gd.len()];
+            let pv: f64 = self.gd.iter().zip(ahead).map(|(g, r)| g * r).sum();
             let u = -self.gi * err_sum - (self.gx * x)[0] - pv;
             x = self.a * x + self.b * u;
         }

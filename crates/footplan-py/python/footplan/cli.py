@@ -78,6 +78,10 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--support", choices=["left", "right"], default="left",
                    help="the supporting foot (default left: the right foot steps)")
     a.add_argument("--plot", metavar="OUT.png", help="draw the stepping area to an image file")
+
+    from .view import add_cli_arguments
+
+    add_cli_arguments(sub.add_parser("view", help="write the 3-D playback of a plan as HTML"))
     return parser
 
 
@@ -168,7 +172,12 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     arguments: List[str] = list(sys.argv[1:] if argv is None else argv)
     try:
         args = parser.parse_args(arguments)
-        status = _cmd_plan(args) if args.command == "plan" else _cmd_area(args)
+        if args.command == "view":
+            from .view import cli_view
+
+            status = cli_view(args)
+        else:
+            status = _cmd_plan(args) if args.command == "plan" else _cmd_area(args)
         # A reader that went away is noticed here, not at interpreter exit.
         sys.stdout.flush()
         return status
