@@ -262,3 +262,10 @@ fn the_step_over_legs_are_solved_or_refused_by_name() {
         Err(e) => panic!("unexpected error {e}"),
     }
 }
+
+#[test]
+fn a_sole_grazing_a_tall_obstacle_is_not_a_step_over() {
+    // Found by the property test: a heel passing within the 5 mm growth of a 0.44 m box.
+    let r = walk_random(13_188_838_810_970_745_627, 14).expect("the planner finds this room");
+    assert!(r.is_ok(), "{r:?}");
+}

@@ -157,3 +157,20 @@ def test_cli_view_writes_html_and_contacts(tmp_path, room20):
     assert json.loads(contacts.read_text())["format"] == "footplan.timed/1"
     bad = run_cli("view", tmp_path / "missing.json")
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and bad.stderr.startswith("footplan: error:")
+
+
+def test_docs_worked_example_runs():
+    # The LIPM loop of docs/walking.md, exactly as written there (it asserts its own result).
+    import os
+    import re
+
+    from conftest import REPO
+
+    text = (REPO / "docs" / "walking.md").read_text()
+    block = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    cwd = os.getcwd()
+    os.chdir(REPO)
+    try:
+        exec(compile(block, "docs/walking.md", "exec"), {})
+    finally:
+        os.chdir(cwd)

@@ -206,8 +206,7 @@ impl WalkPattern {
         let refs: Vec<Point2<f64>> = t.iter().zip(&phase).map(|(&tk, &k)| reference(&timed, k, tk)).collect();
         let rx: Vec<f64> = refs.iter().map(|p| p.x).collect();
         let ry: Vec<f64> = refs.iter().map(|p| p.y).collect();
-        let (sx, _) = ctl.track(&rx, [rx[0], 0.0, 0.0]);
-        let (sy, _) = ctl.track(&ry, [ry[0], 0.0, 0.0]);
+        let [(sx, _), (sy, _)] = ctl.track_xy([&rx, &ry], [[rx[0], 0.0, 0.0], [ry[0], 0.0, 0.0]]);
         let heights = HeightProfile::new(&timed, opts.preview.com_height, opts.enhanced_com_height);
         let mut com = Vec::with_capacity(n);
         let mut com_vel = Vec::with_capacity(n);

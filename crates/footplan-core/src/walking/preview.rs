@@ -159,31 +159,67 @@ impl PreviewController {
     /// assert!(s.iter().all(|x| (x[0] - 0.2).abs() < 1e-12) && (z[49] - 0.2).abs() < 1e-12);
     /// ```
     pub fn track(&self, refs: &[f64], x0: [f64; 3]) -> (Vec<[f64; 3]>, Vec<f64>) {
-        let n = refs.len();
-        let mut states = Vec::with_capacity(n);
-        let mut zmp = Vec::with_capacity(n);
+        let [(s, z), _] = self.track_xy([refs, refs], [x0, x0]);
+        (s, z)
+    }
+
+    /// [`Self::track`] for two axes at once (x and y share the gains; one pass over them).
+    ///
+    /// ```
+    /// let c = footplan_core::walking::PreviewController::new(&Default::default()).unwrap();
+    /// let [(sx, _), (sy, _)] = c.track_xy([&[0.1; 20], &[-0.1; 20]], [[0.1, 0.0, 0.0], [-0.1, 0.0, 0.0]]);
+    /// assert!((sx[19][0] - 0.1).abs() < 1e-12 && (sy[19][0] + 0.1).abs() < 1e-12);
+    /// ```
+    #[allow(clippy::type_complexity)]
+    pub fn track_xy(&self, refs: [&[f64]; 2], x0: [[f64; 3]; 2]) -> [(Vec<[f64; 3]>, Vec<f64>); 2] {
+        let n = refs[0].len().min(refs[1].len());
+        let m = self.gd.len();
         // Work relative to the first reference: the truncated preview sum does not cancel the
         // state feedback exactly, so absolute coordinates would cause a start-up transient.
-        let o = refs.first().copied().unwrap_or(0.0);
-        let mut x = Vector3::new(x0[0] - o, x0[1], x0[2]);
-        let mut err_sum = 0.0;
-        let last = refs.last().copied().unwrap_or(0.0) - o;
-        // The reference shifted and padded with its last value once, so the preview sum is a
-        // plain dot product of two slices.
-        let mut padded: Vec<f64> = Vec::with_capacity(n + self.gd.len() + 1);
-        padded.extend(refs.iter().map(|r| r - o));
-        padded.resize(n + self.gd.len() + 1, last);
-        for k in 0..n {
-            let p = (self.c * x)[0];
-            states.push([x[0] + o, x[1], x[2]]);
-            zmp.push(p + o);
-            err_sum += p - padded[k];
-            let ahead = &padded[k + 1..k + 1 + self.gd.len()];
-            let pv: f64 = self.gd.iter().zip(ahead).map(|(g, r)| g * r).sum();
-            let u = -self.gi * err_sum - (self.gx * x)[0] - pv;
-            x = self.a * x + self.b * u;
+        // The shifted references are padded with their last value once, so the preview sum
+        // is a dot product of two slices.
+        let mut pads = [Vec::new(), Vec::new()];
+        let mut offs = [0.0; 2];
+        let mut xs = [Vector3::zeros(); 2];
+        for a in 0..2 {
+            let o = refs[a].first().copied().unwrap_or(0.0);
+            offs[a] = o;
+            xs[a] = Vector3::new(x0[a][0] - o, x0[a][1], x0[a][2]);
+            let last = refs[a].get(n.wrapping_sub(1)).copied().unwrap_or(o) - o;
+            let mut p: Vec<f64> = Vec::with_capacity(n + m + 1);
+            p.extend(refs[a][..n].iter().map(|r| r - o));
+            p.resize(n + m + 1, last);
+            pads[a] = p;
         }
-        (states, zmp)
+        let mut out = [(Vec::with_capacity(n), Vec::with_capacity(n)), (Vec::with_capacity(n), Vec::with_capacity(n))];
+        let mut err = [0.0; 2];
+        let gd4 = m / 4 * 4;
+        for k in 0..n {
+            let (ax, ay) = (&pads[0][k + 1..k + 1 + m], &pads[1][k + 1..k + 1 + m]);
+            // Four partial sums per axis: independent chains the CPU can overlap.
+            let (mut sx, mut sy) = ([0.0; 4], [0.0; 4]);
+            for j in (0..gd4).step_by(4) {
+                for l in 0..4 {
+                    sx[l] += self.gd[j + l] * ax[j + l];
+                    sy[l] += self.gd[j + l] * ay[j + l];
+                }
+            }
+            for j in gd4..m {
+                sx[0] += self.gd[j] * ax[j];
+                sy[0] += self.gd[j] * ay[j];
+            }
+            let pv = [sx.iter().sum::<f64>(), sy.iter().sum::<f64>()];
+            for a in 0..2 {
+                let x = xs[a];
+                let p = (self.c * x)[0];
+                out[a].0.push([x[0] + offs[a], x[1], x[2]]);
+                out[a].1.push(p + offs[a]);
+                err[a] += p - pads[a][k];
+                let u = -self.gi * err[a] - (self.gx * x)[0] - pv[a];
+                xs[a] = self.a * x + self.b * u;
+            }
+        }
+        out
     }
 }
 

@@ -259,15 +259,27 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
             return Err(WalkingError::LandsOnObstacle { step: s.index, foot: s.foot.name(), obstacle: o.id });
         }
     }
-    let (under, u_enter, u_exit) = obstacles_under(&s.from, &s.to, obstacles, l, w);
-    let obstacle_height = under.iter().map(|o| o.height).fold(0.0, f64::max);
-    // Taller than the ankle top, the obstacle could meet the shank beside the lifted foot.
-    if let Some(o) = under.iter().find(|o| o.height >= opts.ankle_height) {
-        return Err(WalkingError::Plan(format!(
-            "footstep {} swings over obstacle {} ({:.3} m tall), not lower than the ankle top ({:.3} m)",
-            s.index, o.id, o.height, opts.ankle_height
-        )));
+    let (mut under, mut u_enter, mut u_exit) = obstacles_under(&s.from, &s.to, obstacles, l, w);
+    // Taller than the ankle top, an obstacle could meet the shank beside the lifted foot: it
+    // must not be under the swing. One too tall to step over that only the conservative growth touches (a sole
+    // passing within 5 mm of it) is tested again at 1 mm spacing, exactly; if the sole misses
+    // it, it is not under the swing (the per-sample 3-D check still covers it).
+    if under.iter().any(|o| o.height >= opts.ankle_height) {
+        let tall: Vec<Obstacle> = under.iter().filter(|o| o.height >= opts.ankle_height).map(|o| **o).collect();
+        let (still, _, _) = sweep(&s.from, &s.to, &tall, l, w, 0.001, false);
+        if let Some(o) = still.first() {
+            return Err(WalkingError::Plan(format!(
+                "footstep {} swings over obstacle {} ({:.3} m tall), not lower than the ankle top ({:.3} m)",
+                s.index, o.id, o.height, opts.ankle_height
+            )));
+        }
+        let low: Vec<Obstacle> = under.iter().filter(|o| o.height < opts.ankle_height).map(|o| **o).collect();
+        let ids: Vec<u32> = low.iter().map(|o| o.id).collect();
+        let (_, e, x) = obstacles_under(&s.from, &s.to, &low, l, w);
+        under.retain(|o| o.height < opts.ankle_height && ids.contains(&o.id));
+        (u_enter, u_exit) = (e, x);
     }
+    let obstacle_height = under.iter().map(|o| o.height).fold(0.0, f64::max);
     let planned = if s.swing_height > 0.0 { s.swing_height } else { opts.default_apex };
     let profile = if under.is_empty() {
         SwingProfile::Bell { apex: planned }
@@ -312,12 +324,25 @@ fn obstacles_under<'a>(
     l: f64,
     w: f64,
 ) -> (Vec<&'a Obstacle>, f64, f64) {
-    const STEP: f64 = 0.005;
+    sweep(a, b, obstacles, l, w, 0.005, true)
+}
+
+/// The sweep test with sample spacing `step`; `inflate` grows each sampled sole by the spacing
+/// (conservative), otherwise the samples are tested exactly.
+fn sweep<'a>(
+    a: &Pose2,
+    b: &Pose2,
+    obstacles: &'a [Obstacle],
+    l: f64,
+    w: f64,
+    step: f64,
+    inflate: bool,
+) -> (Vec<&'a Obstacle>, f64, f64) {
     let half_diag = 0.5 * (l * l + w * w).sqrt();
     let dist = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
     let corner_travel = dist + half_diag * wrap_angle(b.theta - a.theta).abs();
-    let n = ((corner_travel / STEP).ceil() as usize).clamp(1, 10_000);
-    let grow = 2.0 * corner_travel / n as f64;
+    let n = ((corner_travel / step).ceil() as usize).clamp(1, 10_000);
+    let grow = if inflate { 2.0 * corner_travel / n as f64 } else { 0.0 };
     // Broad phase: the obstacles meeting the box around the whole sweep.
     let r = half_diag + grow;
     let (lo_x, hi_x) = (a.x.min(b.x) - r, a.x.max(b.x) + r);
