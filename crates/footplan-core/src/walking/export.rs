@@ -90,8 +90,8 @@ pub fn to_value(w: &WalkPattern, samples: bool) -> Value {
         .map(|(s, sw)| {
             let swing = match sw.profile {
                 SwingProfile::Bell { apex } => json!({"type": "bell", "height": apex}),
-                SwingProfile::StepOver { height, rise, fall, travel } => {
-                    json!({"type": "step_over", "height": height, "rise": rise, "fall": fall, "travel": travel})
+                SwingProfile::StepOver { height, base, rise, fall, travel } => {
+                    json!({"type": "step_over", "height": height, "base": base, "rise": rise, "fall": fall, "travel": travel})
                 }
             };
             json!({

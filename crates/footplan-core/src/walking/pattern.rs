@@ -326,10 +326,10 @@ impl WalkPattern {
     }
 }
 
-/// The CoM height: the normal height, lowered to the enhanced height for enhanced steps. It
-/// goes down between the previous touch-down and the middle of the first enhanced swing, and
-/// back up between the last enhanced touch-down and the middle of the next swing, each by a
-/// quintic blend (bounded vertical acceleration, counted in the ZMP).
+/// The CoM height: the normal height, lowered for enhanced steps — halfway down at an enhanced
+/// lift-off, fully down (the enhanced posture's height) at its touch-down — and back up between
+/// the last enhanced touch-down and the middle of the next swing; between knots a quintic blend
+/// (bounded vertical acceleration, counted in the ZMP).
 struct HeightProfile {
     /// (time, height) knots; between two knots of different height, a quintic blend.
     knots: Vec<(f64, f64)>,
@@ -339,17 +339,24 @@ impl HeightProfile {
     fn new(timed: &TimedPlan, normal: f64, low: f64) -> Self {
         let ss: Vec<(f64, f64, bool)> =
             timed.phases.iter().filter(|p| p.kind == PhaseKind::Single).map(|p| (p.t0, p.t1, p.enhanced)).collect();
+        // A (first) enhanced swing lifts off halfway down and touches down at the enhanced height:
+        // the far reach comes at touch-down, while lifting the foot 0.12 m from the lowest
+        // posture folds the swing leg to its ankle limit.
+        let half = 0.5 * (normal + low);
         let mut knots = vec![(0.0, normal)];
         for (i, &(t0, t1, enh)) in ss.iter().enumerate() {
-            let h = if enh { low } else { normal };
-            let mid = 0.5 * (t0 + t1);
             let prev_enh = i > 0 && ss[i - 1].2;
-            // Down from the previous touch-down to the middle of the first enhanced swing (the
-            // far reach comes at its touch-down), up from the last enhanced touch-down to the
-            // middle of the next swing.
-            let start = if enh != prev_enh { mid } else { t0 };
-            knots.push((start, h));
-            knots.push((t1.max(start), h));
+            if enh {
+                // Only the first of consecutive enhanced swings starts halfway: the next one
+                // lifts its foot from far behind, where a higher hip would overstretch it.
+                knots.push((t0, if prev_enh { low } else { half }));
+                knots.push((t1, low));
+            } else {
+                // Back up from the last enhanced touch-down to the middle of this swing.
+                let start = if prev_enh { 0.5 * (t0 + t1) } else { t0 };
+                knots.push((start, normal));
+                knots.push((t1, normal));
+            }
         }
         knots.push((timed.duration, normal));
         Self { knots }

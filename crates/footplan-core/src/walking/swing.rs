@@ -107,6 +107,8 @@ pub enum SwingProfile {
     StepOver {
         /// Sole height while over the obstacle, metres.
         height: f64,
+        /// Apex of the bell the sole follows outside the rise-and-fall plateau, metres.
+        base: f64,
         /// Rise window.
         rise: [f64; 2],
         /// Descent window.
@@ -120,7 +122,7 @@ impl SwingProfile {
     /// The highest sole height of the swing.
     ///
     /// ```
-    /// let p = footplan_core::walking::SwingProfile::StepOver { height: 0.12, rise: [0.0, 0.3], fall: [0.7, 1.0], travel: [0.3, 0.7] };
+    /// let p = footplan_core::walking::SwingProfile::StepOver { height: 0.12, base: 0.05, rise: [0.0, 0.3], fall: [0.7, 1.0], travel: [0.3, 0.7] };
     /// assert_eq!(p.height(), 0.12);
     /// ```
     pub fn height(&self) -> f64 {
@@ -177,10 +179,16 @@ impl SwingTrajectory {
                 let b = tau * (1.0 - tau);
                 (smoothstep5(tau), apex * 64.0 * b * b * b)
             }
-            SwingProfile::StepOver { height, rise, fall, travel } => {
+            SwingProfile::StepOver { height, base, rise, fall, travel } => {
                 let up = smoothstep5((tau - rise[0]) / (rise[1] - rise[0]));
                 let down = 1.0 - smoothstep5((tau - fall[0]) / (fall[1] - fall[0]));
-                (smoothstep5((tau - travel[0]) / (travel[1] - travel[0])), height * up.min(down))
+                // The windows do not overlap, so min() switches where one of them is 1: smooth.
+                let plateau = up.min(down);
+                let b = tau * (1.0 - tau);
+                let bell = base * 64.0 * b * b * b;
+                // Blend towards the bell outside the plateau, so the sole is never on the floor
+                // while it travels.
+                (smoothstep5((tau - travel[0]) / (travel[1] - travel[0])), plateau * height + (1.0 - plateau) * bell)
             }
         };
         let p = lerp_pose(&self.from, &self.to, u);
@@ -286,6 +294,7 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
     } else {
         let a = opts.lift_fraction;
         let height = planned.max(obstacle_height + opts.clearance);
+        let base = opts.default_apex.min(height);
         // Travelling all swing long, the sole is over an obstacle only between the times its
         // path fractions u_enter and u_exit are reached: rise just before, descend just after,
         // if there is room for a rise of at least a third of `a`; else Fig. 5 proper.
@@ -293,12 +302,13 @@ fn swing_for(s: &TimedStep, obstacles: &[Obstacle], opts: &SwingOptions) -> Resu
         if te >= a / 3.0 && 1.0 - tx >= a / 3.0 && te < tx {
             SwingProfile::StepOver {
                 height,
-                rise: [(te - a).max(0.0), te],
-                fall: [tx, (tx + a).min(1.0)],
+                base,
+                rise: [(te - 0.5 * a).max(0.0), te],
+                fall: [tx, (tx + 0.5 * a).min(1.0)],
                 travel: [0.0, 1.0],
             }
         } else {
-            SwingProfile::StepOver { height, rise: [0.0, a], fall: [1.0 - a, 1.0], travel: [a, 1.0 - a] }
+            SwingProfile::StepOver { height, base, rise: [0.0, a], fall: [1.0 - a, 1.0], travel: [a, 1.0 - a] }
         }
     };
     Ok(SwingTrajectory {
@@ -423,6 +433,19 @@ mod tests {
         }
         let SwingProfile::StepOver { height, .. } = plan.swings[2].profile else { panic!("step-over expected") };
         assert!((height - 0.11).abs() < 1e-12, "0.09 m bar + 0.02 m clearance beats the plan's 0.05");
+    }
+
+    #[test]
+    fn the_sole_is_off_the_floor_whenever_it_moves() {
+        let t = timed();
+        let bar = Obstacle::new(1, [[0.29, -0.2], [0.30, -0.2], [0.30, 0.0], [0.29, 0.0]], 0.08).expect("bar");
+        let plan = SwingPlan::new(&t, &[bar], &SwingOptions::default()).expect("swings");
+        for s in &plan.swings {
+            for k in 1..1000 {
+                let p = s.sole_at(s.t0 + (s.t1 - s.t0) * k as f64 / 1000.0);
+                assert!(p[2] > 0.0, "{:?} on the floor at {k}/1000", s.profile);
+            }
+        }
     }
 
     #[test]
