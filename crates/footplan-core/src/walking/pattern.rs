@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::preview::{PreviewController, PreviewOptions};
 use super::swing::{SwingOptions, SwingPlan, sole_box_hit};
 use super::timing::{PhaseKind, TimedPlan, TimingOptions};
-use super::zmp::{phase_polygon, reference, signed_margin};
+use super::zmp::{phase_polygon, reference_heel_to_toe, signed_margin};
 use super::{GRAVITY, Result, WalkingError, positive, smoothstep5};
 use crate::geometry::Foot;
 use crate::planner::Plan;
@@ -31,6 +31,9 @@ pub struct WalkOptions {
     pub preview: PreviewOptions,
     /// CoM height while stepping in the enhanced (lowered-hip) posture, metres.
     pub enhanced_com_height: f64,
+    /// On one foot the ZMP reference rolls from this far behind the sole centre to this far
+    /// ahead of it (heel to toe), metres; 0 keeps it at the centre.
+    pub heel_to_toe: f64,
 }
 
 impl Default for WalkOptions {
@@ -40,6 +43,7 @@ impl Default for WalkOptions {
             swing: SwingOptions::default(),
             preview: PreviewOptions::default(),
             enhanced_com_height: 0.38,
+            heel_to_toe: 0.03,
         }
     }
 }
@@ -77,6 +81,13 @@ impl WalkOptions {
         self.timing.validate()?;
         self.swing.validate()?;
         self.preview.validate()?;
+        let ht = self.heel_to_toe;
+        if !(ht.is_finite() && ht >= 0.0 && ht < 0.5 * self.swing.foot_length) {
+            return Err(WalkingError::Option(format!(
+                "heel_to_toe must be within [0, foot_length / 2 = {}) m, got {ht}",
+                0.5 * self.swing.foot_length
+            )));
+        }
         let h = self.enhanced_com_height;
         if !(positive(h) && h <= self.preview.com_height) {
             return Err(WalkingError::Option(format!(
@@ -203,7 +214,8 @@ impl WalkPattern {
             }
             phase.push(k_ph);
         }
-        let refs: Vec<Point2<f64>> = t.iter().zip(&phase).map(|(&tk, &k)| reference(&timed, k, tk)).collect();
+        let refs: Vec<Point2<f64>> =
+            t.iter().zip(&phase).map(|(&tk, &k)| reference_heel_to_toe(&timed, k, tk, opts.heel_to_toe)).collect();
         let rx: Vec<f64> = refs.iter().map(|p| p.x).collect();
         let ry: Vec<f64> = refs.iter().map(|p| p.y).collect();
         let [(sx, _), (sy, _)] = ctl.track_xy([&rx, &ry], [[rx[0], 0.0, 0.0], [ry[0], 0.0, 0.0]]);
@@ -339,7 +351,7 @@ impl HeightProfile {
     fn new(timed: &TimedPlan, normal: f64, low: f64) -> Self {
         let ss: Vec<(f64, f64, bool)> =
             timed.phases.iter().filter(|p| p.kind == PhaseKind::Single).map(|p| (p.t0, p.t1, p.enhanced)).collect();
-        // A (first) enhanced swing lifts off halfway down and touches down at the enhanced height:
+        // An enhanced swing lifts off halfway down and touches down at the enhanced height:
         // the far reach comes at touch-down, while lifting the foot 0.12 m from the lowest
         // posture folds the swing leg to its ankle limit.
         let half = 0.5 * (normal + low);
@@ -347,9 +359,7 @@ impl HeightProfile {
         for (i, &(t0, t1, enh)) in ss.iter().enumerate() {
             let prev_enh = i > 0 && ss[i - 1].2;
             if enh {
-                // Only the first of consecutive enhanced swings starts halfway: the next one
-                // lifts its foot from far behind, where a higher hip would overstretch it.
-                knots.push((t0, if prev_enh { low } else { half }));
+                knots.push((t0, half));
                 knots.push((t1, low));
             } else {
                 // Back up from the last enhanced touch-down to the middle of this swing.

@@ -1,5 +1,5 @@
 //! Support polygons and the ZMP reference: on one foot the reference sits at the support
-//! sole's centre; on both it moves (in the initial double support only in its second half),
+//! sole's centre (or rolls from heel side to toe side, [`reference_heel_to_toe`]); on both it moves (in the initial double support only in its second half),
 //! by a quintic blend, along the segment from the previous
 //! support centre to the next — a segment inside the convex hull of the two soles.
 
@@ -56,25 +56,29 @@ pub fn signed_margin(p: &Point2<f64>, poly: &[Point2<f64>]) -> f64 {
     m
 }
 
-/// The point the ZMP rests on at the end of phase `k`.
-fn anchor(timed: &TimedPlan, k: usize) -> Point2<f64> {
+/// The support sole's centre moved `shift` along its heading (negative: towards the heel).
+fn on_sole(ph: &Phase, f: Foot, shift: f64) -> Point2<f64> {
+    let s = ph.sole(f);
+    Point2::new(s.x + shift * s.theta.cos(), s.y + shift * s.theta.sin())
+}
+
+fn midpoint(a: &crate::geometry::Pose2, b: &crate::geometry::Pose2) -> Point2<f64> {
+    Point2::new(0.5 * (a.x + b.x), 0.5 * (a.y + b.y))
+}
+
+/// Where the ZMP is at the end of phase `k`: the toe side of a single support's sole, the heel
+/// side of the next support sole after a double support, midway between the final soles.
+fn end_of(timed: &TimedPlan, k: usize, shift: f64) -> Point2<f64> {
     let ph = &timed.phases[k];
-    match ph.support {
-        Some(f) => centre(ph, f),
-        // The final stance: midway between the soles.
-        None => {
-            let (l, r) = (timed.last[idx(Foot::Left)], timed.last[idx(Foot::Right)]);
-            Point2::new(0.5 * (l.x + r.x), 0.5 * (l.y + r.y))
-        }
+    match (ph.kind, ph.support) {
+        (PhaseKind::Single, Some(f)) => on_sole(ph, f, shift),
+        (_, Some(f)) => on_sole(ph, f, -shift),
+        (_, None) => midpoint(&timed.last[idx(Foot::Left)], &timed.last[idx(Foot::Right)]),
     }
 }
 
-fn centre(ph: &Phase, f: Foot) -> Point2<f64> {
-    let s = ph.sole(f);
-    Point2::new(s.x, s.y)
-}
-
-/// The ZMP reference at time `t` in phase `k` (see the module docs).
+/// The ZMP reference at time `t` in phase `k` with the sole centres (see the module docs);
+/// [`reference_heel_to_toe`] with no shift.
 ///
 /// ```
 /// use footplan_core::walking::{TimedPlan, zmp::reference};
@@ -85,18 +89,31 @@ fn centre(ph: &Phase, f: Foot) -> Point2<f64> {
 /// assert_eq!(p1.y, t.phases[1].left.y); // on the left foot while the right swings
 /// ```
 pub fn reference(timed: &TimedPlan, k: usize, t: f64) -> Point2<f64> {
+    reference_heel_to_toe(timed, k, t, 0.0)
+}
+
+/// The ZMP reference at time `t` in phase `k`, rolling on each single support from `shift`
+/// behind the sole centre to `shift` ahead of it (heel to toe), and blended between those
+/// points in double support.
+///
+/// ```
+/// use footplan_core::walking::{TimedPlan, zmp::reference_heel_to_toe};
+/// let t = TimedPlan::from_plan(&footplan_core::walking::timing::example_plan(), &Default::default()).unwrap();
+/// let ph = t.phases[1];
+/// let a = reference_heel_to_toe(&t, 1, ph.t0, 0.03);
+/// let b = reference_heel_to_toe(&t, 1, ph.t1, 0.03);
+/// assert!((a.x - (ph.left.x - 0.03)).abs() < 1e-12 && (b.x - (ph.left.x + 0.03)).abs() < 1e-12);
+/// ```
+pub fn reference_heel_to_toe(timed: &TimedPlan, k: usize, t: f64, shift: f64) -> Point2<f64> {
     let ph = &timed.phases[k];
-    let end = anchor(timed, k);
-    if ph.kind == PhaseKind::Single {
-        return end;
-    }
-    let start = if k == 0 {
-        let (l, r) = (timed.initial[0], timed.initial[1]);
-        Point2::new(0.5 * (l.x + r.x), 0.5 * (l.y + r.y))
-    } else {
-        anchor(timed, k - 1)
-    };
     let d = ph.t1 - ph.t0;
+    if ph.kind == PhaseKind::Single {
+        let Some(f) = ph.support else { return end_of(timed, k, shift) };
+        let u = smoothstep5((t - ph.t0) / d);
+        return on_sole(ph, f, shift * (2.0 * u - 1.0));
+    }
+    let end = end_of(timed, k, shift);
+    let start = if k == 0 { midpoint(&timed.initial[0], &timed.initial[1]) } else { end_of(timed, k - 1, shift) };
     // The first transfer waits half the initial double support: the preview controller
     // starts from rest and would otherwise jerk the ZMP at t = 0 towards a transfer it sees
     // coming too soon.
