@@ -9,6 +9,9 @@
 //! - the **step-over** of Fig. 5: straight up to the lift height, across at that height
 //!   (turning on the way), straight down, each leg a quintic, the lift height the plan's
 //!   (0.12 m for Saika-3) or the tallest obstacle under the swept sole plus the margin.
+//!
+//! (Over 400 lines with its unit tests: the profiles and the swept-sole test that picks them
+//! belong together.)
 
 use serde::{Deserialize, Serialize};
 
