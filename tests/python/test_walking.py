@@ -174,3 +174,11 @@ def test_docs_worked_example_runs():
         exec(compile(block, "docs/walking.md", "exec"), {})
     finally:
         os.chdir(cwd)
+
+
+def test_the_view_module_is_callable(tmp_path, room20):
+    import footplan.view
+
+    scene, plan = room20
+    out = footplan.view(plan, scene, tmp_path / "v.html")
+    assert open(out, encoding="utf-8").read().startswith("<!DOCTYPE html>")

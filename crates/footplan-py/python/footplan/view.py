@@ -14,6 +14,8 @@ as one string, so that the wheel needs no package data.
 >>> walk = footplan.view.timed(footplan.plan(scene), scene)
 >>> walk.checks["zmp_excursions"]
 0
+>>> callable(footplan.view)  # footplan.view(plan, scene, "view.html") writes the page
+True
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ from __future__ import annotations
 import json
 import math
 import os
+import sys
+import types
 from typing import Any, Dict, List, Optional, Union
 
 import numpy as np
@@ -246,6 +250,18 @@ def cli_view(args) -> int:
     print(f"duration: {walk.duration:.2f} s, zmp excursions: {c['zmp_excursions']}, "
           f"sole intersections: {c['sole_intersections']}, min zmp margin: {c['min_zmp_margin']:.4f} m")
     return 0
+
+
+class _CallableModule(types.ModuleType):
+    """``footplan.view(...)`` calls :func:`view` while ``footplan.view.timed`` etc. stay reachable:
+    the module itself is callable, so a package-level ``from . import view`` needs no function
+    of the same name shadowing it."""
+
+    def __call__(self, *args, **kwargs):
+        return view(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule
 
 
 _PAGE = r"""<!DOCTYPE html>
