@@ -33,5 +33,6 @@ pub mod robot;
 pub mod route;
 pub mod scene;
 pub mod search;
+pub mod walking;
 
 pub use error::{Error, Result};

@@ -8,7 +8,7 @@
 //! One file per concern: `errors` (exceptions), `convert` (Python values, arrays, option
 //! strings), `options` (keyword arguments → `PlanOptions`, the core's defaults), `robot`,
 //! `scene`, `plan`, `batch` (many scenes on Rust threads), `interrupt` (Ctrl-C during a plan,
-//! streamed output).
+//! streamed output), `walking` (timed steps, the walking pattern).
 
 mod batch;
 mod convert;
@@ -18,6 +18,7 @@ mod options;
 mod plan;
 mod robot;
 mod scene;
+mod walking;
 
 use pyo3::prelude::*;
 
@@ -57,5 +58,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPlan>()?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(batch::plan_batch, m)?)?;
+    walking::register(m)?;
     Ok(())
 }

@@ -116,6 +116,24 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------------------------------------
+# footplan view
+
+
+def _configure_view(p: argparse.ArgumentParser) -> None:
+    from .view import add_cli_arguments
+
+    add_cli_arguments(p)
+
+
+@command("view", "write the 3-D playback of a plan (or of a scene it plans) as a self-contained HTML file",
+         _configure_view)
+def _cmd_view(args: argparse.Namespace) -> int:
+    from .view import cli_view
+
+    return cli_view(args)
+
+
+# ---------------------------------------------------------------------------------------------
 # footplan batch
 
 
