@@ -3,7 +3,8 @@
 After Ayaz et al., "A Human-Like Approach to Footstep Planning" (2007). The planning, the
 robot analysis and the scene handling are implemented in Rust (``footplan._core``); this
 package re-exports them and adds the bundled scenes (:mod:`footplan.scenes`), batches
-(:func:`plan_many`), plotting (:mod:`footplan.plot`) and a command line (:mod:`footplan.cli`).
+(:func:`plan_many`), timed walking patterns (:func:`timed`), the 3-D view (:mod:`footplan.view`),
+plotting (:mod:`footplan.plot`) and a command line (:mod:`footplan.cli`).
 
 >>> import footplan
 >>> robot = footplan.Robot.saika3()
@@ -32,10 +33,13 @@ from ._core import (
     SceneError,
     SteppingArea,
     __version__,
+    Walk,
+    WalkingError,
     plan,
     stepping_area,
+    timed,
 )
-from . import scenes
+from . import scenes, view
 from .batch import BatchResult, plan_many
 
 __all__ = [
@@ -56,9 +60,13 @@ __all__ = [
     "Scene",
     "SceneError",
     "SteppingArea",
+    "Walk",
+    "WalkingError",
     "__version__",
     "plan",
     "plan_many",
     "scenes",
     "stepping_area",
+    "timed",
+    "view",
 ]
