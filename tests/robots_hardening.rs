@@ -75,7 +75,7 @@ fn finding_6_endless_robot_files_fail_fast() {
     }
     let t = Instant::now();
     match Robot::from_urdf_file("/dev/zero") {
-        Err(RobotError::Io { message, .. }) => assert!(message.contains("larger than the limit"), "{message}"),
+        Err(RobotError::Io { message, .. }) => assert!(message.contains("input limit"), "{message}"),
         other => panic!("wrong result {other:?}"),
     }
     let opts = footplan::robot::LoadOptions { sidecar: Some("/dev/zero".into()), ..Default::default() };
@@ -83,7 +83,7 @@ fn finding_6_endless_robot_files_fail_fast() {
     match Robot::from_urdf_file_with(urdf, &opts) {
         Err(RobotError::Io { path, message }) => {
             assert_eq!(path, "/dev/zero");
-            assert!(message.contains("larger than the limit"), "{message}");
+            assert!(message.contains("input limit"), "{message}");
         }
         other => panic!("wrong result {other:?}"),
     }

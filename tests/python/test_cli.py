@@ -306,3 +306,58 @@ def test_closed_pipe_is_not_an_error(scene_file, capsys, monkeypatch):
     monkeypatch.setattr(sys, "stdout", ClosedPipe())
     assert cli.main(["plan", str(scene_file), "--json"]) == 141
     assert capsys.readouterr().err == ""
+
+
+def test_json_is_streamed_and_equals_to_json(scene_file):
+    r = run("plan", scene_file, "--json")
+    assert r.returncode == 0, r.stderr
+    plan = footplan.plan(footplan.Scene.load(scene_file))
+    got, want = json.loads(r.stdout), json.loads(plan.to_json())
+    # Everything but the clock is the same plan.
+    for doc in (got, want):
+        doc["stats"].pop("planning_time_ms")
+    assert got == want
+    assert r.stdout.endswith("}\n") and r.stdout.count("\n") == 1
+
+
+def test_write_json_in_pieces_equals_to_json():
+    import io
+
+    plan = footplan.plan(footplan.scenes.load("room20"))
+
+    class Pieces(io.StringIO):
+        calls = 0
+
+        def write(self, s):
+            Pieces.calls += 1
+            return super().write(s)
+
+    out = Pieces()
+    plan.write_json(out)
+    assert out.getvalue() == plan.to_json()
+    assert Pieces.calls >= 1
+
+
+def test_ctrl_c_stops_planning_with_one_line_and_status_130(tmp_path):
+    # A long plan, interrupted: one line on stderr, exit 130, within a second (issue 12,
+    # finding 8; the core stops within one budget check, the CLI polls every 20 ms).
+    import signal
+    import time
+
+    # The lattice A* proving room20's optimum: tens of seconds of search.
+    p = subprocess.Popen([sys.executable, "-m", "footplan", "plan", "room20", "--planner", "astar",
+                          "--max-nodes", "100000000"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
+    time.sleep(3.0)
+    assert p.poll() is None, "the plan ended before Ctrl-C: nothing was measured"
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    took = time.monotonic() - sent
+    assert p.returncode == 130, (p.returncode, err)
+    assert err.strip().splitlines() == ["footplan: interrupted"], err
+    assert took < 1.0, took
+
+
+def test_package_dir_needs_a_robot(scene_file):
+    assert_one_line_error(run("plan", scene_file, "--package-dir", "/tmp"), "--package-dir needs --robot")

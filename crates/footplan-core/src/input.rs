@@ -1,4 +1,4 @@
-//! Reading input files with a size limit, so that a wrong path (`/dev/zero`, a video, a log
+//! Reading input files (scenes, URDFs, sidecars, meshes) with a size limit, so that a wrong path (`/dev/zero`, a video, a log
 //! that is still growing) fails at once with a clear message instead of filling memory.
 //!
 //! The limit is [`DEFAULT_MAX_INPUT_BYTES`] unless the environment variable
@@ -90,6 +90,18 @@ pub fn max_input_bytes() -> u64 {
 /// ```
 pub fn read_text(path: impl AsRef<Path>, limit: u64) -> Result<String, ReadError> {
     let path = path.as_ref();
+    let bytes = read_bytes(path, limit)?;
+    String::from_utf8(bytes).map_err(|_| ReadError::NotText { path: one_line(&path.display().to_string()) })
+}
+
+/// Reads a file of at most `limit` bytes (a mesh, say), reading at most `limit + 1` bytes.
+///
+/// ```
+/// let e = footplan_core::input::read_bytes("/dev/zero", 10).unwrap_err();
+/// assert!(e.to_string().contains("10-byte input limit"));
+/// ```
+pub fn read_bytes(path: impl AsRef<Path>, limit: u64) -> Result<Vec<u8>, ReadError> {
+    let path = path.as_ref();
     let shown = one_line(&path.display().to_string());
     let io = |e: std::io::Error| ReadError::Io { path: shown.clone(), message: one_line(&e.to_string()) };
     let file = std::fs::File::open(path).map_err(io)?;
@@ -98,7 +110,7 @@ pub fn read_text(path: impl AsRef<Path>, limit: u64) -> Result<String, ReadError
     if bytes.len() as u64 > limit {
         return Err(ReadError::TooLarge { path: shown, limit });
     }
-    String::from_utf8(bytes).map_err(|_| ReadError::NotText { path: shown })
+    Ok(bytes)
 }
 
 impl ReadError {

@@ -50,6 +50,8 @@ pub(crate) fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + 
 pub(crate) struct PyTextWriter<'py> {
     file: Bound<'py, PyAny>,
     buf: Vec<u8>,
+    /// The exception the file's `write` raised (e.g. BrokenPipeError), re-raised as it was.
+    error: Option<PyErr>,
 }
 
 /// Bytes gathered before one `write` call.
@@ -57,7 +59,12 @@ const CHUNK: usize = 1 << 16;
 
 impl<'py> PyTextWriter<'py> {
     pub(crate) fn new(file: Bound<'py, PyAny>) -> Self {
-        Self { file, buf: Vec::with_capacity(CHUNK) }
+        Self { file, buf: Vec::with_capacity(CHUNK), error: None }
+    }
+
+    /// The Python exception behind a failed write, else `e` as an OSError.
+    pub(crate) fn into_py_err(mut self, e: std::io::Error) -> PyErr {
+        self.error.take().unwrap_or_else(|| pyo3::exceptions::PyOSError::new_err(e.to_string()))
     }
 
     fn flush_buf(&mut self) -> std::io::Result<()> {
@@ -66,7 +73,11 @@ impl<'py> PyTextWriter<'py> {
         }
         // serde_json writes UTF-8, and chunks end only at ASCII boundaries (see `write`).
         let text = std::str::from_utf8(&self.buf).map_err(std::io::Error::other)?;
-        self.file.call_method1("write", (text,)).map_err(|e| std::io::Error::other(e.to_string()))?;
+        if let Err(e) = self.file.call_method1("write", (text,)) {
+            let message = e.to_string();
+            self.error = Some(e);
+            return Err(std::io::Error::other(message));
+        }
         self.buf.clear();
         Ok(())
     }

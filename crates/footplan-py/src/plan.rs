@@ -185,10 +185,10 @@ impl PyPlan {
     /// `sys.stdout`, in 64 KiB pieces: a plan of millions of footsteps is never one string.
     fn write_json(&self, file: Bound<'_, PyAny>) -> PyResult<()> {
         let mut w = PyTextWriter::new(file);
-        self.inner
-            .write_json(&mut w)
-            .and_then(|()| std::io::Write::flush(&mut w))
-            .map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))
+        match self.inner.write_json(&mut w).and_then(|()| std::io::Write::flush(&mut w)) {
+            Ok(()) => Ok(()),
+            Err(e) => Err(w.into_py_err(e)),
+        }
     }
     /// The plan's JSON document as Python objects (dicts, lists, numbers, strings).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

@@ -26,12 +26,16 @@ enum Source {
     Bundled,
     /// URDF text and optional sidecar JSON text.
     Text { urdf: String, sidecar: Option<String> },
+    /// A URDF file with explicit package folders or sidecar: reloaded from the same paths
+    /// (its meshes are found through them, which the text alone cannot do).
+    File { path: PathBuf, package_dirs: Vec<PathBuf>, sidecar: Option<PathBuf> },
 }
 
 /// A humanoid robot model loaded from URDF (plus its optional `.footplan.json` sidecar).
 ///
 /// Immutable; pickling and `copy.deepcopy` rebuild it from its URDF and sidecar text (the
-/// bundled robot by name).
+/// bundled robot by name; a robot loaded with `package_dirs` or an explicit `sidecar` from the
+/// same paths, which must then exist where it is unpickled).
 #[pyclass(name = "Robot", module = "footplan", frozen)]
 pub(crate) struct PyRobot {
     pub(crate) inner: Arc<Robot>,
@@ -47,9 +51,19 @@ fn sidecar_text(path: &Path) -> PyResult<Option<String>> {
 
 #[pymethods]
 impl PyRobot {
-    /// Loads a URDF file (and the sidecar `<stem>.footplan.json` beside it, if any).
+    /// Loads a URDF file and its sidecar (`sidecar`, or `<stem>.footplan.json` beside the URDF
+    /// if there is one). `package://` mesh names are looked up in `package_dirs`, then in the
+    /// folders above the URDF and `ROS_PACKAGE_PATH`.
     #[staticmethod]
-    fn from_urdf(path: PathBuf) -> PyResult<Self> {
+    #[pyo3(signature = (path, package_dirs = None, sidecar = None))]
+    fn from_urdf(path: PathBuf, package_dirs: Option<Vec<PathBuf>>, sidecar: Option<PathBuf>) -> PyResult<Self> {
+        let package_dirs = package_dirs.unwrap_or_default();
+        if !package_dirs.is_empty() || sidecar.is_some() {
+            let opts =
+                footplan_core::robot::LoadOptions { package_dirs: package_dirs.clone(), sidecar: sidecar.clone() };
+            let inner = Arc::new(Robot::from_urdf_file_with(&path, &opts).py()?);
+            return Ok(Self { inner, source: Source::File { path, package_dirs, sidecar } });
+        }
         let inner = Arc::new(Robot::from_urdf_file(&path).py()?);
         // The core read these files successfully just now; keep their text for pickling.
         let urdf = std::fs::read_to_string(&path)?;
@@ -146,6 +160,17 @@ impl PyRobot {
             Source::Text { urdf, sidecar } => Ok((
                 cls.getattr("from_urdf_str")?,
                 PyTuple::new(py, [urdf.into_pyobject(py)?.into_any(), sidecar.into_pyobject(py)?])?,
+            )),
+            Source::File { path, package_dirs, sidecar } => Ok((
+                cls.getattr("from_urdf")?,
+                PyTuple::new(
+                    py,
+                    [
+                        path.into_pyobject(py)?.into_any(),
+                        package_dirs.clone().into_pyobject(py)?.into_any(),
+                        sidecar.into_pyobject(py)?.into_any(),
+                    ],
+                )?,
             )),
         }
     }

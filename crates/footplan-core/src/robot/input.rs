@@ -2,25 +2,26 @@
 //! non-recursive scan of the XML structure (nesting depth, one root element). urdf-rs parses
 //! with a recursive descent, so deep nesting must be refused here, not inside it.
 
-use std::io::Read;
 use std::path::Path;
 
 use super::error::RobotError;
 
-/// Default largest robot file (URDF, sidecar or collision mesh) read, in bytes: 64 MiB.
-/// The example-robot-data URDFs are below 200 kB and their collision meshes below 10 MB.
+/// Default largest robot file (URDF, sidecar or collision mesh) read, in bytes: the crate's
+/// one input limit, [`crate::input::DEFAULT_MAX_INPUT_BYTES`] (64 MiB). The example-robot-data
+/// URDFs are below 200 kB and their collision meshes below 10 MB.
 ///
 /// ```
 /// assert_eq!(footplan_core::robot::DEFAULT_MAX_FILE_BYTES, 64 << 20);
 /// ```
-pub const DEFAULT_MAX_FILE_BYTES: u64 = 64 << 20;
+pub const DEFAULT_MAX_FILE_BYTES: u64 = crate::input::DEFAULT_MAX_INPUT_BYTES;
 
-/// Environment variable that overrides [`DEFAULT_MAX_FILE_BYTES`] (a byte count).
+/// Environment variable that overrides [`DEFAULT_MAX_FILE_BYTES`] (a byte count): the crate's
+/// one, [`crate::input::MAX_INPUT_BYTES_ENV`].
 ///
 /// ```
-/// assert_eq!(footplan_core::robot::MAX_FILE_BYTES_ENV, "FOOTPLAN_MAX_ROBOT_FILE_BYTES");
+/// assert_eq!(footplan_core::robot::MAX_FILE_BYTES_ENV, "FOOTPLAN_MAX_INPUT_BYTES");
 /// ```
-pub const MAX_FILE_BYTES_ENV: &str = "FOOTPLAN_MAX_ROBOT_FILE_BYTES";
+pub const MAX_FILE_BYTES_ENV: &str = crate::input::MAX_INPUT_BYTES_ENV;
 
 /// Deepest element nesting accepted in URDF text. Real URDFs nest fewer than 10 levels
 /// (robot, link, collision, geometry, mesh; gazebo plugins a few more).
@@ -30,40 +31,28 @@ pub const MAX_FILE_BYTES_ENV: &str = "FOOTPLAN_MAX_ROBOT_FILE_BYTES";
 /// ```
 pub const MAX_XML_DEPTH: usize = 256;
 
-/// The file-size limit in force: [`MAX_FILE_BYTES_ENV`] when set to a positive integer,
-/// else [`DEFAULT_MAX_FILE_BYTES`].
+/// The file-size limit in force: [`crate::input::max_input_bytes`].
 ///
 /// ```
 /// assert!(footplan_core::robot::max_file_bytes() > 0);
 /// ```
 pub fn max_file_bytes() -> u64 {
-    std::env::var(MAX_FILE_BYTES_ENV)
-        .ok()
-        .and_then(|v| v.trim().parse::<u64>().ok())
-        .filter(|v| *v > 0)
-        .unwrap_or(DEFAULT_MAX_FILE_BYTES)
+    crate::input::max_input_bytes()
+}
+
+fn read_error(e: crate::input::ReadError) -> RobotError {
+    RobotError::Io { path: e.path().to_string(), message: e.reason() }
 }
 
 /// Reads at most `limit` bytes of a file; a longer file (or an endless one such as
 /// `/dev/zero`) is an error after reading `limit + 1` bytes, never more.
 pub(crate) fn read_bytes_limited(path: &Path, limit: u64) -> Result<Vec<u8>, RobotError> {
-    let io = |m: String| RobotError::Io { path: path.display().to_string(), message: m };
-    let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
-    let mut buf = Vec::new();
-    file.take(limit.saturating_add(1)).read_to_end(&mut buf).map_err(|e| io(e.to_string()))?;
-    if buf.len() as u64 > limit {
-        return Err(io(format!("larger than the limit of {limit} bytes (set {MAX_FILE_BYTES_ENV} to raise it)")));
-    }
-    Ok(buf)
+    crate::input::read_bytes(path, limit).map_err(read_error)
 }
 
 /// [`read_bytes_limited`] for a UTF-8 text file.
 pub(crate) fn read_text_limited(path: &Path, limit: u64) -> Result<String, RobotError> {
-    let bytes = read_bytes_limited(path, limit)?;
-    String::from_utf8(bytes).map_err(|e| RobotError::Io {
-        path: path.display().to_string(),
-        message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
-    })
+    crate::input::read_text(path, limit).map_err(read_error)
 }
 
 /// Scans XML text once, without recursion, and refuses what the parser below must never see:
@@ -269,7 +258,7 @@ mod tests {
         std::fs::write(&f, vec![b'x'; 101]).unwrap();
         assert!(read_text_limited(&f, 101).is_ok());
         let e = read_text_limited(&f, 100).unwrap_err();
-        assert!(e.to_string().contains("larger than the limit of 100 bytes"), "{e}");
+        assert!(e.to_string().contains("100-byte input limit"), "{e}");
         std::fs::write(&f, [0xff, 0xfe]).unwrap();
         assert!(read_text_limited(&f, 100).unwrap_err().to_string().contains("UTF-8"));
         let _ = std::fs::remove_dir_all(&dir);

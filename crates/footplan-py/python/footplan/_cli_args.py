@@ -7,7 +7,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import Optional, Sequence
+from typing import List, Optional, Sequence
 
 
 class _UsageError(Exception):
@@ -56,6 +56,9 @@ def _non_negative_float(text: str) -> float:
 def _robot_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robot", metavar="URDF",
                    help="robot URDF, with URDF_STEM.footplan.json beside it if any (default: the bundled Saika-3)")
+    p.add_argument("--package-dir", metavar="DIR", action="append", default=[],
+                   help="a folder holding ROS packages (or being one) for the URDF's package:// meshes; "
+                        "repeatable; searched before the folders above the URDF and ROS_PACKAGE_PATH")
 
 
 def _plot_argument(p: argparse.ArgumentParser, what: str) -> None:
@@ -137,10 +140,14 @@ def _check_plot(path: Optional[str]) -> None:
         raise ImportError('--plot needs matplotlib; install it with: pip install "footplan[plot]"') from None
 
 
-def _robot(path: Optional[str]):
+def _robot(path: Optional[str], package_dirs: Optional[List[str]] = None):
     from . import Robot
 
-    return Robot.from_urdf(path) if path else None
+    if not path:
+        if package_dirs:
+            raise _UsageError("--package-dir needs --robot")
+        return None
+    return Robot.from_urdf(path, package_dirs=package_dirs or None)
 
 
 def _save(fig, out: str) -> None:
