@@ -315,7 +315,12 @@ proptest! {
         let o = PlanOptions { max_nodes: Some(60_000), ..Default::default() };
         let p = baseline::plan(&s, m, &o, greedy);
         check_plan(&p, &s, m, 0.02).map_err(TestCaseError::fail)?;
-        prop_assert_eq!(p.found, p.status == PlanStatus::Found);
+        // Found means found; a plan may also come with a spent budget (the anytime A*'s
+        // refinement cut short), and then it does not claim optimality.
+        prop_assert!(p.status != PlanStatus::Found || p.found);
+        if p.found && p.status == PlanStatus::BudgetExhausted {
+            prop_assert_eq!(p.stats.optimal, Some(false));
+        }
         if p.found {
             prop_assert_eq!(p.cost, p.footsteps.iter().map(|f| f.cost).sum::<u32>());
         }

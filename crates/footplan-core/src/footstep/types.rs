@@ -130,6 +130,8 @@ impl PlanStatus {
 /// ```
 /// let s = footplan_core::planner::PlanStats::default();
 /// assert_eq!(s.nodes, 0);
+/// // The A*'s fields are left out of the JSON when absent (the human-like planner's plans).
+/// assert!(!serde_json::to_string(&s).unwrap().contains("epsilon"));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct PlanStats {
@@ -143,6 +145,15 @@ pub struct PlanStats {
     pub mesh_lines: usize,
     /// Wall-clock planning time in milliseconds.
     pub planning_time_ms: f64,
+    /// A* only: the suboptimality bound of the returned plan (its cost is at most `epsilon` ×
+    /// the lattice optimum); 1 when proven optimal. Absent for the other planners.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+    /// A* only: true when the search proved its answer (the plan is the lattice optimum, or no
+    /// plan exists in the lattice); false when a budget cut the refinement short or the search
+    /// was greedy. Absent for the other planners.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimal: Option<bool>,
 }
 
 /// One complete alternative found by the planner, as body-centre waypoints.

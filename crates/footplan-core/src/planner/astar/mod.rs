@@ -26,12 +26,13 @@
 //! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
 //! ```
 
+mod heuristic;
 mod options;
 mod search;
 mod set;
 mod state;
 
-pub use options::{AStarMode, AStarOptions};
+pub use options::{AStarHeuristic, AStarMode, AStarOptions};
 pub use set::{DEFAULT_SET_SIZE, FootstepSet, default_set};
 
 use crate::footstep::{Plan, StepModel};

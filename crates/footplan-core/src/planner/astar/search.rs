@@ -1,9 +1,18 @@
-//! The A* (or greedy best-first) search over the lattice of stance-foot states: the open list,
-//! the state table, expansion by the footstep set, the exact two-step end, the plan.
+//! The anytime A* (ARA*-style) or greedy best-first search over the lattice of stance-foot
+//! states: the passes of falling ε, the open list, the state table, expansion by the footstep
+//! set, the exact two-step end, the plan.
 //!
-//! Over 400 lines because the admissibility argument of the heuristic (its doc comment) and the
-//! exact end that keeps it admissible (`try_closing`) read best beside the loop that relies on
-//! them; the state types and the movement bounds are in `state`.
+//! Over 400 lines because the passes, the expansion that feeds them and the exact end that
+//! keeps the heuristic admissible (`try_closing`) read best together; the heuristic is in
+//! `heuristic`, the state types and the movement bounds in `state`.
+//!
+//! Anytime (Likhachev, Gordon & Thrun, "ARA*", 2003): a pass orders the open list by
+//! g + ε·h and ends once the best complete plan costs no more than the smallest key, so its
+//! cost is at most ε × the optimum. A state improved after it was closed in the pass goes to
+//! an "inconsistent" list instead of being re-expanded; the next pass, with a smaller ε,
+//! starts from the open and inconsistent states re-keyed, reusing every g found so far. At
+//! ε = 1 a state improved after closing is reopened at once (the route heuristic need not be
+//! consistent), so the pass is A* and its end proves the optimum.
 
 use std::collections::BinaryHeap;
 
@@ -15,8 +24,9 @@ use crate::footstep::{
     step_kind,
 };
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
+use crate::planner::astar::heuristic::Heuristic;
 use crate::planner::astar::set::mirror;
-use crate::planner::astar::state::{Cell, Node, Open, State, Table, max_displacement};
+use crate::planner::astar::state::{Cell, Node, Open, State, Table, amortised_rate, max_displacement};
 use crate::planner::astar::{AStarOptions, FootstepSet};
 use crate::robot::WalkingParams;
 use crate::scene::Scene;
@@ -54,6 +64,15 @@ struct Search<'a> {
     max_turn: f64,
     /// 1, or 0 to turn A* into Dijkstra's search (unit tests of optimality).
     h_scale: f64,
+    heur: Heuristic,
+    /// ε of the current pass.
+    eps: f64,
+    /// The bound proven by the last completed pass.
+    eps_done: Option<f64>,
+    /// The answer is proven (the optimum, or no plan in the lattice).
+    proven: bool,
+    /// States improved after they were closed in the current pass (ARA*'s INCONS).
+    incons: Vec<NodeId>,
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
@@ -97,6 +116,7 @@ impl<'a> Search<'a> {
         };
         let moves = [prep(Foot::Left), prep(Foot::Right)];
         let (max_disp, max_turn) = max_displacement(&moves, p.stance_width);
+        let heur = Heuristic::new(scene, &p, opts, amortised_rate(&moves, p.stance_width), max_turn);
         // Region: everything of interest plus a margin wide enough to walk round any obstacle
         // (arms, a sole and two steps). Without it an unreachable goal would let the search
         // roam the unbounded floor.
@@ -124,6 +144,11 @@ impl<'a> Search<'a> {
             max_disp,
             max_turn,
             h_scale: 1.0,
+            heur,
+            eps: if greedy { 1.0 } else { opts.epsilon },
+            eps_done: None,
+            proven: false,
+            incons: Vec::new(),
             lo,
             hi,
             nodes: Arena::with_capacity(4096),
@@ -136,28 +161,9 @@ impl<'a> Search<'a> {
         }
     }
 
-    /// Admissible (and consistent) cost-to-go: the larger of a distance and a heading bound.
-    ///
-    /// Why it never overestimates. Distance: after a step placed from stance foot P with the
-    /// swing foot coming from Q, the body centre (midpoint of the soles) moves by |Q' − Q| / 2,
-    /// where Q' − P is a set placement `a` and Q − P is the inverse of the placement `b` that
-    /// put P down (or the side-by-side offset at the start). `max_disp` is the maximum of
-    /// that over all pairs (a, b), so no set step moves the body more than `max_disp`, and
-    /// every step costs at least 1 (Table 1): reaching a stance within the tolerance of a goal
-    /// d away costs at least (d − tolerance) / `max_disp`. Heading: the body heading (mean of
-    /// the feet's) changes by (a.θ + b.θ) / 2 ≤ `max_turn` per step, and a step that changes
-    /// it rotates the swing foot, so it is a turning (2) or enhanced (4) step: facing a goal
-    /// heading Δ away costs at least 2|Δ| / `max_turn`. A closing sequence is accepted only
-    /// when it respects both rates per unit of its cost (see `try_closing`), so the bounds hold
-    /// for every completion. Each bound drops by at most the cost of any edge (a straight step
-    /// does not turn), so their maximum is also consistent and the closed set never discards
-    /// a cheaper path to a (continuous) state.
-    fn heuristic(&self, st: &Stance) -> f64 {
-        let body = st.body();
-        let d = (body.position() - self.goal).norm();
-        let by_distance = (d - self.opts.goal_tolerance).max(0.0) / self.max_disp;
-        let by_heading = self.goal_theta.map_or(0.0, |t| 2.0 * wrap_angle(t - body.theta).abs() / self.max_turn);
-        self.h_scale * by_distance.max(by_heading)
+    /// The heuristic (see [`Heuristic::eval`]), scaled by `h_scale`.
+    fn heuristic(&self, st: &Stance, last: StepKind) -> f64 {
+        self.h_scale * self.heur.eval(st, Some(last))
     }
 
     fn key(&self, pose: &Pose2, foot: Foot) -> Option<u64> {
@@ -190,20 +196,25 @@ impl<'a> Search<'a> {
                 stance: start,
                 support: Foot::Left,
                 g: 0,
+                h: 0.0,
                 parent: None,
                 state: State::Terminal,
                 kind: StepKind::Initial,
                 extra: None,
             });
             self.solution = Some(root);
+            self.eps_done = Some(1.0);
+            self.proven = !self.greedy;
             return;
         }
         // Either foot may swing first: one root per stance foot.
+        let h = self.heuristic(&start, StepKind::Initial);
         for support in [Foot::Left, Foot::Right] {
             let idx = self.nodes.push(Node {
                 stance: start,
                 support,
                 g: 0,
+                h,
                 parent: None,
                 state: State::Open,
                 kind: StepKind::Initial,
@@ -212,18 +223,57 @@ impl<'a> Search<'a> {
             if let Some(k) = self.key(&start.foot(support), support) {
                 self.table.insert(k, Cell { idx, g: 0, closed: false });
             }
-            let f = self.heuristic(&start);
+            let f = self.f_of(0, h);
             self.open.push(Open { f, g: 0, idx });
         }
-        while let Some(Open { idx, .. }) = self.open.pop() {
-            let n = self.nodes[idx];
-            match n.state {
-                State::Terminal => {
-                    self.solution = Some(idx);
+        // Passes of falling ε; each ends with the bound it proves, or a spent budget. At most
+        // one pass per ε step plus the final ε = 1 pass.
+        let passes = ((self.eps - 1.0) / self.opts.epsilon_step).ceil() as usize + 2;
+        for _ in 0..passes {
+            if !self.improve() {
+                return;
+            }
+            if self.greedy {
+                return;
+            }
+            let lowest = self.lowest_key();
+            let Some(best) = self.solution.map(|s| f64::from(self.nodes[s].g)) else {
+                if lowest.is_none() {
+                    // Nothing left to expand and no plan: none exists in the lattice.
+                    self.proven = true;
+                    self.eps_done = Some(self.eps);
                     return;
                 }
-                State::Open => {}
-                State::Closed | State::Stale => continue,
+                self.next_pass(self.eps - self.opts.epsilon_step);
+                continue;
+            };
+            // ARA*'s bound: the incumbent against the smallest unweighted key left.
+            let bound = lowest.map_or(1.0, |l| if l > 0.0 { (best / l).max(1.0) } else { f64::INFINITY });
+            self.eps_done = Some(self.eps.min(bound));
+            if self.eps <= 1.0 || bound <= 1.0 {
+                self.proven = true;
+                self.eps_done = Some(1.0);
+                return;
+            }
+            self.next_pass((self.eps - self.opts.epsilon_step).min(bound));
+        }
+    }
+
+    /// One pass at the current ε: expands until the best plan costs no more than the smallest
+    /// key (greedy: until a plan is found) or the open list is empty. False when a budget ran
+    /// out.
+    fn improve(&mut self) -> bool {
+        while let Some(&top) = self.open.peek() {
+            if let Some(sol) = self.solution
+                && (self.greedy || f64::from(self.nodes[sol].g) <= top.f)
+            {
+                return true;
+            }
+            self.open.pop();
+            let idx = top.idx;
+            let n = self.nodes[idx];
+            if n.state != State::Open {
+                continue;
             }
             self.nodes[idx].state = State::Closed;
             if let Some(k) = self.key(&n.stance.foot(n.support), n.support)
@@ -234,13 +284,55 @@ impl<'a> Search<'a> {
             }
             self.expanded += 1;
             if self.out_of_budget(true) {
-                return;
+                return false;
             }
             self.try_closing(idx, &n);
             self.expand(idx, &n);
             if self.budget_hit() {
-                return;
+                return false;
             }
+        }
+        true
+    }
+
+    /// The bound of the plan returned: the last completed pass's, or — when a budget cut a
+    /// pass short — the incumbent against the smallest unweighted key left, if smaller.
+    fn final_bound(&self) -> Option<f64> {
+        if self.proven {
+            return self.eps_done;
+        }
+        let best = f64::from(self.nodes[self.solution?].g);
+        let now = self.lowest_key().filter(|l| *l > 0.0).map(|l| (best / l).max(1.0));
+        match (self.eps_done, now) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Smallest g + h over the open and inconsistent states (`None` when there are none).
+    fn lowest_key(&self) -> Option<f64> {
+        let live = |i: &NodeId| self.nodes[*i].state == State::Open;
+        let key = |i: &NodeId| f64::from(self.nodes[*i].g) + self.nodes[*i].h;
+        self.open.iter().map(|o| &o.idx).chain(self.incons.iter()).filter(|i| live(i)).map(key).reduce(f64::min)
+    }
+
+    /// Starts a pass at `eps` (at least 1): the open and inconsistent states re-keyed, every
+    /// state table cell open again (ARA* empties CLOSED per pass).
+    fn next_pass(&mut self, eps: f64) {
+        self.eps = eps.max(1.0);
+        let mut entries: Vec<NodeId> = std::mem::take(&mut self.open).into_iter().map(|o| o.idx).collect();
+        entries.append(&mut self.incons);
+        let open: Vec<Open> = entries
+            .into_iter()
+            .filter(|i| self.nodes[*i].state == State::Open)
+            .map(|idx| {
+                let n = &self.nodes[idx];
+                Open { f: self.f_of(n.g, n.h), g: n.g, idx }
+            })
+            .collect();
+        self.open = BinaryHeap::from(open);
+        for c in self.table.values_mut() {
+            c.closed = false;
         }
     }
 
@@ -289,7 +381,7 @@ impl<'a> Search<'a> {
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {
-        if self.greedy { h } else { f64::from(g) + h }
+        if self.greedy { h } else { f64::from(g) + self.eps * h }
     }
 
     fn expand(&mut self, idx: NodeId, n: &Node) {
@@ -297,15 +389,17 @@ impl<'a> Search<'a> {
         let swing = support.other();
         let here = n.stance.foot(support);
         let side = support as usize;
+        let consistent = self.eps <= 1.0 && !self.heur.has_route();
         for i in 0..self.moves[side].len() {
             let (rel, crossing_only) = self.moves[side][i];
             let new = here.compose(&rel);
             let Some(key) = self.key(&new, swing) else { continue };
-            // The state table first: a closed cell, or an open one at least as cheap as the
-            // cheapest possible step, needs no collision query.
+            // The state table first: a cell at least as cheap as the cheapest possible step
+            // needs no collision query, nor a closed one when closed means optimal (A* on a
+            // consistent heuristic).
             let existing = self.table.get(&key).copied();
             if let Some(c) = existing
-                && (c.closed || c.g <= n.g + 1)
+                && ((c.closed && consistent) || c.g <= n.g + 1)
             {
                 continue;
             }
@@ -322,18 +416,26 @@ impl<'a> Search<'a> {
             }
             let mut st = n.stance;
             st.set(swing, new);
+            let h = self.heuristic(&st, kind);
             let child = self.nodes.push(Node {
                 stance: st,
                 support: swing,
                 g,
+                h,
                 parent: Some(idx),
                 state: State::Open,
                 kind,
                 extra: None,
             });
             self.table.insert(key, Cell { idx: child, g, closed: false });
-            let f = self.f_of(g, self.heuristic(&st));
-            self.open.push(Open { f, g, idx: child });
+            // Improved after it was closed in this pass: ARA* defers it to the next pass; at
+            // ε = 1 (A*) it is reopened.
+            if existing.is_some_and(|c| c.closed) && self.eps > 1.0 && !self.greedy {
+                self.incons.push(child);
+            } else {
+                let f = self.f_of(g, h);
+                self.open.push(Open { f, g, idx: child });
+            }
             if self.out_of_budget(false) {
                 return;
             }
@@ -390,26 +492,30 @@ impl<'a> Search<'a> {
             cost += kind.cost();
         }
         let turn = wrap_angle(st.body().theta - n.stance.body().theta).abs();
-        if dist > self.max_disp * f64::from(cost) + 1e-12
+        let last = self.heur.last_cost((n.parent.is_some()).then_some(n.kind));
+        if dist > self.heur.reach(f64::from(cost), last) + 1e-12
             || 2.0 * turn > self.max_turn * f64::from(cost) + 1e-12
             || !self.is_goal_stance(&st)
         {
             return;
         }
         let g = n.g + cost;
+        if self.solution.is_some_and(|s| self.nodes[s].g <= g) {
+            return;
+        }
         let extra = self.closings.len() as u32;
         self.closings.push((steps, k as u8));
         let child = self.nodes.push(Node {
             stance: st,
             support,
             g,
+            h: 0.0,
             parent: Some(idx),
             state: State::Terminal,
             kind: StepKind::Initial,
             extra: Some(extra),
         });
-        let f = self.f_of(g, 0.0);
-        self.open.push(Open { f, g, idx: child });
+        self.solution = Some(child);
     }
 
     fn finish(self, scene: &Scene) -> Plan {
@@ -448,6 +554,8 @@ impl<'a> Search<'a> {
             paths: usize::from(self.solution.is_some()),
             mesh_lines: 0,
             planning_time_ms: 0.0,
+            epsilon: if self.greedy { None } else { self.final_bound() },
+            optimal: Some(self.proven),
         };
         plan.finish(&self.budget, stats)
     }

@@ -51,6 +51,8 @@ pub(super) struct Node {
     /// The foot placed last, which stands while the other swings.
     pub(super) support: Foot,
     pub(super) g: u32,
+    /// The heuristic at this stance (kept so that a new ε re-keys the open list cheaply).
+    pub(super) h: f64,
     pub(super) parent: Option<NodeId>,
     pub(super) state: State,
     /// How the support foot got to its pose (meaningless for roots and terminals).
@@ -118,4 +120,37 @@ pub(super) fn max_displacement(moves: &[Vec<(Pose2, bool)>; 2], w: f64) -> (f64,
     }
     // The heuristic divides by both; a degenerate set still needs positive bounds.
     (disp.max(1e-3), turn.max(1e-3))
+}
+
+/// The amortised rate behind the heuristic's distance bound: the smallest `k` with
+/// `D(b, a) ≤ k · (c(b) + c(a)) / 2` for every set placement `a` from a stance foot and every
+/// set placement `b` that put that foot down, where `D(b, a) = |a − b⁻¹| / 2` is the body
+/// centre's move and `c` the least cost of a placement (1, or the enhanced step's for a high
+/// step); and `c_root`, the cost to charge the side-by-side start as `b` so that the same
+/// inequality holds for the first step. Summed over a walk, the body moves at most
+/// `k · (c_last / 2 + C)` for future steps of total cost `C` after a last step of cost
+/// `c_last`. Per step the plain bound ([`max_displacement`]) is larger: a straight step after
+/// a turning one moves the body farther than one step length, but the turn paid for it.
+pub(super) fn amortised_rate(moves: &[Vec<(Pose2, bool)>; 2], w: f64) -> (f64, f64) {
+    let cost = |high: bool| if high { f64::from(StepKind::Enhanced.cost()) } else { 1.0 };
+    let disp = |a: &Pose2, b: &Pose2| {
+        let bi = b.inverse();
+        ((a.x - bi.x).powi(2) + (a.y - bi.y).powi(2)).sqrt() / 2.0
+    };
+    let mut k: f64 = 1e-3;
+    for support in [Foot::Left, Foot::Right] {
+        for (a, ah) in &moves[support as usize] {
+            for (b, bh) in &moves[support.other() as usize] {
+                k = k.max(disp(a, b) / ((cost(*ah) + cost(*bh)) / 2.0));
+            }
+        }
+    }
+    let mut c_root: f64 = 0.0;
+    for support in [Foot::Left, Foot::Right] {
+        let beside = Pose2::new(0.0, -support.other().side() * w, 0.0);
+        for (a, ah) in &moves[support as usize] {
+            c_root = c_root.max(2.0 * disp(a, &beside) / k - cost(*ah));
+        }
+    }
+    (k, c_root)
 }

@@ -16,6 +16,7 @@ impl Search<'_> {
             paths: self.complete.len(),
             mesh_lines: self.opts.mesh_lines,
             planning_time_ms: 0.0,
+            ..Default::default()
         };
         for &c in self.complete.iter().take(MAX_REPORTED_PATHS) {
             let mut waypoints = vec![[scene.start.x, scene.start.y]];

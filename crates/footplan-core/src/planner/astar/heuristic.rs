@@ -1,0 +1,126 @@
+//! The A*'s cost-to-go estimate in steps: the 2D route's distance around the inflated
+//! obstacles (or the straight distance), divided by the farthest the body moves per unit of
+//! step cost, and a bound from the goal heading.
+
+use nalgebra::Point2;
+
+use crate::footstep::{Stance, StepKind};
+use crate::geometry::wrap_angle;
+use crate::planner::astar::{AStarHeuristic, AStarMode, AStarOptions};
+use crate::robot::WalkingParams;
+use crate::route::{Margins, Route, RouteOptions};
+use crate::scene::Scene;
+
+/// The estimate of one search: built once, asked for every generated state.
+pub(super) struct Heuristic {
+    route: Option<Route>,
+    goal: Point2<f64>,
+    goal_theta: Option<f64>,
+    tolerance: f64,
+    /// Amortised body-centre displacement per unit of step cost (`state::amortised_rate`).
+    rate: f64,
+    /// The cost charged to the start as the "last step" (`state::amortised_rate`).
+    c_root: f64,
+    /// Greedy best-first: no admissibility to keep, and the last-step credit would draw the
+    /// search to dear steps, so it is left out.
+    greedy: bool,
+    /// Largest body-heading change of one step, radians.
+    max_turn: f64,
+}
+
+/// Passing margins of the body centre that no legal stance undercuts (as far as the route's
+/// lower bound needs them): a sole must clear a low obstacle, so the body centre, half a
+/// stance away from each sole centre, passes it at `(stance_width + foot_width) / 2` when
+/// walking by; the arms span `arm_span` across the body, so a tall obstacle is passed at
+/// `arm_span / 2`. Wider margins (the route's default berths add the turning radius) would
+/// overestimate where the robot squeezes by.
+pub(super) fn passing_margins(p: &WalkingParams) -> Margins {
+    let low = (p.stance_width + p.foot_width) / 2.0;
+    Margins { low, tall: (p.arm_span / 2.0).max(low) }
+}
+
+impl Heuristic {
+    /// The estimate for `scene`; the route is planned when `opts.heuristic` asks for it, and
+    /// any route failure (a budget, an enclosure it may have misjudged) falls back to the
+    /// straight distance, which is always a lower bound.
+    pub(super) fn new(scene: &Scene, p: &WalkingParams, opts: &AStarOptions, rate: (f64, f64), max_turn: f64) -> Self {
+        let route = (opts.heuristic == AStarHeuristic::Route)
+            .then(|| {
+                let ro = RouteOptions {
+                    margins: passing_margins(p),
+                    timeout_ms: opts.timeout_ms,
+                    ..RouteOptions::for_params(p)
+                };
+                Route::plan(scene, p, &ro).ok()
+            })
+            .flatten();
+        Self {
+            route,
+            goal: scene.goal.position(),
+            goal_theta: scene.goal.theta,
+            tolerance: opts.goal_tolerance,
+            rate: rate.0,
+            c_root: rate.1,
+            greedy: opts.mode == AStarMode::Greedy,
+            max_turn,
+        }
+    }
+
+    /// True when the route field is in use.
+    pub(super) fn has_route(&self) -> bool {
+        self.route.is_some()
+    }
+
+    /// The cost the distance bound charges for the step that put the support foot down:
+    /// its cost, or `c_root` at the start (`last` = `None`).
+    pub(super) fn last_cost(&self, last: Option<StepKind>) -> f64 {
+        if self.greedy {
+            return 0.0;
+        }
+        match last {
+            Some(k) if k != StepKind::Initial => f64::from(k.cost()),
+            _ => self.c_root,
+        }
+    }
+
+    /// Body displacement that future steps of total cost `cost` can achieve after a last step
+    /// costing `last` (see `eval`).
+    pub(super) fn reach(&self, cost: f64, last: f64) -> f64 {
+        self.rate * (cost + last / 2.0)
+    }
+
+    /// Admissible and consistent cost-to-go in steps from `st`, whose support foot was put
+    /// down by a step of kind `last` (`None` or `Initial` at the start): the larger of a
+    /// distance and a heading bound.
+    ///
+    /// Distance: after a step `a` placed from stance foot P with the swing foot coming from Q,
+    /// the body centre (midpoint of the soles) moves by `D(b, a) = |Q' − Q| / 2`, where
+    /// Q' − P = `a` and Q − P is the inverse of the step `b` that put P down (or the
+    /// side-by-side offset at the start). `rate` bounds `D(b, a)` by `rate · (c(b) + c(a)) / 2`
+    /// (`state::amortised_rate`), so future steps of total cost C move the body at most
+    /// `rate · (C + c_last / 2)`: C ≥ ℓ / `rate` − `c_last` / 2 for a body path of length ℓ. The
+    /// body must come within the tolerance of the goal along a path no shorter than the
+    /// straight line and — with the route — no shorter than the route's cost-to-go around
+    /// the obstacles inflated by [`passing_margins`] (a lower bound of the shortest such
+    /// path, `docs/route.md`; a step over a bar is charged one step length, below the
+    /// enhanced step's cost). Where the route has no estimate (the body inside an inflated
+    /// outline) the straight distance stands in. Consistency of the straight form: an edge
+    /// of cost c(a) lowers ℓ / `rate` by at most (c(b) + c(a)) / 2 and the `c_last` term
+    /// rises from c(b) / 2 to c(a) / 2, so h drops by at most c(a).
+    ///
+    /// Heading: the body heading changes by at most `max_turn` per step, and a step that
+    /// changes it rotates the swing foot, so it costs 2 or more: facing a goal heading Δ away
+    /// costs at least 2|Δ| / `max_turn` (consistent likewise).
+    ///
+    /// The route form is admissible but need not be consistent on the lattice, so the search
+    /// reopens a closed state reached more cheaply.
+    pub(super) fn eval(&self, st: &Stance, last: Option<StepKind>) -> f64 {
+        let body = st.body();
+        let here = body.position();
+        let straight = (here - self.goal).norm();
+        let d = self.route.as_ref().and_then(|r| r.cost_to_go(&here)).map_or(straight, |c| c.max(straight));
+        let by_distance = ((d - self.tolerance) / self.rate - self.last_cost(last) / 2.0).max(0.0);
+        let by_heading = self.goal_theta.map_or(0.0, |t| 2.0 * wrap_angle(t - body.theta).abs() / self.max_turn);
+        by_distance.max(by_heading)
+    }
+}
