@@ -73,6 +73,8 @@ struct Search<'a> {
     proven: bool,
     /// States improved after they were closed in the current pass (ARA*'s INCONS).
     incons: Vec<NodeId>,
+    /// Each completed pass: its ε and the best plan's cost then (a few entries; tests).
+    passes: Vec<(f64, Option<u32>)>,
     /// Lattice region: stance-foot positions outside it are never generated.
     lo: Point2<f64>,
     hi: Point2<f64>,
@@ -149,6 +151,7 @@ impl<'a> Search<'a> {
             eps_done: None,
             proven: false,
             incons: Vec::new(),
+            passes: Vec::new(),
             lo,
             hi,
             nodes: Arena::with_capacity(4096),
@@ -236,6 +239,7 @@ impl<'a> Search<'a> {
             if self.greedy {
                 return;
             }
+            self.passes.push((self.eps, self.solution.map(|s| self.nodes[s].g)));
             let lowest = self.lowest_key();
             let Some(best) = self.solution.map(|s| f64::from(self.nodes[s].g)) else {
                 if lowest.is_none() {

@@ -99,3 +99,45 @@ fn astar_matches_dijkstra() {
         assert!(a.stats.expanded < d.stats.expanded, "the heuristic saves work");
     }
 }
+
+/// The anytime passes: ε falls strictly from the first pass's to 1, the incumbent's cost never
+/// rises, and the last pass's plan is the Dijkstra optimum (proven: `optimal` true, ε 1).
+#[test]
+fn anytime_passes_lower_epsilon_to_the_optimum() {
+    let p = params();
+    let s = scene(
+        Goal::new(1.1, 0.3, None),
+        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
+    );
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let o = AStarOptions { epsilon: 3.0, epsilon_step: 0.5, ..Default::default() };
+    let mut search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    search.run();
+    let passes = search.passes.clone();
+    let plan = search.finish(&s);
+    assert!(passes.len() >= 2, "{passes:?}");
+    assert!(passes.windows(2).all(|w| w[1].0 < w[0].0), "ε falls: {passes:?}");
+    assert!(passes.windows(2).all(|w| w[1].1 <= w[0].1 || w[0].1.is_none()), "cost never rises: {passes:?}");
+    assert_eq!(passes.last().map(|x| x.0), Some(1.0));
+    let mut dijkstra = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    dijkstra.h_scale = 0.0;
+    dijkstra.run();
+    let d = dijkstra.finish(&s);
+    assert_eq!(plan.cost, d.cost);
+    assert_eq!((plan.stats.epsilon, plan.stats.optimal), (Some(1.0), Some(true)));
+}
+
+/// The amortised rate of the default set is one straight step for both bundled models' kind
+/// of set (a straight step after a turn moves the body farther, but the turn paid for it).
+#[test]
+fn amortised_rate_is_below_the_per_step_bound() {
+    let p = params();
+    let set = default_set(&p);
+    let moves = [Foot::Left, Foot::Right]
+        .map(|f| set.placements_for(f).map(|q| (q, !p.is_usable_step(false, f, &q))).collect());
+    let (k, c_root) = amortised_rate(&moves, p.stance_width);
+    let (d, _) = max_displacement(&moves, p.stance_width);
+    assert!(k >= p.max_step_length - 1e-12 && k <= d + 1e-12, "{k} vs {d}");
+    assert!(c_root >= 0.0);
+}
