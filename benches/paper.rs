@@ -45,6 +45,12 @@ fn configs() -> Vec<Config> {
         Config { label: "humanlike 27 lines exhaustive", opts: hl(27, SearchMode::Exhaustive) },
         Config { label: "humanlike 3 lines bnb", opts: hl(3, SearchMode::BranchAndBound) },
         Config { label: "humanlike 27 lines bnb", opts: hl(27, SearchMode::BranchAndBound) },
+        // The strong A* (route heuristic, anytime ε 3 → 1): its first plan within 50 ms, and
+        // the proven optimum (within the baseline budget).
+        Config {
+            label: "astar first plan (50 ms)",
+            opts: PlanOptions { timeout_ms: Some(50.0), ..base(PlannerKind::AStar) },
+        },
         Config { label: "astar", opts: base(PlannerKind::AStar) },
         Config { label: "greedy", opts: base(PlannerKind::Greedy) },
     ]
@@ -107,8 +113,13 @@ fn thousands(n: usize) -> String {
     out
 }
 
+/// The status, with the anytime A*'s proven bound (`ε=…`, `optimal`) when it reports one.
 fn status(p: &Plan) -> String {
-    p.status.name().to_string()
+    match (p.stats.optimal, p.stats.epsilon) {
+        (Some(true), _) if p.found => format!("{} (optimal)", p.status.name()),
+        (_, Some(e)) => format!("{} (ε≤{e:.2})", p.status.name()),
+        _ => p.status.name().to_string(),
+    }
 }
 
 fn table(rows: &[Row]) -> String {
