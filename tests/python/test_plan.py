@@ -14,6 +14,8 @@ import footplan
 from conftest import SCENES, boxed_in_scene, corridor_scene
 
 STATS_KEYS = {"nodes", "expanded", "paths", "mesh_lines", "planning_time_ms"}
+#: Reported by the A* (and `optimal` by greedy) only.
+ASTAR_STATS_KEYS = {"epsilon", "optimal"}
 ROBOT_KEYS = {"foot_length", "foot_width", "stance_width", "arm_span", "arm_height", "max_step_length",
               "step_over_height", "step_over_width", "max_twist"}
 KINDS = {"initial", "straight", "turning", "extended", "enhanced"}
@@ -23,7 +25,9 @@ def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
     """Invariants of every plan."""
     steps = p.footsteps
     assert p.status in {"found", "no_path", "budget_exhausted"}
-    assert set(p.stats) == STATS_KEYS
+    assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS
+    if p.planner == "humanlike":
+        assert set(p.stats) == STATS_KEYS
     if not p.found:
         assert p.cost == 0
         return
