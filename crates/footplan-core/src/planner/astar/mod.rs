@@ -4,8 +4,15 @@
 //! the fixed swing height of its posture, checked against the same scene, robot and rules
 //! as the human-like planner ([`crate::collision::CollisionWorld`], [`crate::footstep::StepModel`]).
 //!
-//! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `search` (open
-//! list, state table, expansion, plan). Every step is judged by the footstep kernel's
+//! The strong A* of issue 9: the heuristic is the 2D route's cost-to-go around the obstacles
+//! (`heuristic`, [`AStarHeuristic::Route`]; [`AStarHeuristic::Euclidean`] keeps the straight
+//! distance for the bench), and the search is anytime (ARA*-style): a first pass with the
+//! heuristic weighted by [`AStarOptions::epsilon`] returns a plan quickly, later passes lower ε
+//! to 1, reusing every cost found, and the plan's `stats.epsilon` / `stats.optimal` say what
+//! was proven when the budget ended.
+//!
+//! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `heuristic` (the
+//! cost-to-go estimate), `search` (passes, open list, state table, expansion, plan). Every step is judged by the footstep kernel's
 //! [`crate::footstep::check_footstep`].
 //!
 //! Search layout: nodes live in an arena with parent ids; the open list is a
@@ -63,6 +70,12 @@ pub const HEADING_BINS: u32 = 64;
 /// accepted step, each complete closing), `expanded` the states taken off the open list,
 /// `paths` is 1 for a found plan; there is no collision mesh (`mesh_lines` 0). `Plan::paths`
 /// holds the one path's body-centre waypoints.
+///
+/// Anytime: with `opts.epsilon` above 1 the first pass returns a plan costing at most ε × the
+/// optimum; each completed pass lowers ε (by `opts.epsilon_step`, or to the bound the incumbent
+/// already proves) until the ε = 1 pass proves the optimum (`stats.optimal = true`,
+/// `stats.epsilon = 1`). A budget that runs out after a plan was found returns that plan with
+/// `status` `budget_exhausted`, `found` true, `optimal` false and the bound proven so far.
 ///
 /// The end is exact: from every expanded stance near the goal the planner tries the two
 /// steps into the goal's parallel stance (swing foot to its place, stance foot beside it,
