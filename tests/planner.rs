@@ -44,7 +44,7 @@ fn wall_is_dodged_and_bar_is_stepped_over() {
 }
 
 #[test]
-fn boxed_in_goal_has_no_plan() {
+fn boxed_in_goal_is_reported_enclosed_by_its_walls() {
     let obstacles = vec![
         rect(1, 2.0, 0.0, 0.1, 1.4, 0.0, 1.0),
         rect(2, 3.0, 0.0, 0.1, 1.4, 0.0, 1.0),
@@ -54,8 +54,14 @@ fn boxed_in_goal_has_no_plan() {
     let s = scene((2.5, 0.0), obstacles);
     let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
     assert!(!p.found);
-    assert_eq!(p.status, PlanStatus::NoPath);
+    assert_eq!(p.status, PlanStatus::Enclosed);
     assert!(p.footsteps.is_empty());
+    let reason = p.reason.as_deref().expect("a reason");
+    assert!(reason.contains("goal is enclosed by obstacles 1, 2, 3, 4"), "{reason}");
+    assert_eq!(p.to_value()["reason"], reason);
+    // Without the fallback the tree's own answer stands.
+    let tree = plan(&s, robot(), &PlanOptions { fallback: false, ..Default::default() }).expect("plans");
+    assert_eq!((tree.status, tree.reason), (PlanStatus::NoPath, None));
 }
 
 #[test]

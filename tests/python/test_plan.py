@@ -22,7 +22,7 @@ KINDS = {"initial", "straight", "turning", "extended", "enhanced"}
 def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
     """Invariants of every plan."""
     steps = p.footsteps
-    assert p.status in {"found", "no_path", "budget_exhausted"}
+    assert p.status in {"found", "no_path", "budget_exhausted", "enclosed"}
     assert set(p.stats) == STATS_KEYS
     if not p.found:
         assert p.cost == 0
@@ -124,7 +124,7 @@ def test_step_over_uses_enhanced_steps(params):
 def test_no_path_when_walled_in(params):
     scene = boxed_in_scene()
     p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
-    assert not p.found and p.status in {"no_path", "budget_exhausted"}
+    assert not p.found and p.status in {"no_path", "budget_exhausted", "enclosed"}
     check_plan(p, scene, params)
 
 

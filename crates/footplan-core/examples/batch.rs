@@ -281,6 +281,15 @@ fn run(rooms: usize, seed: u64, with_guided: bool) -> footplan_core::Result<()> 
             if check_plan(&p, &scene, &model, opts.goal_tolerance).is_err() {
                 t.direct_rejected += 1;
             }
+            if !p.found
+                && walk
+                && let Some(dir) = std::env::var_os("FOOTPLAN_BATCH_DUMP")
+            {
+                let path = std::path::Path::new(&dir).join(format!("fail_{s}.json"));
+                if let Err(e) = std::fs::write(&path, scene.to_json()) {
+                    eprintln!("{}: {e}", path.display());
+                }
+            }
             let mut best = p.found.then_some(p.cost);
             if p.found && walk {
                 t.direct_found_walkable += 1;

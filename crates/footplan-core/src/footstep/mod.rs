@@ -22,7 +22,7 @@ pub use kind::{EXTENDED_FORWARD, step_kind};
 pub use legal::{PassOver, StepRules, SwingPosture, Violation, check_footstep};
 pub use model::{RobotStepModel, StepModel};
 pub use stance::Stance;
-pub use types::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotSummary, StepKind};
+pub use types::{AlternativePath, Footstep, Plan, PlanMethod, PlanStats, PlanStatus, RobotSummary, StepKind};
 pub use verify::check_plan;
 
 /// Numerical slack for "no twist" and "already there" decisions (metres or radians), the one

@@ -108,6 +108,9 @@ pub enum PlanStatus {
     NoPath,
     /// A node or time budget ran out; the plan is the best found so far (possibly none).
     BudgetExhausted,
+    /// The 2D route proved the goal unreachable: obstacles wall in the goal or the start
+    /// (`Plan::reason` names them).
+    Enclosed,
 }
 
 impl PlanStatus {
@@ -121,6 +124,7 @@ impl PlanStatus {
             PlanStatus::Found => "found",
             PlanStatus::NoPath => "no_path",
             PlanStatus::BudgetExhausted => "budget_exhausted",
+            PlanStatus::Enclosed => "enclosed",
         }
     }
 }
@@ -143,6 +147,44 @@ pub struct PlanStats {
     pub mesh_lines: usize,
     /// Wall-clock planning time in milliseconds.
     pub planning_time_ms: f64,
+    /// Which search produced the plan (human-like runs through the dispatcher; absent in
+    /// older plan files).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub method: Option<PlanMethod>,
+}
+
+/// Which search of the human-like planner's chain produced a plan: the chapter's tree toward
+/// the goal, the tree leg by leg toward the 2D route's corners, or the A* as a last resort.
+///
+/// ```
+/// use footplan_core::planner::PlanMethod;
+/// assert_eq!(PlanMethod::Guided.name(), "guided");
+/// assert_eq!(serde_json::to_string(&PlanMethod::AStar).unwrap(), "\"astar\"");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PlanMethod {
+    /// The chapter's tree search toward the goal.
+    Tree,
+    /// The tree search toward successive intermediate targets on the 2D route.
+    Guided,
+    /// The A* footstep search.
+    AStar,
+}
+
+impl PlanMethod {
+    /// Lower-case name used in JSON (`stats.method`).
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::planner::PlanMethod::Tree.name(), "tree");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            PlanMethod::Tree => "tree",
+            PlanMethod::Guided => "guided",
+            PlanMethod::AStar => "astar",
+        }
+    }
 }
 
 /// One complete alternative found by the planner, as body-centre waypoints.
@@ -232,6 +274,10 @@ pub struct Plan {
     pub stats: PlanStats,
     /// Every complete alternative found (human-like planner), the best flagged.
     pub paths: Vec<AlternativePath>,
+    /// Why there is no plan, when a reason is known (status `enclosed`: the obstacles that
+    /// wall in the goal or the start).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
 }
 
 impl Plan {
@@ -252,6 +298,7 @@ impl Plan {
             footsteps: Vec::new(),
             stats: PlanStats::default(),
             paths: Vec::new(),
+            reason: None,
         }
     }
 
@@ -287,7 +334,7 @@ impl Plan {
                 })
             })
             .collect();
-        json!({
+        let mut v = json!({
             "found": self.found,
             "status": self.status.name(),
             "planner": self.planner,
@@ -296,6 +343,10 @@ impl Plan {
             "footsteps": steps,
             "stats": self.stats,
             "paths": self.paths,
-        })
+        });
+        if let (Some(r), Some(m)) = (&self.reason, v.as_object_mut()) {
+            m.insert("reason".into(), json!(r));
+        }
+        v
     }
 }

@@ -10,8 +10,8 @@ mod options;
 pub use options::{PlanError, PlanOptions, PlannerKind, SearchMode};
 
 pub use crate::footstep::{
-    AlternativePath, Footstep, Plan, PlanStats, PlanStatus, RobotStepModel, RobotSummary, Stance, StepKind, StepModel,
-    check_plan,
+    AlternativePath, Footstep, Plan, PlanMethod, PlanStats, PlanStatus, RobotStepModel, RobotSummary, Stance, StepKind,
+    StepModel, check_plan,
 };
 use crate::scene::Scene;
 
@@ -35,11 +35,68 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     model.params().validate().map_err(PlanError::Config)?;
     scene.validate_for(model.params())?;
     let plan = match opts.planner {
-        PlannerKind::HumanLike => humanlike::plan(scene, model, opts),
+        PlannerKind::HumanLike => human_like(scene, model, opts)?,
         PlannerKind::AStar => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::AStar))?,
         PlannerKind::Greedy => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::Greedy))?,
     };
     Ok(plan)
+}
+
+/// Node budget of the A* at the end of the human-like chain (at most the caller's).
+const FALLBACK_ASTAR_NODES: usize = 300_000;
+
+/// The human-like chain: the chapter's tree toward the goal; where it holds no way (and
+/// `opts.fallback`), the 2D route — an enclosed goal or start ends the run with status
+/// `enclosed` and the obstacles named — then the tree leg by leg at the route's corners, then
+/// the A* on a modest budget. `stats.method` says which answered.
+fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
+    use crate::route::{Route, RouteError, RouteOptions};
+    let started = std::time::Instant::now();
+    let tree = humanlike::plan(scene, model, opts);
+    if tree.found || !opts.fallback {
+        return Ok(tree);
+    }
+    let params = model.params();
+    let elapsed = |mut p: Plan| {
+        p.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
+        p
+    };
+    let route = match Route::plan(scene, params, &RouteOptions::for_params(params)) {
+        Ok(r) => Some(r),
+        Err(e @ RouteError::Enclosed { .. }) => {
+            let mut p = Plan::empty("humanlike", params, PlanStatus::Enclosed);
+            p.stats = tree.stats;
+            p.reason = Some(e.to_string());
+            return Ok(elapsed(p));
+        }
+        // A route that ran out or could not be built proves nothing: on to the A*.
+        Err(_) => None,
+    };
+    if tree.status == PlanStatus::BudgetExhausted {
+        return Ok(tree);
+    }
+    if let Some(route) = &route {
+        match humanlike::plan_guided(scene, model, opts, route, started) {
+            humanlike::Guided::Found(p) => return Ok(elapsed(*p)),
+            humanlike::Guided::Budget => {
+                let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
+                p.stats = tree.stats;
+                return Ok(elapsed(p));
+            }
+            humanlike::Guided::Failed => {}
+        }
+    }
+    let left = opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));
+    let nodes = opts.max_nodes.map_or(FALLBACK_ASTAR_NODES, |n| n.min(FALLBACK_ASTAR_NODES));
+    let a_opts = astar::AStarOptions {
+        max_nodes: Some(nodes),
+        timeout_ms: left,
+        ..astar_options(opts, astar::AStarMode::AStar)
+    };
+    let mut p = astar::plan(scene, model, &a_opts)?;
+    p.planner = "humanlike".into();
+    p.stats.method = Some(PlanMethod::AStar);
+    Ok(elapsed(p))
 }
 
 /// Plans footsteps through `scene` for `robot`, whose stepping areas decide every placement.

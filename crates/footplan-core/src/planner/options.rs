@@ -119,6 +119,13 @@ pub struct PlanOptions {
     /// side and target) anywhere in the tree — section 5.6 applied globally. Off, only
     /// alternatives within one intermediate path are merged, as in the chapter.
     pub merge_pivots: bool,
+    /// When the first tree holds no way at all, search again with pivots reached exactly, then
+    /// with roomy berths everywhere (not in the chapter).
+    pub widen: bool,
+    /// When the tree finds no plan: check the 2D route (an enclosed goal ends the run with
+    /// status `enclosed`), walk the tree leg by leg at the route's corners (`guided`), and
+    /// last the A* (`astar`), so a walkable room gets a plan. Off, the tree's answer stands.
+    pub fallback: bool,
 }
 
 impl Default for PlanOptions {
@@ -133,11 +140,27 @@ impl Default for PlanOptions {
             goal_tolerance: 0.02,
             shortcut: true,
             merge_pivots: true,
+            widen: true,
+            fallback: true,
         }
     }
 }
 
 impl PlanOptions {
+    /// The chapter's own tree and nothing more: alternatives merged only within one
+    /// intermediate path (section 5.6), no shortcut pass, no widened second search, no
+    /// fallback — with `SearchMode::Exhaustive` it lists every alternative the chapter would.
+    ///
+    /// ```
+    /// use footplan_core::planner::{PlanOptions, SearchMode};
+    /// let o = PlanOptions { search: SearchMode::Exhaustive, ..PlanOptions::chapter() };
+    /// assert!(!o.merge_pivots && !o.shortcut && !o.widen && !o.fallback);
+    /// assert!(o.validate().is_ok());
+    /// ```
+    pub fn chapter() -> Self {
+        Self { shortcut: false, merge_pivots: false, widen: false, fallback: false, ..Self::default() }
+    }
+
     /// Checks ranges: odd mesh lines ≥ 3 (at most 1001), positive budgets, sane clearances.
     ///
     /// ```

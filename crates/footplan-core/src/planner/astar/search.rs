@@ -448,6 +448,7 @@ impl<'a> Search<'a> {
             paths: usize::from(self.solution.is_some()),
             mesh_lines: 0,
             planning_time_ms: 0.0,
+            ..Default::default()
         };
         plan.finish(&self.budget, stats)
     }

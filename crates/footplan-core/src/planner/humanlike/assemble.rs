@@ -5,7 +5,7 @@ use super::*;
 impl Search<'_> {
     pub(super) fn finish(
         self,
-        scene: &Scene,
+        start_xy: [f64; 2],
         start: Stance,
         shortcut: Option<(Vec<Footstep>, u32, Vec<[f64; 2]>)>,
     ) -> Plan {
@@ -16,9 +16,10 @@ impl Search<'_> {
             paths: self.complete.len(),
             mesh_lines: self.opts.mesh_lines,
             planning_time_ms: 0.0,
+            method: Some(PlanMethod::Tree),
         };
         for &c in self.complete.iter().take(MAX_REPORTED_PATHS) {
-            let mut waypoints = vec![[scene.start.x, scene.start.y]];
+            let mut waypoints = vec![start_xy];
             for id in self.chain(c).into_iter().skip(1) {
                 let b = self.nodes[id].stance.body();
                 waypoints.push([b.x, b.y]);

@@ -17,6 +17,7 @@
 mod assemble;
 mod bound;
 mod branch;
+mod guided;
 mod segments;
 mod shortcut;
 mod step_over;
@@ -27,7 +28,7 @@ use std::time::Instant;
 use nalgebra::{Point2, Vector2};
 
 use crate::collision::CollisionWorld;
-use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, StepKind, StepModel};
+use crate::footstep::{AlternativePath, Footstep, Plan, PlanMethod, PlanStats, StepKind, StepModel};
 use crate::footstep::{EPS, PassOver, Stance, StepRules, SwingPosture, check_footstep};
 use crate::geometry::{
     Foot, Pose2, bearing, convex_hull_into, cross, distance_to_outline, edges, segment_outline_distance, tangent_point,
@@ -37,6 +38,7 @@ use crate::planner::options::{PlanOptions, SearchMode};
 use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
 use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
+pub(crate) use guided::{Guided, plan_guided};
 use steps::{Line, SegmentFail};
 
 /// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
@@ -195,14 +197,45 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
     let started = Instant::now();
     let p = *model.params();
     let world = CollisionWorld::new(scene, &p);
-    let start = Stance::from_body(&scene.start, p.stance_width);
+    let leg = Leg {
+        start: Stance::from_body(&scene.start, p.stance_width),
+        start_xy: [scene.start.x, scene.start.y],
+        goal: scene.goal.position(),
+        goal_theta: scene.goal.theta,
+    };
+    plan_leg(&world, model, opts, &leg, started)
+}
+
+/// One run of the tree: from a stance (not necessarily a normal one) to a target.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Leg {
+    /// The stance the robot stands in.
+    pub start: Stance,
+    /// Where the alternatives' waypoints begin (the scene's start on a first leg).
+    pub start_xy: [f64; 2],
+    /// The target the tree walks at.
+    pub goal: Point2<f64>,
+    /// Its heading, if any.
+    pub goal_theta: Option<f64>,
+}
+
+/// The chapter's tree from `leg.start` to `leg.goal` in `world`, budget counted from `started`.
+pub(crate) fn plan_leg(
+    world: &CollisionWorld,
+    model: &dyn StepModel,
+    opts: &PlanOptions,
+    leg: &Leg,
+    started: Instant,
+) -> Plan {
+    let p = *model.params();
+    let start = leg.start;
     let mut s = Search {
-        world: &world,
+        world,
         model,
         p,
         opts,
-        goal: scene.goal.position(),
-        goal_theta: scene.goal.theta,
+        goal: leg.goal,
+        goal_theta: leg.goal_theta,
         nodes: Arena::with_capacity(256),
         steps: Vec::with_capacity(4096),
         hist: Arena::with_capacity(256),
@@ -224,11 +257,11 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
     let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
     // The first search closes segments early at pivots and tries a roomy berth only where the
     // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
-    // alternatives, shape the tree; when it holds no way at all, the search runs again with
-    // pivots reached exactly, then also with roomy berths everywhere.
+    // alternatives, shape the tree; when it holds no way at all, the search runs again (unless
+    // `widen` is off) with pivots reached exactly, then also with roomy berths everywhere.
     for (k, (early, roomy)) in [(EARLY_CLOSE, false), (0.0, false), (0.0, true)].into_iter().enumerate() {
         if k > 0 {
-            if s.best.is_some() || s.budget_hit() {
+            if s.best.is_some() || s.budget_hit() || !opts.widen {
                 break;
             }
             s.earlier_steps += s.steps.len();
@@ -245,7 +278,7 @@ pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> 
     let searched_out = s.budget.exhausted();
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
     s.budget.restore(searched_out);
-    s.finish(scene, start, shortcut)
+    s.finish(leg.start_xy, start, shortcut)
 }
 
 impl Search<'_> {

@@ -1,0 +1,281 @@
+//! The guided fallback (issue 9, item 3): where the tree toward the goal holds no way, walk
+//! the chapter's tree leg by leg at intermediate targets on the 2D route, each leg continuing
+//! from the stance the last one reached — the chapter's own "walk straight at the target",
+//! still dodging and stepping over as it does.
+//!
+//! Route corners hug the inflated obstacles at exactly the berth, where a stance has no room to
+//! turn; so each corner is pushed outward (away from the inside of its turn) by the clearance
+//! plus a sole's width, each leg aims at the farthest pending corner in clear view, and an
+//! intermediate target counts as reached within half a step.
+
+use super::*;
+use crate::route::{Margins, Route, distance_to_obstacle, is_steppable};
+
+/// Most legs tried for one guided plan (each a tree search), whatever the route: the walk
+/// backtracks, and without a cap it could try every order of the targets.
+const MAX_LEGS: usize = 64;
+
+/// How a guided run ended.
+pub(crate) enum Guided {
+    /// Every leg reached its target: the whole plan.
+    Found(Box<Plan>),
+    /// A leg ran out of the budget.
+    Budget,
+    /// A leg found no way.
+    Failed,
+}
+
+/// The targets to walk at: [`corners`], with points every `spacing` metres along the way
+/// between them (away from the obstacles a corner hugs, so a leg that cannot end at a corner
+/// can end short of it).
+fn targets(route: &Route, push: f64, spacing: f64) -> Vec<Point2<f64>> {
+    let c = corners(route, push);
+    let mut out = Vec::with_capacity(2 * c.len());
+    let mut from = route.corners().first().copied().unwrap_or(Point2::origin());
+    for q in c {
+        let n = ((q - from).norm() / spacing).floor() as usize;
+        // Bounded by the route's length over the spacing, capped whatever the route.
+        for k in 1..n.min(64) {
+            out.push(from + (q - from) * (k as f64 / n as f64));
+        }
+        out.push(q);
+        from = q;
+    }
+    out
+}
+
+/// The route's corners after the start, each interior one pushed outward by `push`, the goal
+/// last and exact.
+fn corners(route: &Route, push: f64) -> Vec<Point2<f64>> {
+    let c = route.corners();
+    let mut out = Vec::with_capacity(c.len());
+    for i in 1..c.len() {
+        if i + 1 == c.len() {
+            out.push(c[i]);
+            continue;
+        }
+        let (u, v) = (c[i - 1] - c[i], c[i + 1] - c[i]);
+        let (nu, nv) = (u.norm(), v.norm());
+        let mut q = c[i];
+        if nu > EPS && nv > EPS {
+            let inward = u / nu + v / nv;
+            if inward.norm() > EPS {
+                q -= inward.normalize() * push;
+            }
+        }
+        out.push(q);
+    }
+    out
+}
+
+/// Moves each target but the goal out of every obstacle's berth plus `room` (a stance must fit
+/// there at any heading), away from the nearest point of the obstacle; drops a target that no
+/// few pushes free (a narrow gap the tree walks through on its way to the next one).
+fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: f64, targets: &mut Vec<Point2<f64>>) {
+    let n = targets.len();
+    let mut keep = Vec::with_capacity(n);
+    for (i, &t) in targets.iter().enumerate() {
+        if i + 1 == n {
+            keep.push(t);
+            break;
+        }
+        let mut q = t;
+        let mut ok = false;
+        // A few rounds settle a target between two obstacles, or show there is no room.
+        for _ in 0..4 {
+            let mut moved = false;
+            for o in &scene.obstacles {
+                let need = m.of(o.classify(p)).max(m.low) + room;
+                let d = distance_to_obstacle(o, &q);
+                if d >= need {
+                    continue;
+                }
+                let away = if d > EPS {
+                    let h = 1e-4;
+                    let gx = distance_to_obstacle(o, &Point2::new(q.x + h, q.y)) - d;
+                    let gy = distance_to_obstacle(o, &Point2::new(q.x, q.y + h)) - d;
+                    Vector2::new(gx, gy)
+                } else {
+                    q - o.centroid()
+                };
+                if away.norm() > EPS {
+                    q += away.normalize() * (need - d + 1e-3);
+                    moved = true;
+                }
+            }
+            if !moved {
+                ok = true;
+                break;
+            }
+        }
+        if ok {
+            keep.push(q);
+        }
+    }
+    *targets = keep;
+}
+
+/// True when the body centre can slide from `a` to `b` outside every blocking obstacle's berth
+/// (a little inside it, since the corners themselves sit on the berth).
+fn in_view(scene: &Scene, p: &WalkingParams, m: &Margins, a: &Point2<f64>, b: &Point2<f64>) -> bool {
+    scene
+        .obstacles
+        .iter()
+        .all(|o| is_steppable(o, p) || segment_outline_distance(a, b, &o.corners) >= 0.9 * m.of(o.classify(p)))
+}
+
+/// The stance the plan's last two placements make.
+fn final_stance(steps: &[Footstep]) -> Option<Stance> {
+    let left = steps.iter().rev().find(|f| f.foot == Foot::Left)?;
+    let right = steps.iter().rev().find(|f| f.foot == Foot::Right)?;
+    Some(Stance { left: left.pose, right: right.pose })
+}
+
+/// One stance reached on the way, with the legs still to try from it.
+struct Frame {
+    stance: Stance,
+    /// Targets to try, best first.
+    tries: [usize; 6],
+    n_tries: usize,
+    /// Next entry of `tries`.
+    k: usize,
+    /// Lengths of the plan's footsteps and waypoints, and its cost, on arrival here.
+    steps: usize,
+    waypoints: usize,
+    cost: u32,
+}
+
+/// The guided plan of `scene` along `route`, the budget counted from `started`.
+///
+/// A depth-first walk over legs: from each stance reached, the farthest target in view, then
+/// nearer ones, then one or two beyond; when none can be reached from a stance (a pivot turn
+/// there sweeps into an obstacle), the leg that led there is replaced by its next option.
+pub(crate) fn plan_guided(
+    scene: &Scene,
+    model: &dyn StepModel,
+    opts: &PlanOptions,
+    route: &Route,
+    started: Instant,
+) -> Guided {
+    let p = *model.params();
+    let world = CollisionWorld::new(scene, &p);
+    let margins = Margins::berths(&p);
+    let mut targets = targets(route, opts.clearance + p.foot_width, 2.0 * p.max_step_length);
+    free_targets(scene, &p, &margins, opts.clearance + 0.02, &mut targets);
+    let Some(last) = targets.len().checked_sub(1) else { return Guided::Failed };
+    let tolerance = opts.goal_tolerance.max(0.5 * p.max_step_length).min(1.0);
+    let leg_opts = PlanOptions { goal_tolerance: tolerance, ..*opts };
+    let frame = |stance: Stance, from: usize, steps: usize, waypoints: usize, cost: u32| {
+        let here = stance.body().position();
+        let mut next = from;
+        while next < last && (targets[next] - here).norm() <= tolerance {
+            next += 1;
+        }
+        let far = (next..=last).rev().find(|&j| in_view(scene, &p, &margins, &here, &targets[j])).unwrap_or(next);
+        let cand = [far, (far + next) / 2, next, far + 1, far + 2, last];
+        let mut tries = [0; 6];
+        let mut n_tries = 0;
+        for j in cand {
+            if j <= last && !tries[..n_tries].contains(&j) {
+                tries[n_tries] = j;
+                n_tries += 1;
+            }
+        }
+        Frame { stance, tries, n_tries, k: 0, steps, waypoints, cost }
+    };
+    let mut footsteps: Vec<Footstep> = Vec::new();
+    let mut waypoints = vec![[scene.start.x, scene.start.y]];
+    let (mut nodes, mut expanded) = (0usize, 0usize);
+    let mut frames = vec![frame(Stance::from_body(&scene.start, p.stance_width), 0, 0, 1, 0)];
+    let debug = std::env::var_os("FOOTPLAN_GUIDED_DEBUG").is_some();
+    let mut cost = None;
+    for _ in 0..MAX_LEGS {
+        let Some(top) = frames.last_mut() else { break };
+        if top.k == top.n_tries {
+            frames.pop();
+            continue;
+        }
+        let j = top.tries[top.k];
+        top.k += 1;
+        let (stance, base_cost) = (top.stance, top.cost);
+        footsteps.truncate(top.steps);
+        waypoints.truncate(top.waypoints);
+        let here = stance.body().position();
+        let is_goal = j == last;
+        let leg = Leg {
+            start: stance,
+            start_xy: [here.x, here.y],
+            goal: targets[j],
+            goal_theta: if is_goal { scene.goal.theta } else { None },
+        };
+        let plan = plan_leg(&world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
+        nodes += plan.stats.nodes;
+        expanded += plan.stats.expanded;
+        if debug {
+            eprintln!("leg {here} -> {} (#{j}/{last}): {} cost {}", targets[j], plan.status.name(), plan.cost);
+        }
+        if plan.status == crate::footstep::PlanStatus::BudgetExhausted {
+            return Guided::Budget;
+        }
+        if !plan.found {
+            continue;
+        }
+        let Some(reached) = final_stance(&plan.footsteps) else { continue };
+        let skip = if footsteps.is_empty() { 0 } else { 2 };
+        footsteps.extend_from_slice(&plan.footsteps[skip.min(plan.footsteps.len())..]);
+        if let Some(best) = plan.paths.iter().find(|a| a.best) {
+            waypoints.extend(best.waypoints.iter().skip(1));
+        }
+        if is_goal {
+            cost = Some(base_cost + plan.cost);
+            break;
+        }
+        frames.push(frame(reached, j + 1, footsteps.len(), waypoints.len(), base_cost + plan.cost));
+    }
+    let Some(cost) = cost else { return Guided::Failed };
+    let mut out = Plan::empty("humanlike", &p, crate::footstep::PlanStatus::Found);
+    out.found = true;
+    out.cost = cost;
+    out.footsteps = footsteps;
+    out.stats = PlanStats {
+        nodes,
+        expanded,
+        paths: 1,
+        mesh_lines: opts.mesh_lines,
+        planning_time_ms: started.elapsed().as_secs_f64() * 1e3,
+        method: Some(PlanMethod::Guided),
+    };
+    out.paths = vec![AlternativePath { cost, best: true, waypoints }];
+    Guided::Found(Box::new(out))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interior_corners_move_off_the_inside_of_their_turn() {
+        let scene = Scene::from_json(
+            r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+            "obstacles":[{"id":1,"corners":[[1.3,-0.6],[1.7,-0.6],[1.7,0.6],[1.3,0.6]],"height":1.0}]}"#,
+        )
+        .unwrap();
+        let p = WalkingParams::example();
+        let route = Route::plan(&scene, &p, &crate::route::RouteOptions::for_params(&p)).unwrap();
+        let (raw, pushed) = (corners(&route, 0.0), corners(&route, 0.1));
+        assert_eq!(raw.len(), pushed.len());
+        assert_eq!(pushed.last(), Some(&scene.goal.position()));
+        let centre = Point2::new(1.5, 0.0);
+        for (a, b) in raw.iter().zip(&pushed).take(raw.len() - 1) {
+            assert!((b - centre).norm() > (a - centre).norm(), "{a} -> {b} not away from the box");
+        }
+    }
+
+    #[test]
+    fn final_stance_takes_the_last_foot_of_each_side() {
+        let f = |foot, x| Footstep::new(foot, Pose2::new(x, 0.0, 0.0), StepKind::Straight, 0.05);
+        let s = final_stance(&[f(Foot::Left, 0.0), f(Foot::Right, 0.0), f(Foot::Left, 0.3)]).unwrap();
+        assert_eq!((s.left.x, s.right.x), (0.3, 0.0));
+        assert!(final_stance(&[f(Foot::Left, 0.0)]).is_none());
+    }
+}
