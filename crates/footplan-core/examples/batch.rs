@@ -3,18 +3,20 @@
 //! time percentiles, and how many of its plans `check_plan` rejects. Prints a markdown table.
 //!
 //! Usage: `cargo run --release -p footplan-core --example batch -- [--rooms N] [--seed S]
-//! [--no-guided]`. The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
+//! [--astar-nodes N]` (0 skips the A* column; `FOOTPLAN_BATCH_DUMP=DIR` writes the walkable rooms
+//! the human-like planner misses there as scene JSON). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
 //! obstacles (half from `random_room`, which keeps 0.3 m between obstacles, half placed
 //! uniformly with bounding circles merely disjoint), 17 % 6 m rooms of 30 obstacles with
-//! random start, goal and headings, and 5 % 15 m rooms of 200 obstacles. "guided" is the prototype fallback of
-//! `route::guided`: where the direct plan fails, plan to each route corner in turn.
+//! random start, goal and headings, and 5 % 15 m rooms of 200 obstacles. The human-like planner
+//! runs its whole chain (tree, guided, A*; `stats.method` says which answered); the cost ratio
+//! compares its tree and guided plans with the A*'s where the A* found one (its optimum on its
+//! lattice when the budget sufficed).
 use std::time::Instant;
 
-use footplan_core::collision::stance_body;
 use footplan_core::geometry::Pose2;
-use footplan_core::planner::{PlanOptions, RobotStepModel, check_plan, plan};
+use footplan_core::planner::{PlanMethod, PlanOptions, PlanStatus, PlannerKind, RobotStepModel, check_plan, plan};
 use footplan_core::robot::{Robot, WalkingParams};
-use footplan_core::route::{Route, RouteError, RouteOptions, distance_to_obstacle, guided, walkable};
+use footplan_core::route::{Route, RouteError, RouteOptions, distance_to_obstacle, walkable};
 use footplan_core::scene::{Goal, Scene, generate::random_room};
 
 struct Kind {
@@ -135,18 +137,42 @@ impl Rng {
 struct Tally {
     rooms: usize,
     walkable: usize,
-    route: usize,
     enclosed: usize,
     route_missing_walkable: usize,
     route_ms: Vec<f64>,
-    direct_found_walkable: usize,
-    direct_ms: Vec<f64>,
-    direct_rejected: usize,
-    direct_ratio: Vec<f64>,
-    guided_rescued: usize,
-    guided_tried: usize,
-    guided_rejected: usize,
-    combined_ms: Vec<f64>,
+    /// Human-like plans found in walkable rooms, by `stats.method`: tree, guided, astar.
+    found: [usize; 3],
+    /// Human-like runs in walkable rooms that ended `no_path` (a bug) or `budget_exhausted`.
+    no_path: usize,
+    exhausted: usize,
+    rejected: usize,
+    ms: Vec<f64>,
+    astar_found: usize,
+    astar_ms: Vec<f64>,
+    astar_rejected: usize,
+    /// Human-like cost over the A* cost, where both found (tree or guided plans only).
+    ratio: Vec<f64>,
+}
+
+impl Tally {
+    fn add(&mut self, t: &Tally) {
+        self.rooms += t.rooms;
+        self.walkable += t.walkable;
+        self.enclosed += t.enclosed;
+        self.route_missing_walkable += t.route_missing_walkable;
+        self.route_ms.extend(&t.route_ms);
+        for k in 0..3 {
+            self.found[k] += t.found[k];
+        }
+        self.no_path += t.no_path;
+        self.exhausted += t.exhausted;
+        self.rejected += t.rejected;
+        self.ms.extend(&t.ms);
+        self.astar_found += t.astar_found;
+        self.astar_ms.extend(&t.astar_ms);
+        self.astar_rejected += t.astar_rejected;
+        self.ratio.extend(&t.ratio);
+    }
 }
 
 fn pct(v: &mut [f64], q: f64) -> f64 {
@@ -155,47 +181,6 @@ fn pct(v: &mut [f64], q: f64) -> f64 {
     }
     v.sort_by(f64::total_cmp);
     v[((v.len() - 1) as f64 * q).round() as usize]
-}
-
-/// Plans to each route corner in turn; the total cost and time, or None when a leg fails.
-fn guided_plan(
-    scene: &Scene,
-    route: &Route,
-    robot: &Robot,
-    model: &RobotStepModel,
-    opts: &PlanOptions,
-    rejected: &mut usize,
-) -> Option<u32> {
-    let mut from = scene.start;
-    let mut cost = 0;
-    for target in guided::targets(route) {
-        let leg = guided::leg_scene(scene, from, target);
-        let why = |m: String| {
-            if std::env::var_os("FOOTPLAN_BATCH_DEBUG").is_some() {
-                eprintln!("guided leg to ({:.2}, {:.2}) of {:?}: {m}", target.x, target.y, scene.name);
-            }
-        };
-        let plan = match plan(&leg, robot, opts) {
-            Ok(p) => p,
-            Err(e) => {
-                why(e.to_string());
-                return None;
-            }
-        };
-        if !plan.found {
-            why(plan.status.name().to_string());
-            return None;
-        }
-        if check_plan(&plan, &leg, model, opts.goal_tolerance).is_err() {
-            *rejected += 1;
-        }
-        cost += plan.cost;
-        let n = plan.footsteps.len();
-        let (a, b) = (plan.footsteps[n - 2], plan.footsteps[n - 1]);
-        let (l, r) = if a.foot == footplan_core::geometry::Foot::Left { (a, b) } else { (b, a) };
-        from = stance_body(&l.pose, &r.pose);
-    }
-    Some(cost)
 }
 
 fn main() {
@@ -209,25 +194,25 @@ fn main() {
                 .ok_or_else(|| format!("{name} needs a non-negative integer")),
         }
     };
-    let (rooms, seed) = match (flag("--rooms", 300), flag("--seed", 1)) {
-        (Ok(r), Ok(s)) => (r as usize, s),
-        (Err(e), _) | (_, Err(e)) => {
+    let (rooms, seed, astar_nodes) = match (flag("--rooms", 300), flag("--seed", 1), flag("--astar-nodes", 30_000)) {
+        (Ok(r), Ok(s), Ok(a)) => (r as usize, s, a as usize),
+        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
             eprintln!("{e}");
             std::process::exit(2);
         }
     };
-    let with_guided = !args.iter().any(|a| a == "--no-guided");
-    if let Err(e) = run(rooms, seed, with_guided) {
+    if let Err(e) = run(rooms, seed, astar_nodes) {
         eprintln!("{e}");
         std::process::exit(2);
     }
 }
 
-fn run(rooms: usize, seed: u64, with_guided: bool) -> footplan_core::Result<()> {
+fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()> {
     let robot = Robot::saika3()?;
     let params = robot.walking_params()?;
     let model = RobotStepModel::new(&robot)?;
     let opts = PlanOptions::default();
+    let astar = PlanOptions { planner: PlannerKind::AStar, max_nodes: Some(astar_nodes.max(1)), ..opts };
     let ropts = RouteOptions::for_params(&params);
     let big = (rooms / 20).max(1);
     let rand = rooms * 17 / 100;
@@ -261,111 +246,100 @@ fn run(rooms: usize, seed: u64, with_guided: bool) -> footplan_core::Result<()> 
             let t0 = Instant::now();
             let route = Route::plan(&scene, &params, &ropts);
             t.route_ms.push(t0.elapsed().as_secs_f64() * 1e3);
-            match &route {
-                Ok(_) => t.route += 1,
-                Err(RouteError::Enclosed { .. }) => t.enclosed += 1,
-                Err(_) => {}
+            if let Err(RouteError::Enclosed { .. }) = &route {
+                t.enclosed += 1;
             }
-            if walk && route.is_err() {
+            if walk && let Err(e) = &route {
                 t.route_missing_walkable += 1;
-                eprintln!(
-                    "{} seed {s}: walkable but {}",
-                    kind.name,
-                    route.as_ref().err().map(|e| e.to_string()).unwrap_or_default()
-                );
+                eprintln!("{} seed {s}: walkable but {e}", kind.name);
             }
             let t0 = Instant::now();
             let p = plan(&scene, &robot, &opts)?;
-            let direct_ms = t0.elapsed().as_secs_f64() * 1e3;
-            t.direct_ms.push(direct_ms);
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
             if check_plan(&p, &scene, &model, opts.goal_tolerance).is_err() {
-                t.direct_rejected += 1;
+                t.rejected += 1;
+                eprintln!("{} seed {s}: plan rejected by check_plan", kind.name);
             }
-            if !p.found
-                && walk
-                && let Some(dir) = std::env::var_os("FOOTPLAN_BATCH_DUMP")
-            {
-                let path = std::path::Path::new(&dir).join(format!("fail_{s}.json"));
-                if let Err(e) = std::fs::write(&path, scene.to_json()) {
-                    eprintln!("{}: {e}", path.display());
+            if !walk {
+                continue;
+            }
+            t.ms.push(ms);
+            match (p.found, p.stats.method, p.status) {
+                (true, Some(PlanMethod::Tree), _) => t.found[0] += 1,
+                (true, Some(PlanMethod::Guided), _) => t.found[1] += 1,
+                (true, _, _) => t.found[2] += 1,
+                (false, _, PlanStatus::BudgetExhausted) => t.exhausted += 1,
+                (false, _, _) => t.no_path += 1,
+            }
+            if !p.found {
+                eprintln!("{} seed {s}: walkable, human-like {}", kind.name, p.status.name());
+                if let Some(dir) = std::env::var_os("FOOTPLAN_BATCH_DUMP") {
+                    let path = std::path::Path::new(&dir).join(format!("fail_{s}.json"));
+                    if let Err(e) = std::fs::write(&path, scene.to_json()) {
+                        eprintln!("{}: {e}", path.display());
+                    }
                 }
             }
-            let mut best = p.found.then_some(p.cost);
-            if p.found && walk {
-                t.direct_found_walkable += 1;
+            if astar_nodes == 0 {
+                continue;
             }
-            let mut combined = direct_ms;
-            if !p.found
-                && with_guided
-                && walk
-                && let Ok(route) = &route
-            {
-                t.guided_tried += 1;
-                let t1 = Instant::now();
-                if let Some(c) = guided_plan(&scene, route, &robot, &model, &opts, &mut t.guided_rejected) {
-                    t.guided_rescued += 1;
-                    best = Some(c);
+            let t0 = Instant::now();
+            let a = plan(&scene, &robot, &astar)?;
+            t.astar_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+            if check_plan(&a, &scene, &model, opts.goal_tolerance).is_err() {
+                t.astar_rejected += 1;
+            }
+            if a.found {
+                t.astar_found += 1;
+                if p.found && p.stats.method != Some(PlanMethod::AStar) {
+                    t.ratio.push(f64::from(p.cost) / f64::from(a.cost.max(1)));
                 }
-                combined += t1.elapsed().as_secs_f64() * 1e3;
-            }
-            if walk {
-                t.combined_ms.push(combined);
-            }
-            if let (true, Some(b)) = (p.found, best) {
-                t.direct_ratio.push(f64::from(p.cost) / f64::from(b.max(1)));
             }
         }
     }
-    println!("Batch: {rooms} rooms, seed {seed}, Saika-3, default options (27-line mesh, branch and bound).\n");
     println!(
-        "| rooms | n | walkable | route found (enclosed) | walkable without route | human-like found / walkable | rejected | human-like ms p50 / p90 / p99 | guided rescues / tried | human-like + guided found / walkable | combined ms p50 / p90 / p99 | route ms p50 / p99 |"
+        "Batch: {rooms} rooms, seed {seed}, Saika-3, default options (27-line mesh, branch and bound, fallback on); \
+         A* with its default lattice on a {astar_nodes}-node budget.\n"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!(
+        "| rooms | n | walkable | enclosed | walkable without route | human-like found / walkable | tree / guided / astar | no_path / budget | rejected | human-like ms p50 / p90 / p99 | A* found / walkable | A* ms p50 / p99 | cost / A* median / worst (rooms) | route ms p50 / p99 |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut all = Tally::default();
     for (kind, t) in KINDS.iter().zip(tallies.iter_mut()) {
         row(kind.name, t);
-        all.rooms += t.rooms;
-        all.walkable += t.walkable;
-        all.route += t.route;
-        all.enclosed += t.enclosed;
-        all.route_missing_walkable += t.route_missing_walkable;
-        all.direct_found_walkable += t.direct_found_walkable;
-        all.direct_rejected += t.direct_rejected;
-        all.guided_rescued += t.guided_rescued;
-        all.guided_tried += t.guided_tried;
-        all.guided_rejected += t.guided_rejected;
-        all.route_ms.extend(&t.route_ms);
-        all.direct_ms.extend(&t.direct_ms);
-        all.combined_ms.extend(&t.combined_ms);
-        all.direct_ratio.extend(&t.direct_ratio);
+        all.add(t);
     }
     row("**all**", &mut all);
-    println!(
-        "\nGuided legs rejected by check_plan: {}. Cost ratio of the human-like plan to the best known (itself; no A* yet): median {:.2}.",
-        all.guided_rejected,
-        pct(&mut all.direct_ratio, 0.5)
-    );
     Ok(())
 }
 
 fn row(name: &str, t: &mut Tally) {
     let ms3 = |v: &mut Vec<f64>| format!("{:.2} / {:.2} / {:.2}", pct(v, 0.5), pct(v, 0.9), pct(v, 0.99));
+    let found: usize = t.found.iter().sum();
+    let worst = t.ratio.iter().copied().fold(f64::NAN, f64::max);
     println!(
-        "| {name} | {} | {} | {} ({}) | {} | {} / {} | {} | {} | {} / {} | {} / {} | {} | {:.2} / {:.2} |",
+        "| {name} | {} | {} | {} | {} | {} / {} | {} / {} / {} | {} / {} | {} | {} | {} / {} | {:.2} / {:.2} | {:.2} / {:.2} ({}) | {:.2} / {:.2} |",
         t.rooms,
         t.walkable,
-        t.route,
         t.enclosed,
         t.route_missing_walkable,
-        t.direct_found_walkable,
+        found,
         t.walkable,
-        t.direct_rejected,
-        ms3(&mut t.direct_ms),
-        t.guided_rescued,
-        t.guided_tried,
-        t.direct_found_walkable + t.guided_rescued,
+        t.found[0],
+        t.found[1],
+        t.found[2],
+        t.no_path,
+        t.exhausted,
+        t.rejected + t.astar_rejected,
+        ms3(&mut t.ms),
+        t.astar_found,
         t.walkable,
-        ms3(&mut t.combined_ms),
+        pct(&mut t.astar_ms, 0.5),
+        pct(&mut t.astar_ms, 0.99),
+        pct(&mut t.ratio, 0.5),
+        worst,
+        t.ratio.len(),
         pct(&mut t.route_ms, 0.5),
         pct(&mut t.route_ms, 0.99),
     );

@@ -50,7 +50,7 @@ const FALLBACK_ASTAR_NODES: usize = 300_000;
 /// `enclosed` and the obstacles named — then the tree leg by leg at the route's corners, then
 /// the A* on a modest budget. `stats.method` says which answered.
 fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
-    use crate::route::{Route, RouteError, RouteOptions};
+    use crate::route::{Margins, Route, RouteError, RouteOptions, WALKABLE_EXTRA};
     let started = std::time::Instant::now();
     let tree = humanlike::plan(scene, model, opts);
     if tree.found || !opts.fallback {
@@ -75,15 +75,23 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     if tree.status == PlanStatus::BudgetExhausted {
         return Ok(tree);
     }
-    if let Some(route) = &route {
-        match humanlike::plan_guided(scene, model, opts, route, started) {
-            humanlike::Guided::Found(p) => return Ok(elapsed(*p)),
-            humanlike::Guided::Budget => {
-                let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
-                p.stats = tree.stats;
-                return Ok(elapsed(p));
+    // The guide keeps the walkable test's extra berth where the room allows (a route at the bare
+    // berth threads gaps the tree cannot walk with its clearance), else the bare one.
+    if let Some(route) = route {
+        let ropts = RouteOptions::for_params(params);
+        let m = ropts.margins;
+        let roomy =
+            RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
+        for guide in [Route::plan(scene, params, &roomy).ok(), Some(route)].into_iter().flatten() {
+            match humanlike::plan_guided(scene, model, opts, &guide, started) {
+                humanlike::Guided::Found(p) => return Ok(elapsed(*p)),
+                humanlike::Guided::Budget => {
+                    let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
+                    p.stats = tree.stats;
+                    return Ok(elapsed(p));
+                }
+                humanlike::Guided::Failed => {}
             }
-            humanlike::Guided::Failed => {}
         }
     }
     let left = opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));

@@ -202,12 +202,18 @@ pub(crate) fn plan_guided(
         waypoints.truncate(top.waypoints);
         let here = stance.body().position();
         let is_goal = j == last;
-        let leg = Leg {
-            start: stance,
-            start_xy: [here.x, here.y],
-            goal: targets[j],
-            goal_theta: if is_goal { scene.goal.theta } else { None },
+        // At an intermediate target, turn in place to face the farthest target in view from
+        // there: a turn about the body centre needs only the berth the target keeps, where the
+        // pivot turn the next leg would start with sweeps wider.
+        let goal_theta = if is_goal {
+            scene.goal.theta
+        } else {
+            let t = targets[j];
+            let k = (j + 1..=last).rev().find(|&k| in_view(scene, &p, &margins, &t, &targets[k])).unwrap_or(j + 1);
+            let d = targets[k] - t;
+            Some(d.y.atan2(d.x))
         };
+        let leg = Leg { start: stance, start_xy: [here.x, here.y], goal: targets[j], goal_theta };
         let plan = plan_leg(&world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
