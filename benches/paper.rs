@@ -34,6 +34,8 @@ struct Config {
 
 fn configs() -> Vec<Config> {
     let hl = |lines: usize, search: SearchMode| PlanOptions { mesh_lines: lines, search, ..PlanOptions::default() };
+    let chapter =
+        |lines: usize| PlanOptions { mesh_lines: lines, search: SearchMode::Exhaustive, ..PlanOptions::chapter() };
     let base = |planner: PlannerKind| PlanOptions {
         planner,
         max_nodes: Some(BASELINE_NODES),
@@ -45,6 +47,10 @@ fn configs() -> Vec<Config> {
         Config { label: "humanlike 27 lines exhaustive", opts: hl(27, SearchMode::Exhaustive) },
         Config { label: "humanlike 3 lines bnb", opts: hl(3, SearchMode::BranchAndBound) },
         Config { label: "humanlike 27 lines bnb", opts: hl(27, SearchMode::BranchAndBound) },
+        // The chapter's own tree (`PlanOptions::chapter`: no merging beyond 5.6, no shortcut,
+        // no widening, no fallback), beside the chapter's counts.
+        Config { label: "humanlike chapter 3 lines exhaustive", opts: chapter(3) },
+        Config { label: "humanlike chapter 27 lines exhaustive", opts: chapter(27) },
         Config { label: "astar", opts: base(PlannerKind::AStar) },
         Config { label: "greedy", opts: base(PlannerKind::Greedy) },
     ]
@@ -52,7 +58,9 @@ fn configs() -> Vec<Config> {
 
 /// The chapter's reported figures (exhaustive search, 2007 hardware) for a bundled scene.
 fn chapter_figures(scene: &str, cfg: &str) -> &'static str {
-    match (scene, cfg) {
+    // Both modes of the human-like planner stand beside the same figures.
+    let cfg = cfg.replace("humanlike chapter ", "humanlike ");
+    match (scene, cfg.as_str()) {
         ("room20", "humanlike 3 lines exhaustive") => "Figs. 11–12: 1,529 nodes / 54 paths / 437 ms",
         ("room20", "humanlike 27 lines exhaustive") => "Figs. 11–12: 1,529 nodes / 54 paths / 864 ms",
         ("fig13_room", "humanlike 3 lines exhaustive") => "Fig. 13: 752 nodes / 28 paths / 234 ms",

@@ -152,6 +152,9 @@ struct Tally {
     astar_rejected: usize,
     /// Human-like cost over the A* cost, where both found (tree or guided plans only).
     ratio: Vec<f64>,
+    /// Human-like cost over the route's lower bound (one cost unit per longest step along the
+    /// 2D route): an upper bound on the ratio to the optimum, wherever a plan was found.
+    bound_ratio: Vec<f64>,
 }
 
 impl Tally {
@@ -172,6 +175,7 @@ impl Tally {
         self.astar_ms.extend(&t.astar_ms);
         self.astar_rejected += t.astar_rejected;
         self.ratio.extend(&t.ratio);
+        self.bound_ratio.extend(&t.bound_ratio);
     }
 }
 
@@ -271,6 +275,12 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
                 (false, _, PlanStatus::BudgetExhausted) => t.exhausted += 1,
                 (false, _, _) => t.no_path += 1,
             }
+            if p.found
+                && let Ok(r) = &route
+            {
+                let bound = (r.length() / params.max_step_length).ceil().max(1.0);
+                t.bound_ratio.push(f64::from(p.cost) / bound);
+            }
             if !p.found {
                 eprintln!("{} seed {s}: walkable, human-like {}", kind.name, p.status.name());
                 if let Some(dir) = std::env::var_os("FOOTPLAN_BATCH_DUMP") {
@@ -302,9 +312,9 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
          A* with its default lattice on a {astar_nodes}-node budget.\n"
     );
     println!(
-        "| rooms | n | walkable | enclosed | walkable without route | human-like found / walkable | tree / guided / astar | no_path / budget | rejected | human-like ms p50 / p90 / p99 | A* found / walkable | A* ms p50 / p99 | cost / A* median / worst (rooms) | route ms p50 / p99 |"
+        "| rooms | n | walkable | enclosed | walkable without route | human-like found / walkable | tree / guided / astar | no_path / budget | rejected | human-like ms p50 / p90 / p99 | A* found / walkable | A* ms p50 / p99 | cost / A* median / worst (rooms) | cost / route bound median / p90 | route ms p50 / p99 |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut all = Tally::default();
     for (kind, t) in KINDS.iter().zip(tallies.iter_mut()) {
         row(kind.name, t);
@@ -319,7 +329,7 @@ fn row(name: &str, t: &mut Tally) {
     let found: usize = t.found.iter().sum();
     let worst = t.ratio.iter().copied().fold(f64::NAN, f64::max);
     println!(
-        "| {name} | {} | {} | {} | {} | {} / {} | {} / {} / {} | {} / {} | {} | {} | {} / {} | {:.2} / {:.2} | {:.2} / {:.2} ({}) | {:.2} / {:.2} |",
+        "| {name} | {} | {} | {} | {} | {} / {} | {} / {} / {} | {} / {} | {} | {} | {} / {} | {:.2} / {:.2} | {:.2} / {:.2} ({}) | {:.2} / {:.2} | {:.2} / {:.2} |",
         t.rooms,
         t.walkable,
         t.enclosed,
@@ -340,6 +350,8 @@ fn row(name: &str, t: &mut Tally) {
         pct(&mut t.ratio, 0.5),
         worst,
         t.ratio.len(),
+        pct(&mut t.bound_ratio, 0.5),
+        pct(&mut t.bound_ratio, 0.9),
         pct(&mut t.route_ms, 0.5),
         pct(&mut t.route_ms, 0.99),
     );

@@ -187,7 +187,6 @@ pub(crate) fn plan_guided(
     let mut waypoints = vec![[scene.start.x, scene.start.y]];
     let (mut nodes, mut expanded) = (0usize, 0usize);
     let mut frames = vec![frame(Stance::from_body(&scene.start, p.stance_width), 0, 0, 1, 0)];
-    let debug = std::env::var_os("FOOTPLAN_GUIDED_DEBUG").is_some();
     let mut cost = None;
     for _ in 0..MAX_LEGS {
         let Some(top) = frames.last_mut() else { break };
@@ -217,9 +216,6 @@ pub(crate) fn plan_guided(
         let plan = plan_leg(&world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
-        if debug {
-            eprintln!("leg {here} -> {} (#{j}/{last}): {} cost {}", targets[j], plan.status.name(), plan.cost);
-        }
         if plan.status == crate::footstep::PlanStatus::BudgetExhausted {
             return Guided::Budget;
         }

@@ -1,0 +1,150 @@
+//! The human-like chain of issue 9: the chapter's tree, then guided legs along the 2D route,
+//! then the A*; an honest "enclosed"; the chapter's own tree as an option. The property: a
+//! walkable room (issue 9's conservative test) always gets a plan, and every plan is legal.
+
+mod common;
+use common::*;
+
+use footplan::geometry::Pose2;
+use footplan::planner::{PlanMethod, PlanOptions, PlanStatus, SearchMode, check_plan, plan};
+use footplan::route::walkable;
+use footplan::scene::generate::random_room;
+use footplan::scene::{Goal, Obstacle, Scene};
+use proptest::prelude::*;
+
+/// A 6 m room of `n` rotated boxes placed uniformly, bounding circles merely disjoint (denser
+/// than `random_room`, which keeps 0.3 m between them): types 1 to 3 by height, start and goal
+/// at opposite corners, their stances kept clear.
+fn uniform_room(n: usize, seed: u64) -> Option<Scene> {
+    let p = robot().walking_params().ok()?;
+    let mut state = seed ^ 0xA5A5_5A5A;
+    let mut unit = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let side = 6.0;
+    let (start, goal) = (Pose2::new(0.4, 0.4, std::f64::consts::FRAC_PI_4), Goal::new(side - 0.4, side - 0.4, None));
+    let clear = p.support_half_diagonal().max(p.arm_span / 2.0) + 0.05;
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new();
+    let mut obstacles: Vec<Obstacle> = Vec::new();
+    for _ in 0..100 * n {
+        if obstacles.len() == n {
+            break;
+        }
+        let (len, wid) = (0.15 + 0.45 * unit(), 0.05 + 0.4 * unit());
+        let h = [0.6 * p.step_over_height, 0.5 * (p.step_over_height + p.arm_height), 1.5 * p.arm_height]
+            [(unit() * 3.0) as usize % 3];
+        let r = len.hypot(wid) / 2.0;
+        let (x, y, a) = (r + (side - 2.0 * r) * unit(), r + (side - 2.0 * r) * unit(), std::f64::consts::PI * unit());
+        let near_end = [(start.x, start.y), (goal.x, goal.y)].iter().any(|&(u, v)| (x - u).hypot(y - v) < r + clear);
+        if near_end || placed.iter().any(|&(u, v, q)| (x - u).hypot(y - v) < r + q) {
+            continue;
+        }
+        placed.push((x, y, r));
+        obstacles.push(rect(obstacles.len() as u32 + 1, x, y, len, wid, a, h));
+    }
+    let scene = Scene::new(None, start, goal, obstacles).ok()?;
+    scene.validate_for(&p).ok().map(|_| scene)
+}
+
+/// Plans `scene` with the default chain; asserts a walkable room is answered by a legal plan.
+fn walkable_is_found(scene: &Scene) -> Result<(), TestCaseError> {
+    let p = robot().walking_params().expect("params");
+    if !walkable(scene, &p).expect("walkable test") {
+        return Ok(());
+    }
+    let plan = plan(scene, robot(), &PlanOptions::default()).expect("plans");
+    prop_assert!(plan.found, "walkable but {} ({:?})", plan.status.name(), plan.reason);
+    prop_assert!(plan.stats.method.is_some());
+    let checked = check_plan(&plan, scene, robot_model(), PlanOptions::default().goal_tolerance);
+    prop_assert!(checked.is_ok(), "{:?} plan rejected: {:?}", plan.stats.method, checked.err());
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn walkable_implies_found_in_spaced_rooms(seed in 0u64..1_000_000, n in 20usize..45) {
+        let p = robot().walking_params().expect("params");
+        walkable_is_found(&random_room(n, seed, n as f64 / 36.0, &p).expect("room"))?;
+    }
+
+    #[test]
+    fn walkable_implies_found_in_uniform_rooms(seed in 0u64..1_000_000, n in 20usize..40) {
+        if let Some(scene) = uniform_room(n, seed) {
+            walkable_is_found(&scene)?;
+        }
+    }
+}
+
+#[test]
+fn where_the_tree_finds_nothing_the_guided_legs_do() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided_room.json");
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let tree = plan(&scene, robot(), &PlanOptions { fallback: false, ..Default::default() }).expect("plans");
+    assert_eq!((tree.found, tree.status, tree.stats.method), (false, PlanStatus::NoPath, Some(PlanMethod::Tree)));
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found, "{}", p.status.name());
+    assert_eq!(p.stats.method, Some(PlanMethod::Guided));
+    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
+    assert_eq!(p.cost, p.footsteps.iter().map(|f| f.cost).sum::<u32>());
+    assert_eq!(p.to_value()["stats"]["method"], "guided");
+    // The legs continue from the stance reached: the initial feet appear once.
+    assert_eq!(p.footsteps.iter().filter(|f| f.kind == footplan::planner::StepKind::Initial).count(), 2);
+}
+
+#[test]
+fn the_tree_answers_first_where_it_can() {
+    let s = Scene::new(
+        None,
+        Pose2::new(0.0, 0.0, 0.0),
+        Goal::new(3.0, 0.0, None),
+        vec![rect(1, 1.5, 0.0, 0.4, 0.6, 0.0, 0.4)],
+    )
+    .expect("scene");
+    let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Tree)));
+    assert_eq!(p.to_value()["stats"]["method"], "tree");
+}
+
+#[test]
+fn an_enclosed_goal_ends_at_once_with_its_walls_named() {
+    let mut ring = Vec::new();
+    for k in 0..12u32 {
+        let a = f64::from(k) * std::f64::consts::TAU / 12.0;
+        ring.push(rect(k + 1, 3.0 + 1.2 * a.cos(), 1.2 * a.sin(), 0.55, 0.2, a + std::f64::consts::FRAC_PI_2, 1.5));
+    }
+    let s = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(3.0, 0.0, None), ring).expect("scene");
+    let p = plan(&s, robot(), &PlanOptions { max_nodes: Some(200_000), ..Default::default() }).expect("plans");
+    assert_eq!((p.found, p.status), (false, PlanStatus::Enclosed));
+    assert_eq!(p.reason.as_deref(), Some("the goal is enclosed by obstacles 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12"));
+    assert_eq!(p.to_value()["status"], "enclosed");
+}
+
+#[test]
+fn a_spent_budget_is_reported_as_such() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided_room.json");
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions { max_nodes: Some(40), ..Default::default() }).expect("plans");
+    assert_eq!((p.found, p.status), (false, PlanStatus::BudgetExhausted));
+}
+
+#[test]
+fn the_chapter_preset_lists_at_least_our_alternatives() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/room20.json");
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let ours = PlanOptions { search: SearchMode::Exhaustive, ..Default::default() };
+    let chapter = PlanOptions { search: SearchMode::Exhaustive, ..PlanOptions::chapter() };
+    let (a, b) = (plan(&scene, robot(), &ours).expect("plans"), plan(&scene, robot(), &chapter).expect("plans"));
+    assert!(a.found && b.found);
+    assert_eq!(b.stats.method, Some(PlanMethod::Tree));
+    // No merging across the tree: never fewer alternatives than the default search lists.
+    assert!(b.stats.paths >= a.stats.paths, "chapter {} vs ours {}", b.stats.paths, a.stats.paths);
+    assert_eq!(b.paths.len(), b.stats.paths.min(4096));
+    assert_eq!(b.paths.iter().filter(|p| p.best).count(), 1);
+    check_plan(&b, &scene, robot_model(), 0.02).expect("legal");
+}
