@@ -150,8 +150,11 @@ struct Tally {
     astar_found: usize,
     astar_ms: Vec<f64>,
     astar_rejected: usize,
-    /// Human-like cost over the A* cost, where both found (tree or guided plans only).
+    /// Human-like cost over the A* optimum, where the A* proved one (tree or guided plans only).
     ratio: Vec<f64>,
+    /// Human-like cost over the best known (its own or the A*'s unproven plan), elsewhere.
+    ratio_known: Vec<f64>,
+    astar_optimal: usize,
     /// Human-like cost over the route's lower bound (one cost unit per longest step along the
     /// 2D route): an upper bound on the ratio to the optimum, wherever a plan was found.
     bound_ratio: Vec<f64>,
@@ -175,6 +178,8 @@ impl Tally {
         self.astar_ms.extend(&t.astar_ms);
         self.astar_rejected += t.astar_rejected;
         self.ratio.extend(&t.ratio);
+        self.ratio_known.extend(&t.ratio_known);
+        self.astar_optimal += t.astar_optimal;
         self.bound_ratio.extend(&t.bound_ratio);
     }
 }
@@ -299,10 +304,19 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
             if check_plan(&a, &scene, &model, opts.goal_tolerance).is_err() {
                 t.astar_rejected += 1;
             }
+            // The A*'s optimum where it proved one (`stats.optimal`, read from the JSON so the
+            // tool builds with or without the anytime A*); else its plan as the best known.
+            let optimal = a.to_value()["stats"]["optimal"] == true;
             if a.found {
                 t.astar_found += 1;
+                t.astar_optimal += usize::from(optimal);
                 if p.found && p.stats.method != Some(PlanMethod::AStar) {
-                    t.ratio.push(f64::from(p.cost) / f64::from(a.cost.max(1)));
+                    let r = f64::from(p.cost) / f64::from(a.cost.max(1));
+                    if optimal {
+                        t.ratio.push(r);
+                    } else {
+                        t.ratio_known.push(r.max(1.0));
+                    }
                 }
             }
         }
@@ -312,9 +326,9 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
          A* with its default lattice on a {astar_nodes}-node budget.\n"
     );
     println!(
-        "| rooms | n | walkable | enclosed | walkable without route | human-like found / walkable | tree / guided / astar | no_path / budget | rejected | human-like ms p50 / p90 / p99 | A* found / walkable | A* ms p50 / p99 | cost / A* median / worst (rooms) | cost / route bound median / p90 | route ms p50 / p99 |"
+        "| rooms | n | walkable | enclosed | walkable without route | human-like found / walkable | tree / guided / astar | no_path / budget | rejected | human-like ms p50 / p90 / p99 | A* found (optimal) / walkable | A* ms p50 / p99 | cost / A* optimum median / worst (rooms) | cost / best known median / worst (rooms) | cost / route bound median / p90 | route ms p50 / p99 |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut all = Tally::default();
     for (kind, t) in KINDS.iter().zip(tallies.iter_mut()) {
         row(kind.name, t);
@@ -329,7 +343,7 @@ fn row(name: &str, t: &mut Tally) {
     let found: usize = t.found.iter().sum();
     let worst = t.ratio.iter().copied().fold(f64::NAN, f64::max);
     println!(
-        "| {name} | {} | {} | {} | {} | {} / {} | {} / {} / {} | {} / {} | {} | {} | {} / {} | {:.2} / {:.2} | {:.2} / {:.2} ({}) | {:.2} / {:.2} | {:.2} / {:.2} |",
+        "| {name} | {} | {} | {} | {} | {} / {} | {} / {} / {} | {} / {} | {} | {} | {} ({}) / {} | {:.2} / {:.2} | {:.2} / {:.2} ({}) | {:.2} / {:.2} ({}) | {:.2} / {:.2} | {:.2} / {:.2} |",
         t.rooms,
         t.walkable,
         t.enclosed,
@@ -344,12 +358,16 @@ fn row(name: &str, t: &mut Tally) {
         t.rejected + t.astar_rejected,
         ms3(&mut t.ms),
         t.astar_found,
+        t.astar_optimal,
         t.walkable,
         pct(&mut t.astar_ms, 0.5),
         pct(&mut t.astar_ms, 0.99),
         pct(&mut t.ratio, 0.5),
         worst,
         t.ratio.len(),
+        pct(&mut t.ratio_known, 0.5),
+        t.ratio_known.iter().copied().fold(f64::NAN, f64::max),
+        t.ratio_known.len(),
         pct(&mut t.bound_ratio, 0.5),
         pct(&mut t.bound_ratio, 0.9),
         pct(&mut t.route_ms, 0.5),

@@ -239,14 +239,13 @@ pub(crate) fn plan_guided(
     out.found = true;
     out.cost = cost;
     out.footsteps = footsteps;
-    out.stats = PlanStats {
-        nodes,
-        expanded,
-        paths: 1,
-        mesh_lines: opts.mesh_lines,
-        planning_time_ms: started.elapsed().as_secs_f64() * 1e3,
-        method: Some(PlanMethod::Guided),
-    };
+    // Field by field, so that counters other planners add keep their defaults.
+    out.stats.nodes = nodes;
+    out.stats.expanded = expanded;
+    out.stats.paths = 1;
+    out.stats.mesh_lines = opts.mesh_lines;
+    out.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
+    out.stats.method = Some(PlanMethod::Guided);
     out.paths = vec![AlternativePath { cost, best: true, waypoints }];
     Guided::Found(Box::new(out))
 }
