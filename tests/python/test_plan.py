@@ -24,10 +24,11 @@ KINDS = {"initial", "straight", "turning", "extended", "enhanced"}
 def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
     """Invariants of every plan."""
     steps = p.footsteps
-    assert p.status in {"found", "no_path", "budget_exhausted"}
-    assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS
+    assert p.status in {"found", "no_path", "budget_exhausted", "enclosed"}
+    assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS | {"method"}
     if p.planner == "humanlike":
-        assert set(p.stats) == STATS_KEYS
+        assert set(p.stats) == STATS_KEYS | {"method"}
+        assert p.stats["method"] in {"tree", "guided", "astar"}
     if not p.found:
         assert p.cost == 0
         return
@@ -128,7 +129,7 @@ def test_step_over_uses_enhanced_steps(params):
 def test_no_path_when_walled_in(params):
     scene = boxed_in_scene()
     p = footplan.plan(scene, mesh_lines=3, max_nodes=20000)
-    assert not p.found and p.status in {"no_path", "budget_exhausted"}
+    assert not p.found and p.status in {"no_path", "budget_exhausted", "enclosed"}
     check_plan(p, scene, params)
 
 

@@ -126,7 +126,7 @@ def test_plan_json_round_trip(room20):
         assert fa["foot"] == fb["foot"] and fa["kind"] == fb["kind"]
         # serde_json parses floats to within an ulp or so.
         assert [fa[k] for k in "xy"] == pytest.approx([fb[k] for k in "xy"], abs=1e-12)
-    with pytest.raises(footplan.FootplanError, match="plan JSON"):
+    with pytest.raises(footplan.FootplanError):
         fv.plan_from_json('{"found": true}')
 
 

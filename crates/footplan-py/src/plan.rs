@@ -111,10 +111,15 @@ impl PyPlan {
     fn found(&self) -> bool {
         self.inner.found
     }
-    /// "found", "no_path" or "budget_exhausted".
+    /// "found", "no_path", "budget_exhausted" or "enclosed".
     #[getter]
     fn status(&self) -> &'static str {
         self.inner.status.name()
+    }
+    /// Why there is no plan, when the planner can say (e.g. the obstacles enclosing the goal).
+    #[getter]
+    fn reason(&self) -> Option<String> {
+        self.inner.reason.clone()
     }
     /// Sum of the footsteps' costs (0 when not found).
     #[getter]

@@ -235,61 +235,10 @@ fn timed(
     Ok(PyWalk { inner, robot, body: OnceLock::new() })
 }
 
-/// One footstep of the plan JSON (flattened pose).
-#[derive(serde::Deserialize)]
-struct FlatStep {
-    foot: footplan_core::geometry::Foot,
-    x: f64,
-    y: f64,
-    theta: f64,
-    kind: footplan_core::planner::StepKind,
-    swing_height: f64,
-}
-
-/// The fields of the plan JSON a walk needs (docs/plan-format.md).
-#[derive(serde::Deserialize)]
-struct PlanJson {
-    found: bool,
-    status: footplan_core::planner::PlanStatus,
-    planner: String,
-    cost: u32,
-    robot: footplan_core::planner::RobotSummary,
-    footsteps: Vec<FlatStep>,
-    #[serde(default)]
-    stats: footplan_core::planner::PlanStats,
-    #[serde(default)]
-    paths: Vec<footplan_core::planner::AlternativePath>,
-}
-
-/// Reads plan JSON text (as written by `Plan.to_json()` / `footplan plan --json`) back into a
-/// Plan. Raises FootplanError on malformed text.
-#[pyfunction]
-fn plan_from_json(text: &str) -> PyResult<PyPlan> {
-    use footplan_core::planner::{Footstep, Plan};
-    let j: PlanJson = serde_json::from_str(text).map_err(|e| FootplanError::new_err(format!("plan JSON: {e}")))?;
-    let footsteps = j
-        .footsteps
-        .iter()
-        .map(|f| Footstep::new(f.foot, footplan_core::geometry::Pose2::new(f.x, f.y, f.theta), f.kind, f.swing_height))
-        .collect();
-    let inner = Plan {
-        found: j.found,
-        status: j.status,
-        planner: j.planner,
-        cost: j.cost,
-        robot: j.robot,
-        footsteps,
-        stats: j.stats,
-        paths: j.paths,
-    };
-    Ok(PyPlan { inner })
-}
-
-/// Adds `Walk`, `timed`, `plan_from_json` and `WalkingError` to the extension module.
+/// Adds `Walk`, `timed` and `WalkingError` to the extension module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("WalkingError", m.py().get_type::<WalkingError>())?;
     m.add_class::<PyWalk>()?;
     m.add_function(wrap_pyfunction!(timed, m)?)?;
-    m.add_function(wrap_pyfunction!(plan_from_json, m)?)?;
     Ok(())
 }

@@ -99,6 +99,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         stats = result.stats
         steps = max(len(result.footsteps) - 2, 0) if result.found else 0
         print(f"found: {'yes' if result.found else 'no'} ({result.status})")
+        if result.reason:
+            print(f"reason: {result.reason}")
         print(f"planner: {result.planner}")
         print(f"steps: {steps}")
         print(f"cost: {result.cost}")

@@ -42,8 +42,8 @@ def timed(plan, scene=None, robot=None, **options):
 
 
 def plan_from_json(text: str):
-    """A Plan read back from its JSON (``Plan.to_json()``, ``footplan plan --json``)."""
-    return _core.plan_from_json(text)
+    """A Plan read back from its JSON (``Plan.to_json()``, ``footplan plan --json``): ``Plan.from_json``."""
+    return _core.Plan.from_json(text)
 
 
 def _plan_timed(self, scene=None, robot=None, **options):

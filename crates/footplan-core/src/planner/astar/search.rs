@@ -560,6 +560,7 @@ impl<'a> Search<'a> {
             planning_time_ms: 0.0,
             epsilon: if self.greedy { None } else { self.final_bound() },
             optimal: Some(self.proven),
+            ..Default::default()
         };
         plan.finish(&self.budget, stats)
     }
