@@ -3,32 +3,31 @@
 
 use std::time::{Duration, Instant};
 
-use footplan_core::planner::{PlanOptions, PlanStatus, plan};
+use footplan_core::planner::{PlanOptions, PlanStatus, PlannerKind, plan};
 use footplan_core::robot::Robot;
 use footplan_core::scene::Scene;
 
 #[test]
 fn cancel_all_stops_a_long_plan_quickly() {
-    // A corner-to-corner walk through a dense room: hundreds of milliseconds of search.
-    let params = Robot::saika3().and_then(|r| r.walking_params()).expect("robot");
-    let scene = footplan_core::scene::generate::random_room(400, 11, 1.0, &params).expect("room");
-    let json = scene.to_json();
+    // The lattice A* proving room20's optimum: seconds of search even in a release build.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/room20.json");
     let worker = std::thread::spawn(move || {
-        let scene = Scene::from_json(&json).expect("scene");
-        let opts = PlanOptions { max_nodes: None, timeout_ms: None, ..PlanOptions::default() };
+        let scene = Scene::load(path).expect("scene");
+        let opts =
+            PlanOptions { planner: PlannerKind::AStar, max_nodes: None, timeout_ms: None, ..PlanOptions::default() };
         let robot = Robot::saika3().expect("robot");
         let p = plan(&scene, &robot, &opts).expect("plans");
         (p, Instant::now())
     });
-    std::thread::sleep(Duration::from_millis(30));
+    std::thread::sleep(Duration::from_millis(300));
     let cancelled = Instant::now();
     footplan_core::search::cancel_all();
     let (p, returned) = worker.join().expect("no panic");
+    assert_eq!(p.status, PlanStatus::BudgetExhausted, "the plan ended on its own: nothing was measured");
     let late = returned.saturating_duration_since(cancelled);
-    if p.status == PlanStatus::BudgetExhausted {
-        assert!(late < Duration::from_millis(150), "returned {late:?} after cancel_all");
-    } else {
-        // The plan finished before the cancel: nothing to measure, but it must have been quick.
-        assert!(returned <= cancelled + Duration::from_millis(5), "{:?} finished late with {late:?}", p.status);
-    }
+    // 50 ms is the promise; the rest is room for a loaded machine.
+    assert!(late < Duration::from_millis(150), "returned {late:?} after cancel_all");
+    // A plan started after the cancel runs normally.
+    let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.5,"y":0},"obstacles":[]}"#).expect("scene");
+    assert!(plan(&scene, &Robot::saika3().expect("robot"), &PlanOptions::default()).expect("plans").found);
 }

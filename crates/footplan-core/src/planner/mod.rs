@@ -53,7 +53,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     use crate::route::{Margins, Route, RouteError, RouteOptions, WALKABLE_EXTRA};
     let started = std::time::Instant::now();
     let tree = humanlike::plan(scene, model, opts);
-    if tree.found || !opts.fallback {
+    // A search cut short by its budget proves nothing, and leaves no time for the fallbacks.
+    if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
         return Ok(tree);
     }
     let params = model.params();
@@ -61,7 +62,10 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         p.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
         p
     };
-    let route = match Route::plan(scene, params, &RouteOptions::for_params(params)) {
+    // The route gets what is left of the time budget.
+    let left = || opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));
+    let route_opts = || RouteOptions { timeout_ms: left(), ..RouteOptions::for_params(params) };
+    let route = match Route::plan(scene, params, &route_opts()) {
         Ok(r) => Some(r),
         Err(e @ RouteError::Enclosed { .. }) => {
             let mut p = Plan::empty("humanlike", params, PlanStatus::Enclosed);
@@ -72,13 +76,10 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         // A route that ran out or could not be built proves nothing: on to the A*.
         Err(_) => None,
     };
-    if tree.status == PlanStatus::BudgetExhausted {
-        return Ok(tree);
-    }
     // The guide keeps the walkable test's extra berth where the room allows (a route at the bare
     // berth threads gaps the tree cannot walk with its clearance), else the bare one.
     if let Some(route) = route {
-        let ropts = RouteOptions::for_params(params);
+        let ropts = route_opts();
         let m = ropts.margins;
         let roomy =
             RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
@@ -94,11 +95,10 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
             }
         }
     }
-    let left = opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));
     let nodes = opts.max_nodes.map_or(FALLBACK_ASTAR_NODES, |n| n.min(FALLBACK_ASTAR_NODES));
     let a_opts = astar::AStarOptions {
         max_nodes: Some(nodes),
-        timeout_ms: left,
+        timeout_ms: left(),
         ..astar_options(opts, astar::AStarMode::AStar)
     };
     let mut p = astar::plan(scene, model, &a_opts)?;

@@ -1,10 +1,18 @@
 //! The node and time budget of a search, checked in one place.
 
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
-/// Bumped by [`cancel_all`]; a budget made before the bump counts as exhausted.
-static CANCEL_EPOCH: AtomicU64 = AtomicU64::new(0);
+/// When [`cancel_all`] was last called, in nanoseconds after [`clock_base`] (0: never). A
+/// budget whose clock started before that instant counts as cancelled — so a plan still
+/// building its obstacle index when Ctrl-C arrives is cancelled too.
+static CANCELLED_AT: AtomicU64 = AtomicU64::new(0);
+
+fn clock_base() -> Instant {
+    static BASE: OnceLock<Instant> = OnceLock::new();
+    *BASE.get_or_init(Instant::now)
+}
 
 /// Stops every plan running in this process at its next budget check (within about a
 /// millisecond of search): each returns its best plan so far with status `budget_exhausted`.
@@ -20,7 +28,9 @@ static CANCEL_EPOCH: AtomicU64 = AtomicU64::new(0);
 /// assert!(!Budget::new(None, None).check(0, false));
 /// ```
 pub fn cancel_all() {
-    CANCEL_EPOCH.fetch_add(1, Ordering::SeqCst);
+    let base = clock_base();
+    let at = u64::try_from(base.elapsed().as_nanos()).unwrap_or(u64::MAX).max(1);
+    CANCELLED_AT.fetch_max(at, Ordering::SeqCst);
 }
 
 /// Which part of a [`Budget`] ran out.
@@ -54,7 +64,6 @@ pub struct Budget {
     timeout_ms: Option<f64>,
     started: Instant,
     exhausted: Option<Exhausted>,
-    epoch: u64,
 }
 
 impl Budget {
@@ -74,7 +83,8 @@ impl Budget {
     /// assert!(!b.past_deadline());
     /// ```
     pub fn starting_at(max_nodes: Option<usize>, timeout_ms: Option<f64>, started: Instant) -> Self {
-        Self { max_nodes, timeout_ms, started, exhausted: None, epoch: CANCEL_EPOCH.load(Ordering::SeqCst) }
+        clock_base();
+        Self { max_nodes, timeout_ms, started, exhausted: None }
     }
 
     /// True once exhausted. Otherwise tests `nodes` against the node budget, and the clock
@@ -98,13 +108,15 @@ impl Budget {
         self.exhausted.is_some()
     }
 
-    /// True once [`cancel_all`] was called after this budget was made (one atomic load).
+    /// True once [`cancel_all`] was called after this budget's clock started (one atomic
+    /// load while nothing was cancelled).
     ///
     /// ```
     /// assert!(!footplan_core::search::Budget::new(None, None).cancelled());
     /// ```
     pub fn cancelled(&self) -> bool {
-        CANCEL_EPOCH.load(Ordering::Relaxed) != self.epoch
+        let at = CANCELLED_AT.load(Ordering::Relaxed);
+        at != 0 && clock_base() + Duration::from_nanos(at) >= self.started
     }
 
     /// The instant the clock runs out, if there is a time budget.

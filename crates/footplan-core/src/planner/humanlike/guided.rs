@@ -247,6 +247,12 @@ pub(crate) fn plan_guided(
     out.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
     out.stats.method = Some(PlanMethod::Guided);
     out.paths = vec![AlternativePath { cost, best: true, waypoints }];
+    // Legs are planned one by one and joined where one ended: the joined plan must still pass
+    // the one legality rule as a whole (a junction's first step is checked against the stance
+    // the previous leg left). A plan that does not is no answer; the chain goes on to the A*.
+    if crate::footstep::check_plan(&out, scene, model, opts.goal_tolerance).is_err() {
+        return Guided::Failed;
+    }
     Guided::Found(Box::new(out))
 }
 
