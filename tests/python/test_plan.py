@@ -27,8 +27,10 @@ def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
     assert p.status in {"found", "no_path", "budget_exhausted", "enclosed"}
     assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS | {"method"}
     if p.planner == "humanlike":
-        assert set(p.stats) == STATS_KEYS | {"method"}
         assert p.stats["method"] in {"tree", "guided", "astar"}
+        # The A* at the end of the human-like chain reports its epsilon and optimality too.
+        extra = ASTAR_STATS_KEYS if p.stats["method"] == "astar" else set()
+        assert STATS_KEYS | {"method"} <= set(p.stats) <= STATS_KEYS | {"method"} | extra
     if not p.found:
         assert p.cost == 0
         return
