@@ -343,7 +343,9 @@ impl Search<'_> {
             }
             // A walk of millions of steps must not outrun the clock: past the deadline the
             // segment counts as infeasible, and the search stops at its next budget check.
-            if k % 4096 == 4095 && (deadline.is_some_and(|d| Instant::now() >= d) || self.budget.cancelled()) {
+            if k % steps::CLOCK_EVERY == steps::CLOCK_EVERY - 1
+                && (deadline.is_some_and(|d| Instant::now() >= d) || self.budget.cancelled())
+            {
                 return (Verdict::Infeasible, lo + k);
             }
             let posture = if s.kind == StepKind::Enhanced { SwingPosture::Enhanced } else { SwingPosture::Normal };

@@ -163,7 +163,7 @@ pub(crate) struct WalkEnds {
 }
 
 /// How many footsteps a walk generates between looks at the clock.
-const CLOCK_EVERY: usize = 4096;
+pub(crate) const CLOCK_EVERY: usize = 4096;
 
 /// [`walk`], but stops as soon as a foot has reached coordinate `stop_at`: enough to check a
 /// segment up to where the mesh found it blocked. When the trailing foot is less than `early`
