@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use footplan_core::planner::{PlanOptions, PlanStatus, plan};
+use footplan_core::planner::{PlanOptions, PlanStatus, PlannerKind, plan};
 use footplan_core::robot::Robot;
 use footplan_core::scene::Scene;
 
@@ -57,4 +57,65 @@ fn a_turn_in_place_respects_a_tiny_node_budget() {
         timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":0,"y":0,"theta":3.0},"obstacles":[]}"#, Some(5), None);
     assert!(p.stats.nodes <= 5, "{} nodes under a 5-node budget", p.stats.nodes);
     assert_eq!(p.status, PlanStatus::BudgetExhausted);
+}
+
+/// 141 × 141 boxes a metre apart: 19,881 obstacles, a goal 140 m away along a free lane.
+fn twenty_thousand_boxes() -> String {
+    let mut obs = Vec::new();
+    for i in 0..141 {
+        for j in 0..141 {
+            let (x, y) = (2.0 + f64::from(i), -70.0 + f64::from(j));
+            obs.push(format!(
+                r#"{{"corners":[[{x},{y}],[{},{y}],[{},{}],[{x},{}]],"height":1.0}}"#,
+                x + 0.3,
+                x + 0.3,
+                y + 0.3,
+                y + 0.3
+            ));
+        }
+    }
+    format!(r#"{{"start":{{"x":0,"y":0.5,"theta":0}},"goal":{{"x":140,"y":0.5}},"obstacles":[{}]}}"#, obs.join(","))
+}
+
+/// The fastest of three runs of `f`, milliseconds (a loaded machine slows some runs, not all).
+fn fastest_ms<T>(mut f: impl FnMut() -> T) -> (T, f64) {
+    let mut best = None;
+    for _ in 0..3 {
+        let started = Instant::now();
+        let out = f();
+        let ms = started.elapsed().as_secs_f64() * 1e3;
+        if best.as_ref().is_none_or(|(_, b)| ms < *b) {
+            best = Some((out, ms));
+        }
+    }
+    best.expect("three runs")
+}
+
+#[test]
+fn indexing_twenty_thousand_obstacles_keeps_a_one_ms_budget() {
+    // The issue's bound: 10 % over the budget plus 5 ms. Before the tiled index, building it
+    // took 37 ms whatever the budget.
+    let scene = Scene::from_json(&twenty_thousand_boxes()).expect("valid scene");
+    let robot = robot();
+    for planner in [PlannerKind::HumanLike, PlannerKind::AStar] {
+        let opts = PlanOptions { planner, timeout_ms: Some(1.0), ..PlanOptions::default() };
+        let (p, ms) = fastest_ms(|| plan(&scene, &robot, &opts).expect("plans"));
+        assert_eq!(p.status, PlanStatus::BudgetExhausted, "{planner:?}");
+        assert!(p.reason.as_deref().is_some_and(|r| r.contains("19881 obstacles")), "{:?}", p.reason);
+        assert!(ms < 1.1 + 5.0, "{planner:?}: {ms:.1} ms under a 1 ms budget");
+    }
+}
+
+#[test]
+fn the_route_keeps_its_budget_over_twenty_thousand_obstacles() {
+    use footplan_core::route::{Route, RouteError, RouteOptions};
+    let scene = Scene::from_json(&twenty_thousand_boxes()).expect("valid scene");
+    let p = robot().walking_params().expect("params");
+    let tight = RouteOptions { timeout_ms: Some(1.0), ..RouteOptions::for_params(&p) };
+    let (r, ms) = fastest_ms(|| Route::plan(&scene, &p, &tight));
+    assert!(matches!(r, Err(RouteError::BudgetExhausted { .. })), "{r:?}");
+    assert!(ms < 1.1 + 5.0, "{ms:.1} ms under a 1 ms budget");
+    // With time enough, the lane is found: 140 m in at most a few corners.
+    let r = Route::plan(&scene, &p, &RouteOptions::for_params(&p)).expect("a route");
+    assert!((r.length() - 140.0).abs() < 0.5, "length {}", r.length());
 }

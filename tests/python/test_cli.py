@@ -361,3 +361,47 @@ def test_ctrl_c_stops_planning_with_one_line_and_status_130(tmp_path):
 
 def test_package_dir_needs_a_robot(scene_file):
     assert_one_line_error(run("plan", scene_file, "--package-dir", "/tmp"), "--package-dir needs --robot")
+
+
+def _peak_rss_kib(args, out):
+    """Runs the command line in a fresh interpreter, stdout to `out`; its exit status and peak RSS."""
+    code = (
+        "import resource, sys\n"
+        "from footplan.cli import main\n"
+        "rc = main(sys.argv[1:])\n"
+        "sys.stdout.flush()\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)\n"
+        "sys.exit(rc)\n"
+    )
+    with open(out, "w") as f:
+        r = subprocess.run([sys.executable, "-c", code, *map(str, args)], stdout=f, stderr=subprocess.PIPE, text=True)
+    return r.returncode, int(r.stderr.strip().splitlines()[-1])
+
+
+def test_json_output_costs_no_memory_in_proportion_to_its_size(tmp_path):
+    # Issue 12, finding 5: --json built the text in memory several times over (9.6 GB for a
+    # 536 MB plan). Streamed, the JSON adds a small fraction of its size to the peak.
+    scene = tmp_path / "far.json"
+    scene.write_text('{"start":{"x":0,"y":0,"theta":0},"goal":{"x":30000,"y":0},"obstacles":[]}')
+    rc, plain = _peak_rss_kib(["plan", scene], tmp_path / "plain.txt")
+    assert rc == 0
+    rc, streamed = _peak_rss_kib(["plan", scene, "--json"], tmp_path / "plan.json")
+    assert rc == 0
+    size = (tmp_path / "plan.json").stat().st_size
+    assert size > 15e6
+    assert (streamed - plain) * 1024 < 0.25 * size, (plain, streamed, size)
+
+
+def test_astar_memory_grows_by_its_documented_bytes_per_state(tmp_path):
+    # docs/guide.md: about 110 bytes per generated state; 200 is the bound tested.
+    scene = tmp_path / "far.json"
+    scene.write_text(
+        '{"start":{"x":0,"y":0,"theta":0},"goal":{"x":900000,"y":0},'
+        '"obstacles":[{"id":1,"corners":[[1,-0.3],[1.3,-0.3],[1.3,0.3],[1,0.3]],"height":1}]}'
+    )
+    peaks = {}
+    for n in (50_000, 600_000):
+        rc, peaks[n] = _peak_rss_kib(["plan", scene, "--planner", "astar", "--max-nodes", n], tmp_path / "out.txt")
+        assert rc == 1  # budget exhausted: no plan
+    per_state = (peaks[600_000] - peaks[50_000]) * 1024 / 550_000
+    assert 20 < per_state < 200, per_state

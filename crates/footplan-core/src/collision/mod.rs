@@ -2,20 +2,23 @@
 //! destination stance, tested against a parry BVH of obstacle edges, plus the footprint
 //! queries (soles, swing sweeps, arms) every planner and every invariant test shares.
 //!
-//! Two BVHs are built once per scene: one over obstacle *edges* (for the mesh lines, ray casts
-//! with parry's `Segment`) and one over obstacle *outlines* (for sole and arm rectangles). No
-//! query loops over all obstacles.
+//! One index is built per scene: parry BVHs over the obstacle *outlines* ([`index`], tiled so a
+//! time budget can stop the build). Sole and arm rectangles query it directly; the mesh lines
+//! take the edges of the obstacles it yields and ray-cast them with parry's `Segment`. No query
+//! loops over all obstacles.
+
+pub(crate) mod index;
 
 use nalgebra::{Point2, Vector2};
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector as PVec;
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry2d_f64::query::{Ray, RayCast};
 use parry2d_f64::shape::Segment;
 
 use crate::geometry::{Pose2, sole_corners};
 use crate::robot::WalkingParams;
 use crate::scene::{Obstacle, ObstacleType, Scene};
+use index::ObstacleIndex;
 
 /// Where the mesh first meets an obstacle.
 ///
@@ -61,14 +64,14 @@ pub struct Hindrance {
     pub right_corner: usize,
 }
 
-/// One obstacle edge, a BVH leaf.
+/// One obstacle edge (edge `k` of obstacle `i` is number `4 i + k`).
 #[derive(Debug, Clone, Copy)]
 struct Edge {
     seg: Segment,
     obstacle: u32,
 }
 
-/// Collision world of one scene for one robot: obstacle types, edge and outline BVHs.
+/// Collision world of one scene for one robot: obstacle types, edges and the outline index.
 ///
 /// ```
 /// use footplan_core::collision::CollisionWorld;
@@ -88,8 +91,9 @@ pub struct CollisionWorld {
     obstacles: Vec<Obstacle>,
     types: Vec<ObstacleType>,
     edges: Vec<Edge>,
-    edge_bvh: Bvh,
-    outline_bvh: Bvh,
+    /// The bounding box of each edge (the mesh scan's exact pre-test).
+    edge_boxes: Vec<Aabb>,
+    index: ObstacleIndex,
     has_tall: bool,
 }
 
@@ -148,7 +152,7 @@ fn aabb_of(points: &[Point2<f64>]) -> Aabb {
 }
 
 impl CollisionWorld {
-    /// Builds the BVHs for `scene`'s obstacles and classifies them for `params`.
+    /// Builds the index of `scene`'s obstacles and classifies them for `params`.
     ///
     /// ```
     /// use footplan_core::collision::CollisionWorld;
@@ -158,12 +162,31 @@ impl CollisionWorld {
     /// assert_eq!(w.obstacles().len(), 0);
     /// ```
     pub fn new(scene: &Scene, params: &WalkingParams) -> Self {
-        let obstacles = scene.obstacles.clone();
-        let types: Vec<ObstacleType> = obstacles.iter().map(|o| o.classify(params)).collect();
-        let mut edges = Vec::with_capacity(obstacles.len() * 4);
-        let mut edge_boxes = Vec::with_capacity(obstacles.len() * 4);
-        let mut outline_boxes = Vec::with_capacity(obstacles.len());
-        for (i, o) in obstacles.iter().enumerate() {
+        let built = Self::build_until(scene, params, || false);
+        built.unwrap_or_else(|| unreachable!("a build that is never stopped completes"))
+    }
+
+    /// Like [`CollisionWorld::new`], but asks `stop` every thousand or so obstacles and gives up
+    /// (`None`) as soon as it answers true: how a planner keeps a time budget while indexing a
+    /// scene of many thousand obstacles. A scene of at most 1,024 obstacles is always built.
+    ///
+    /// ```
+    /// use footplan_core::collision::CollisionWorld;
+    /// use footplan_core::scene::Scene;
+    /// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1,"y":0},"obstacles":[]}"#).unwrap();
+    /// assert!(CollisionWorld::build_until(&scene, &footplan_core::robot::WalkingParams::example(), || true).is_some());
+    /// ```
+    pub fn build_until(scene: &Scene, params: &WalkingParams, mut stop: impl FnMut() -> bool) -> Option<Self> {
+        let n = scene.obstacles.len();
+        let mut obstacles = Vec::with_capacity(n);
+        let mut types = Vec::with_capacity(n);
+        let mut edges = Vec::with_capacity(n * 4);
+        let mut edge_boxes = Vec::with_capacity(n * 4);
+        let mut outline_boxes = Vec::with_capacity(n);
+        for (i, o) in scene.obstacles.iter().enumerate() {
+            if i % index::TILE == index::TILE - 1 && stop() {
+                return None;
+            }
             for k in 0..4 {
                 let a = o.corners[k];
                 let b = o.corners[(k + 1) % 4];
@@ -171,11 +194,12 @@ impl CollisionWorld {
                 edge_boxes.push(aabb_of(&[a, b]));
             }
             outline_boxes.push(aabb_of(&o.corners));
+            types.push(o.classify(params));
+            obstacles.push(*o);
         }
-        let edge_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &edge_boxes);
-        let outline_bvh = Bvh::from_leaves(BvhBuildStrategy::default(), &outline_boxes);
+        let index = ObstacleIndex::build(&outline_boxes, stop)?;
         let has_tall = types.contains(&ObstacleType::Tall);
-        Self { params: *params, obstacles, types, edges, edge_bvh, outline_bvh, has_tall }
+        Some(Self { params: *params, obstacles, types, edges, edge_boxes, index, has_tall })
     }
 
     /// True when the scene has a type-3 obstacle, i.e. when arm checks can fail at all.
@@ -375,15 +399,11 @@ impl CollisionWorld {
     pub fn first_overlap(&self, poly: &[Point2<f64>], filter: impl Fn(usize) -> bool) -> Option<usize> {
         let bb = aabb_of(poly);
         let mut best: Option<usize> = None;
-        for leaf in self.outline_bvh.intersect_aabb(&bb) {
-            let i = leaf as usize;
-            if best.is_some_and(|b| b <= i) || !filter(i) {
-                continue;
-            }
-            if self.obstacles[i].overlaps_polygon(poly) {
+        self.index.for_each_meeting(&bb, |i| {
+            if best.is_none_or(|b| i < b) && filter(i) && self.obstacles[i].overlaps_polygon(poly) {
                 best = Some(i);
             }
-        }
+        });
         best
     }
 
@@ -400,11 +420,9 @@ impl CollisionWorld {
     /// w.for_each_in_box(&Point2::new(0.9, -1.0), &Point2::new(1.1, 1.0), |_| n += 1);
     /// assert_eq!(n, 1);
     /// ```
-    pub fn for_each_in_box(&self, lo: &Point2<f64>, hi: &Point2<f64>, mut f: impl FnMut(usize)) {
+    pub fn for_each_in_box(&self, lo: &Point2<f64>, hi: &Point2<f64>, f: impl FnMut(usize)) {
         let bb = Aabb::new(pv(lo), pv(hi));
-        for leaf in self.outline_bvh.intersect_aabb(&bb) {
-            f(leaf as usize);
-        }
+        self.index.for_each_meeting(&bb, f);
     }
 
     /// Calls `f` with every obstacle index whose outline overlaps the convex polygon `poly`
@@ -421,12 +439,11 @@ impl CollisionWorld {
     /// ```
     pub fn for_each_overlap(&self, poly: &[Point2<f64>], mut f: impl FnMut(usize)) {
         let bb = aabb_of(poly);
-        for leaf in self.outline_bvh.intersect_aabb(&bb) {
-            let i = leaf as usize;
+        self.index.for_each_meeting(&bb, |i| {
             if self.obstacles[i].overlaps_polygon(poly) {
                 f(i);
             }
-        }
+        });
     }
 
     /// The lowest-index obstacle a sole at `pose` overlaps, if any.
@@ -562,12 +579,20 @@ impl MeshFrame {
     ) {
         let (start, e, n) = (self.start, self.e, self.n);
         cand.clear();
-        for leaf in world.edge_bvh.leaves(|node| aabb_meets_rect(&node.aabb(), gallery)) {
-            let seg = &world.edges[leaf as usize].seg;
-            let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y)
-                .min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
-            cand.push((near, leaf));
-        }
+        world.index.for_each_where(
+            |bb| aabb_meets_rect(bb, gallery),
+            |i| {
+                for leaf in 4 * i..4 * i + 4 {
+                    if !aabb_meets_rect(&world.edge_boxes[leaf], gallery) {
+                        continue;
+                    }
+                    let seg = &world.edges[leaf].seg;
+                    let near = ((seg.a.x - start.x) * e.x + (seg.a.y - start.y) * e.y)
+                        .min((seg.b.x - start.x) * e.x + (seg.b.y - start.y) * e.y);
+                    cand.push((near, leaf as u32));
+                }
+            },
+        );
         cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         for &(near, leaf) in cand.iter() {
             if best.is_some_and(|h| near > h.distance) {

@@ -9,11 +9,13 @@ mod options;
 
 pub use options::{PlanError, PlanOptions, PlannerKind, SearchMode};
 
+use crate::collision::CollisionWorld;
 pub use crate::footstep::{
     AlternativePath, Footstep, Plan, PlanMethod, PlanStats, PlanStatus, RobotStepModel, RobotSummary, Stance, StepKind,
     StepModel, check_plan,
 };
 use crate::scene::Scene;
+use crate::search::{Budget, PlanBuilder};
 
 /// Plans footsteps through `scene` for the robot described by any [`StepModel`].
 ///
@@ -52,12 +54,17 @@ const FALLBACK_ASTAR_NODES: usize = 300_000;
 fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
     use crate::route::{Margins, Route, RouteError, RouteOptions, WALKABLE_EXTRA};
     let started = std::time::Instant::now();
-    let tree = humanlike::plan(scene, model, opts);
+    let params = model.params();
+    // The index is built once for the tree, the guided legs and the A*, inside the budget.
+    let mut budget = Budget::starting_at(opts.max_nodes, opts.timeout_ms, started);
+    let Some(world) = CollisionWorld::build_until(scene, params, || budget.check(0, true)) else {
+        return Ok(PlanBuilder::stopped_indexing("humanlike", params, &budget, scene.obstacles.len()));
+    };
+    let tree = humanlike::plan(scene, &world, model, opts, started);
     // A search cut short by its budget proves nothing, and leaves no time for the fallbacks.
     if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
         return Ok(tree);
     }
-    let params = model.params();
     let elapsed = |mut p: Plan| {
         p.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
         p
@@ -84,7 +91,7 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         let roomy =
             RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
         for guide in [Route::plan(scene, params, &roomy).ok(), Some(route)].into_iter().flatten() {
-            match humanlike::plan_guided(scene, model, opts, &guide, started) {
+            match humanlike::plan_guided(scene, &world, model, opts, &guide, started) {
                 humanlike::Guided::Found(p) => return Ok(elapsed(*p)),
                 humanlike::Guided::Budget => {
                     let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
@@ -101,7 +108,7 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         timeout_ms: left(),
         ..astar_options(opts, astar::AStarMode::AStar)
     };
-    let mut p = astar::plan(scene, model, &a_opts)?;
+    let mut p = astar::plan_in(scene, &world, model, &a_opts)?;
     p.planner = "humanlike".into();
     p.stats.method = Some(PlanMethod::AStar);
     Ok(elapsed(p))

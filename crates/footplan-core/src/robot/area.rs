@@ -182,18 +182,22 @@ const MARCH: f64 = 0.0025;
 
 fn straight_reach(robot: &Robot, posture: Posture, support: Foot, turn: f64) -> f64 {
     let y = robot.swing_home(support).y;
-    reach(|x| robot.is_usable_step(posture, support, Pose2::new(x, y, turn)), MARCH, 2.0)
+    reach(|x| robot.is_usable_step_strict(posture, support, Pose2::new(x, y, turn)), MARCH, 2.0)
 }
 
 fn lateral_reach(robot: &Robot, posture: Posture, support: Foot, turn: f64) -> f64 {
     let w = robot.stance_width();
-    reach(|u| robot.is_usable_step(posture, support, Pose2::new(0.0, -support.side() * (w + u), turn)), MARCH, 2.0)
+    reach(
+        |u| robot.is_usable_step_strict(posture, support, Pose2::new(0.0, -support.side() * (w + u), turn)),
+        MARCH,
+        2.0,
+    )
 }
 
 /// Largest twist `t` such that the side-by-side placement `(0, ∓w, ±t)` is usable.
 fn twist_reach(robot: &Robot, support: Foot, sign: f64) -> f64 {
     let home = robot.swing_home(support);
-    reach(|t| robot.is_usable_step(Posture::Normal, support, Pose2::new(home.x, home.y, sign * t)), 0.01, 3.0)
+    reach(|t| robot.is_usable_step_strict(Posture::Normal, support, Pose2::new(home.x, home.y, sign * t)), 0.01, 3.0)
 }
 
 /// Number of twist samples checked by the extended-step search.
@@ -208,7 +212,7 @@ fn extended_reach(robot: &Robot, support: Foot, max_twist: f64) -> f64 {
         |s| {
             (0..=EXTENDED_SAMPLES).all(|k| {
                 let t = max_twist * k as f64 / EXTENDED_SAMPLES as f64;
-                robot.is_usable_step(
+                robot.is_usable_step_strict(
                     Posture::Normal,
                     support,
                     Pose2::new(s * t.cos(), side * (w + s * t.sin()), side * t),

@@ -542,7 +542,10 @@ impl Robot {
 
     /// A placement the planner may use: [`CellClass::StableReachable`], not backwards
     /// (x ≥ 0) and not inside the inner semicircle (lateral offset ≥ stance width), each with a
-    /// 1e-6 tolerance so boundary placements like the side-by-side stance count.
+    /// 1e-6 tolerance so boundary placements like the side-by-side stance count. A placement
+    /// the reach or stability test rejects is tried once more moved up to 1e-6 m toward the
+    /// swing foot's home in each coordinate, so a step at the exact reach limit from a stance a
+    /// hair off its line (1e-8 m, a fuzzer's find) is legal, as it is for any controller.
     ///
     /// ```
     /// use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot}};
@@ -551,6 +554,25 @@ impl Robot {
     /// assert!(!r.is_usable_step(Posture::Normal, Foot::Left, Pose2::new(-0.05, -r.stance_width(), 0.0)));
     /// ```
     pub fn is_usable_step(&self, posture: Posture, support: Foot, swing: Pose2) -> bool {
+        if !self.forward_and_outside(support, &swing) {
+            return false;
+        }
+        if self.classify_step(posture, support, swing) == CellClass::StableReachable {
+            return true;
+        }
+        // On the boundary counts as usable: a placement within USABLE_TOL of a usable one (a
+        // step from a stance 1e-8 m off its walking line, say) is tested again moved by up to
+        // that much toward the swing foot's home beside the support foot, in each coordinate.
+        let home_y = -support.side() * self.stance_width;
+        let toward = |d: f64| d - d.clamp(-USABLE_TOL, USABLE_TOL);
+        let pulled = Pose2::new(toward(swing.x), home_y + toward(swing.y - home_y), swing.theta);
+        pulled != swing && self.classify_step(posture, support, pulled) == CellClass::StableReachable
+    }
+
+    /// [`Self::is_usable_step`] without the second, pulled-in classification: what the walking
+    /// parameters are derived from, so the reach limits they state are exact and a plan made at
+    /// them keeps the whole tolerance when it is checked.
+    pub(crate) fn is_usable_step_strict(&self, posture: Posture, support: Foot, swing: Pose2) -> bool {
         self.forward_and_outside(support, &swing)
             && self.classify_step(posture, support, swing) == CellClass::StableReachable
     }

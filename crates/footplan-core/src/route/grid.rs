@@ -13,11 +13,12 @@ use std::time::Instant;
 use nalgebra::Point2;
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector as PVec;
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use super::{MAX_GRID_NODES, OCTILE_FACTOR, RouteError, RouteOptions, RouteStats, distance_to_obstacle, is_steppable};
+use crate::collision::index::ObstacleIndex;
 use crate::robot::WalkingParams;
 use crate::scene::{Obstacle, Scene};
+use crate::search::Budget;
 
 const T: usize = 16;
 /// Grid nodes along the straight line from start to goal before the grid coarsens.
@@ -69,11 +70,12 @@ impl Inflated {
 /// What the rasteriser needs besides the field.
 struct Obstacles {
     list: Vec<Inflated>,
-    bvh: Bvh,
+    index: ObstacleIndex,
 }
 
 impl Obstacles {
-    fn new(scene: &Scene, p: &WalkingParams, opts: &RouteOptions) -> Obstacles {
+    /// The inflated obstacles and their index; `None` when `stop` ends the build.
+    fn new(scene: &Scene, p: &WalkingParams, opts: &RouteOptions, stop: impl FnMut() -> bool) -> Option<Obstacles> {
         let list: Vec<Inflated> = scene
             .obstacles
             .iter()
@@ -91,7 +93,7 @@ impl Obstacles {
             })
             .collect();
         let boxes: Vec<Aabb> = list.iter().map(|o| inflated_box(&o.obstacle, o.margin)).collect();
-        Obstacles { bvh: Bvh::from_leaves(BvhBuildStrategy::default(), &boxes), list }
+        Some(Obstacles { index: ObstacleIndex::build(&boxes, stop)?, list })
     }
 }
 
@@ -209,28 +211,31 @@ impl Field {
         let (lo, hi) = (self.pos(i0, j0), self.pos(i1 - 1, j1 - 1));
         let bb = Aabb::new(PVec::new(lo.x, lo.y), PVec::new(hi.x, hi.y));
         let shrink = self.h * std::f64::consts::FRAC_1_SQRT_2;
-        for leaf in obs.bvh.intersect_aabb(&bb) {
-            let o = &obs.list[leaf as usize];
+        let (origin, h) = (self.origin, self.h);
+        let pos = |i: usize, j: usize| Point2::new(origin.x + i as f64 * h, origin.y + j as f64 * h);
+        let flags = &mut self.flags;
+        obs.index.for_each_meeting(&bb, |leaf| {
+            let o = &obs.list[leaf];
             let limit = o.margin - shrink;
             if limit <= 0.0 {
-                continue;
+                return;
             }
             let b = inflated_box(&o.obstacle, o.margin);
-            let cell = |v: f64, o0: f64| ((v - o0) / self.h).floor();
-            let ia = (cell(b.mins.x, self.origin.x).max(i0 as f64)) as usize;
-            let ib = ((cell(b.maxs.x, self.origin.x) + 1.0).min((i1 - 1) as f64)) as usize;
-            let ja = (cell(b.mins.y, self.origin.y).max(j0 as f64)) as usize;
-            let jb = ((cell(b.maxs.y, self.origin.y) + 1.0).min((j1 - 1) as f64)) as usize;
+            let cell = |v: f64, o0: f64| ((v - o0) / h).floor();
+            let ia = (cell(b.mins.x, origin.x).max(i0 as f64)) as usize;
+            let ib = ((cell(b.maxs.x, origin.x) + 1.0).min((i1 - 1) as f64)) as usize;
+            let ja = (cell(b.mins.y, origin.y).max(j0 as f64)) as usize;
+            let jb = ((cell(b.maxs.y, origin.y) + 1.0).min((j1 - 1) as f64)) as usize;
             let bit = if o.soft { SOFT } else { HARD };
             for jj in ja..=jb {
                 for ii in ia..=ib {
                     let k = base + (jj % T) * T + ii % T;
-                    if self.flags[k] & bit == 0 && o.within(&self.pos(ii, jj), limit) {
-                        self.flags[k] |= bit;
+                    if flags[k] & bit == 0 && o.within(&pos(ii, jj), limit) {
+                        flags[k] |= bit;
                     }
                 }
             }
-        }
+        });
         for end in [self.start, self.goal] {
             let near = |v: f64, a: f64, b: f64| v >= a - self.escape && v <= b + self.escape;
             if near(end.x, lo.x, hi.x) && near(end.y, lo.y, hi.y) {
@@ -319,8 +324,10 @@ impl Field {
         Some(entries)
     }
 
-    /// Straightens the grid path (start to goal) into corners: from each corner, the farthest
-    /// path node in clear view that enters no more step-over areas than the path does.
+    /// Straightens the grid path (start to goal) into corners: from each corner, a far path node
+    /// in clear view that enters no more step-over areas than the path does. The node is found
+    /// by galloping then bisecting along the path (O(log n) sight tests per corner rather than
+    /// one per node: a 140 m route of 1,000 nodes takes a millisecond, not 26).
     pub(crate) fn string_pull(
         &self,
         path: &[usize],
@@ -339,19 +346,35 @@ impl Field {
         for k in 1..pts.len() {
             entries[k] = entries[k - 1] + self.segment_entries(&pts[k - 1], &pts[k]).unwrap_or(0);
         }
+        let last = pts.len() - 1;
         let mut corners = vec![*start];
         let mut total = 0;
         let mut a = 0;
-        while a + 1 < pts.len() {
+        while a < last {
+            let sight = |k: usize| match self.segment_entries(&pts[a], &pts[k]) {
+                Some(e) if e <= entries[k] - entries[a] => Some(e),
+                _ => None,
+            };
             let mut k = a + 1;
             let mut used = self.segment_entries(&pts[a], &pts[k]).unwrap_or(0);
-            while k + 1 < pts.len() {
-                match self.segment_entries(&pts[a], &pts[k + 1]) {
-                    Some(e) if e <= entries[k + 1] - entries[a] => {
-                        k += 1;
-                        used = e;
+            let (mut step, mut blocked) = (1, None);
+            while k < last {
+                let next = (k + step).min(last);
+                match sight(next) {
+                    Some(e) => (k, used, step) = (next, e, step * 2),
+                    None => {
+                        blocked = Some(next);
+                        break;
                     }
-                    _ => break,
+                }
+            }
+            if let Some(mut hi) = blocked {
+                while hi - k > 1 {
+                    let mid = k + (hi - k) / 2;
+                    match sight(mid) {
+                        Some(e) => (k, used) = (mid, e),
+                        None => hi = mid,
+                    }
                 }
             }
             corners.push(pts[k]);
@@ -383,7 +406,12 @@ pub(crate) fn search(
     opts: &RouteOptions,
     t0: Instant,
 ) -> Result<(Field, Vec<usize>), RouteError> {
-    let obs = Obstacles::new(scene, p, opts);
+    let mut budget = Budget::starting_at(None, opts.timeout_ms, t0);
+    let spent =
+        |f: &Field| RouteError::BudgetExhausted { expanded: f.expanded, elapsed_ms: t0.elapsed().as_secs_f64() * 1e3 };
+    let Some(obs) = Obstacles::new(scene, p, opts, || budget.check(0, true)) else {
+        return Err(RouteError::BudgetExhausted { expanded: 0, elapsed_ms: t0.elapsed().as_secs_f64() * 1e3 });
+    };
     let mut f = Field::new(scene, &obs, opts)?;
     let (Some(gn), Some(sn)) = (f.nearest(&f.goal.clone()), f.nearest(&f.start.clone())) else {
         return Err(RouteError::Options("start or goal outside the route grid".into()));
@@ -418,17 +446,12 @@ pub(crate) fn search(
             reached = true;
             bound = gi + opts.corridor;
         }
-        if f.expanded >= opts.max_nodes
-            || (f.expanded % 256 == 0 && opts.timeout_ms.is_some_and(|t| t0.elapsed().as_secs_f64() * 1e3 > t))
-        {
+        if f.expanded >= opts.max_nodes || budget.check(0, f.expanded.is_multiple_of(256)) {
             if reached {
                 f.f_floor = fk;
                 break;
             }
-            return Err(RouteError::BudgetExhausted {
-                expanded: f.expanded,
-                elapsed_ms: t0.elapsed().as_secs_f64() * 1e3,
-            });
+            return Err(spent(&f));
         }
         let (i, j) = f.coords(idx);
         let here_soft = f.passable(idx).unwrap_or(false);
@@ -449,7 +472,7 @@ pub(crate) fn search(
         }
     }
     if !reached {
-        return Err(enclosure(&mut f, &obs, &region, start_idx));
+        return Err(enclosure(&mut f, &obs, &region, start_idx, &mut budget).unwrap_or_else(|| spent(&f)));
     }
     let path = descend(&f, start_idx, goal_idx);
     Ok((f, path))
@@ -490,14 +513,21 @@ fn descend(f: &Field, start_idx: usize, goal_idx: usize) -> Vec<usize> {
 }
 
 /// The search from the goal ran dry before reaching the start: name the wall. If the goal's
-/// region reaches the grid's border the start is the enclosed one, and its region is flooded.
-fn enclosure(f: &mut Field, obs: &Obstacles, goal_region: &[u32], start_idx: usize) -> RouteError {
+/// region reaches the grid's border the start is the enclosed one, and its region is flooded
+/// (`None` when `budget` runs out meanwhile).
+fn enclosure(
+    f: &mut Field,
+    obs: &Obstacles,
+    goal_region: &[u32],
+    start_idx: usize,
+    budget: &mut Budget,
+) -> Option<RouteError> {
     let on_border = |f: &Field, idx: usize| {
         let (i, j) = f.coords(idx);
         i == 0 || j == 0 || i + 1 == f.nx || j + 1 == f.ny
     };
     let (enclosed, region) = if goal_region.iter().any(|&k| on_border(f, k as usize)) {
-        ("start", flood(f, obs, start_idx))
+        ("start", flood(f, obs, start_idx, budget)?)
     } else {
         ("goal", goal_region.to_vec())
     };
@@ -514,7 +544,7 @@ fn enclosure(f: &mut Field, obs: &Obstacles, goal_region: &[u32], start_idx: usi
         }
     }
     let Some(&first) = boundary.iter().max_by_key(|&&k| f.coords(k)) else {
-        return RouteError::Enclosed { enclosed, obstacle_ids: Vec::new() };
+        return Some(RouteError::Enclosed { enclosed, obstacle_ids: Vec::new() });
     };
     // The wall: boundary nodes 8-connected to that one.
     let mut wall = vec![first];
@@ -537,26 +567,30 @@ fn enclosure(f: &mut Field, obs: &Obstacles, goal_region: &[u32], start_idx: usi
         let (i, j) = f.coords(k);
         let q = f.pos(i, j);
         let bb = Aabb::new(PVec::new(q.x, q.y), PVec::new(q.x, q.y));
-        for leaf in obs.bvh.intersect_aabb(&bb) {
-            let o = &obs.list[leaf as usize];
+        obs.index.for_each_meeting(&bb, |leaf| {
+            let o = &obs.list[leaf];
             if !o.soft && distance_to_obstacle(&o.obstacle, &q) < o.margin - shrink {
                 ids.push(o.obstacle.id);
             }
-        }
+        });
     }
     ids.sort_unstable();
     ids.dedup();
-    RouteError::Enclosed { enclosed, obstacle_ids: ids }
+    Some(RouteError::Enclosed { enclosed, obstacle_ids: ids })
 }
 
-/// Every passable node 8-connected to `seed` (bounded by the grid's size).
-fn flood(f: &mut Field, obs: &Obstacles, seed: usize) -> Vec<u32> {
+/// Every passable node 8-connected to `seed` (bounded by the grid's size), or `None` when
+/// `budget`'s clock runs out first.
+fn flood(f: &mut Field, obs: &Obstacles, seed: usize, budget: &mut Budget) -> Option<Vec<u32>> {
     let mut region = vec![seed as u32];
     f.flags[seed] |= VISITED;
     let mut at = 0;
     while at < region.len() {
         let (i, j) = f.coords(region[at] as usize);
         at += 1;
+        if budget.check(0, at.is_multiple_of(1024)) {
+            return None;
+        }
         for (a, b, _) in f.neighbours(i, j) {
             f.touch(a, b, obs);
             let n = f.index(a, b);
@@ -566,5 +600,5 @@ fn flood(f: &mut Field, obs: &Obstacles, seed: usize) -> Vec<u32> {
             }
         }
     }
-    region
+    Some(region)
 }

@@ -2,7 +2,7 @@
 
 use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, Stance, StepKind};
 use crate::robot::WalkingParams;
-use crate::search::Budget;
+use crate::search::{Budget, Exhausted};
 
 /// Builds the plan of one planning run.
 ///
@@ -93,6 +93,33 @@ impl PlanBuilder {
     /// assert_eq!(b.finish(&Budget::new(None, None), PlanStats::default()).status, PlanStatus::NoPath);
     /// ```
     pub fn finish(self, budget: &Budget, stats: PlanStats) -> Plan {
+        self.finish_inner(budget, stats)
+    }
+
+    /// The plan of a run whose budget ran out (or was cancelled) while the scene's
+    /// `obstacles` were being indexed, before any search: no plan, and the reason says so.
+    ///
+    /// ```
+    /// use footplan_core::footstep::PlanStatus;
+    /// use footplan_core::search::{Budget, Exhausted, PlanBuilder};
+    /// let mut b = Budget::new(None, Some(1.0));
+    /// b.mark(Exhausted::Time);
+    /// let p = PlanBuilder::stopped_indexing("astar", &footplan_core::robot::WalkingParams::example(), &b, 20_000);
+    /// assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    /// assert!(p.reason.unwrap().contains("20000 obstacles"));
+    /// ```
+    pub fn stopped_indexing(planner: &str, params: &WalkingParams, budget: &Budget, obstacles: usize) -> Plan {
+        let mut plan = Self::new(planner, params).finish_inner(budget, PlanStats::default());
+        let what = match budget.exhausted() {
+            Some(Exhausted::Cancelled) => "planning was cancelled",
+            Some(Exhausted::Nodes) => "the node budget ran out",
+            _ => "the time budget ran out",
+        };
+        plan.reason = Some(format!("{what} while indexing the scene's {obstacles} obstacles"));
+        plan
+    }
+
+    fn finish_inner(self, budget: &Budget, stats: PlanStats) -> Plan {
         let mut plan = self.plan;
         plan.status = match (budget.exhausted().is_some(), plan.found) {
             (true, _) => PlanStatus::BudgetExhausted,

@@ -42,6 +42,7 @@ mod state;
 pub use options::{AStarHeuristic, AStarMode, AStarOptions};
 pub use set::{DEFAULT_SET_SIZE, FootstepSet, default_set};
 
+use crate::collision::CollisionWorld;
 use crate::footstep::{Plan, StepModel};
 use crate::planner::options::PlanError;
 use crate::scene::Scene;
@@ -98,5 +99,21 @@ pub fn plan(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions) -> Result
     Ok(match &opts.set {
         Some(set) => search::run(scene, model, opts, set),
         None => search::run(scene, model, opts, &default_set(model)),
+    })
+}
+
+/// [`plan`] in a collision world already built for `scene` and `model` (the human-like chain
+/// reuses its own); the budget starts now.
+pub(crate) fn plan_in(
+    scene: &Scene,
+    world: &CollisionWorld,
+    model: &dyn StepModel,
+    opts: &AStarOptions,
+) -> Result<Plan, PlanError> {
+    opts.validate()?;
+    let budget = crate::search::Budget::new(opts.max_nodes, opts.timeout_ms);
+    Ok(match &opts.set {
+        Some(set) => search::run_in(scene, world, model, opts, set, budget),
+        None => search::run_in(scene, world, model, opts, &default_set(model), budget),
     })
 }

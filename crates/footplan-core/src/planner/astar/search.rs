@@ -37,11 +37,25 @@ const CLOCK_EVERY: usize = 64;
 
 /// Runs the search with `set` and returns the plan (`opts` validated).
 pub(super) fn run(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions, set: &FootstepSet) -> Plan {
-    let budget = Budget::new(opts.max_nodes, opts.timeout_ms);
+    let mut budget = Budget::new(opts.max_nodes, opts.timeout_ms);
     let p = *model.params();
-    let world = CollisionWorld::new(scene, &p);
+    let Some(world) = CollisionWorld::build_until(scene, &p, || budget.check(0, true)) else {
+        return PlanBuilder::stopped_indexing(opts.mode.name(), &p, &budget, scene.obstacles.len());
+    };
+    run_in(scene, &world, model, opts, set, budget)
+}
+
+/// [`run`] in a world already built (the human-like chain's), on `budget`.
+pub(super) fn run_in(
+    scene: &Scene,
+    world: &CollisionWorld,
+    model: &dyn StepModel,
+    opts: &AStarOptions,
+    set: &FootstepSet,
+    budget: Budget,
+) -> Plan {
     let greedy = opts.mode == super::AStarMode::Greedy;
-    let mut search = Search::new(scene, model, opts, greedy, set, &world, budget);
+    let mut search = Search::new(scene, model, opts, greedy, set, world, budget);
     search.run();
     search.finish(scene)
 }

@@ -152,13 +152,13 @@ struct Frame {
 /// there sweeps into an obstacle), the leg that led there is replaced by its next option.
 pub(crate) fn plan_guided(
     scene: &Scene,
+    world: &CollisionWorld,
     model: &dyn StepModel,
     opts: &PlanOptions,
     route: &Route,
     started: Instant,
 ) -> Guided {
     let p = *model.params();
-    let world = CollisionWorld::new(scene, &p);
     let margins = Margins::berths(&p);
     let mut targets = targets(route, opts.clearance + p.foot_width, 2.0 * p.max_step_length);
     free_targets(scene, &p, &margins, opts.clearance + 0.02, &mut targets);
@@ -213,7 +213,7 @@ pub(crate) fn plan_guided(
             Some(d.y.atan2(d.x))
         };
         let leg = Leg { start: stance, start_xy: [here.x, here.y], goal: targets[j], goal_theta };
-        let plan = plan_leg(&world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
+        let plan = plan_leg(world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
         if plan.status == crate::footstep::PlanStatus::BudgetExhausted {

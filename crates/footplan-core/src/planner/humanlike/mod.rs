@@ -192,18 +192,23 @@ struct Search<'a> {
     earlier_steps: usize,
 }
 
-/// Runs the human-like planner. Called through [`crate::planner::plan`].
-pub(crate) fn plan(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> Plan {
-    let started = Instant::now();
+/// Runs the human-like planner in `world` (built for `scene` and `model`), its budget counted
+/// from `started`. Called through [`crate::planner::plan`].
+pub(crate) fn plan(
+    scene: &Scene,
+    world: &CollisionWorld,
+    model: &dyn StepModel,
+    opts: &PlanOptions,
+    started: Instant,
+) -> Plan {
     let p = *model.params();
-    let world = CollisionWorld::new(scene, &p);
     let leg = Leg {
         start: Stance::from_body(&scene.start, p.stance_width),
         start_xy: [scene.start.x, scene.start.y],
         goal: scene.goal.position(),
         goal_theta: scene.goal.theta,
     };
-    plan_leg(&world, model, opts, &leg, started)
+    plan_leg(world, model, opts, &leg, started)
 }
 
 /// One run of the tree: from a stance (not necessarily a normal one) to a target.
