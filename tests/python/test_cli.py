@@ -365,12 +365,15 @@ def test_package_dir_needs_a_robot(scene_file):
 
 def _peak_rss_kib(args, out):
     """Runs the command line in a fresh interpreter, stdout to `out`; its exit status and peak RSS."""
+    # VmHWM, not ru_maxrss: Linux keeps ru_maxrss across fork and exec, so a child of a big
+    # pytest process would report the parent's peak.
     code = (
-        "import resource, sys\n"
+        "import sys\n"
         "from footplan.cli import main\n"
         "rc = main(sys.argv[1:])\n"
         "sys.stdout.flush()\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)\n"
+        "hwm = [l for l in open('/proc/self/status') if l.startswith('VmHWM:')][0].split()[1]\n"
+        "print(hwm, file=sys.stderr)\n"
         "sys.exit(rc)\n"
     )
     with open(out, "w") as f:
@@ -404,4 +407,4 @@ def test_astar_memory_grows_by_its_documented_bytes_per_state(tmp_path):
         rc, peaks[n] = _peak_rss_kib(["plan", scene, "--planner", "astar", "--max-nodes", n], tmp_path / "out.txt")
         assert rc == 1  # budget exhausted: no plan
     per_state = (peaks[600_000] - peaks[50_000]) * 1024 / 550_000
-    assert 20 < per_state < 200, per_state
+    assert 20 < per_state < 200, (per_state, peaks)

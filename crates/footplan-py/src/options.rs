@@ -60,6 +60,7 @@ pub(crate) const PLAN_OPTION_NAMES: &[&str] = &[
     "timeout_ms",
     "clearance",
     "goal_tolerance",
+    "heading_tolerance",
     "shortcut",
     "merge_pivots",
 ];
@@ -94,6 +95,7 @@ fn apply(opts: &mut PlanOptions, name: &str, v: &Bound<'_, PyAny>) -> PyResult<(
         "timeout_ms" => opts.timeout_ms = Some(number(v, name)?),
         "clearance" => opts.clearance = number(v, name)?,
         "goal_tolerance" => opts.goal_tolerance = number(v, name)?,
+        "heading_tolerance" => opts.heading_tolerance = number(v, name)?,
         "shortcut" => opts.shortcut = flag(v, name)?,
         "merge_pivots" => opts.merge_pivots = flag(v, name)?,
         other => {
@@ -132,6 +134,7 @@ pub(crate) fn plan_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("timeout_ms", o.timeout_ms)?;
     d.set_item("clearance", o.clearance)?;
     d.set_item("goal_tolerance", o.goal_tolerance)?;
+    d.set_item("heading_tolerance", o.heading_tolerance)?;
     d.set_item("shortcut", o.shortcut)?;
     d.set_item("merge_pivots", o.merge_pivots)?;
     Ok(d)

@@ -253,7 +253,8 @@ fn invalid(message: &str) -> PyErr {
 #[pyo3(
     signature = (scene, robot = None, **options),
     text_signature = "(scene, robot=None, *, planner=None, search=None, mesh_lines=None, max_nodes=None, \
-                      timeout_ms=None, clearance=None, goal_tolerance=None, shortcut=None, merge_pivots=None)"
+                      timeout_ms=None, clearance=None, goal_tolerance=None, heading_tolerance=None, shortcut=None, \
+                      merge_pivots=None)"
 )]
 pub(crate) fn plan(
     py: Python<'_>,

@@ -46,6 +46,25 @@ fn pose_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Value>
     Ok(drop_none(value(obj, path)?, "theta"))
 }
 
+/// `start` as a pose (see [`pose_value`]) or as the feet `{"left": pose, "right": pose,
+/// "first_swing": "left" | "right" | None}`, each pose a dict or a tuple `(x, y, theta)`.
+fn start_value(obj: &Bound<'_, PyAny>) -> PyResult<serde_json::Value> {
+    let Ok(d) = obj.cast::<PyDict>() else { return pose_value(obj, "start") };
+    if !(d.contains("left")? || d.contains("right")?) {
+        return pose_value(obj, "start");
+    }
+    let mut map = serde_json::Map::new();
+    for (k, v) in d.iter() {
+        let key: String = k.extract()?;
+        let v = match key.as_str() {
+            "left" | "right" => pose_value(&v, &format!("start.{key}"))?,
+            _ => value(&v, &format!("start.{key}"))?,
+        };
+        map.insert(key, v);
+    }
+    Ok(drop_none(serde_json::Value::Object(map), "first_swing"))
+}
+
 /// Python's `None` for an optional field means "absent" (`{"theta": None}` is what `Scene.goal`
 /// returns for a goal without a heading).
 fn drop_none(mut v: serde_json::Value, key: &str) -> serde_json::Value {
@@ -98,7 +117,7 @@ impl PyScene {
         if let Some(name) = name {
             map.insert("name".into(), serde_json::Value::String(name));
         }
-        map.insert("start".into(), pose_value(start, "start")?);
+        map.insert("start".into(), start_value(start)?);
         map.insert("goal".into(), pose_value(goal, "goal")?);
         let mut list = Vec::new();
         if let Some(obstacles) = obstacles {
@@ -142,6 +161,50 @@ impl PyScene {
         d.set_item("y", self.inner.start.y)?;
         d.set_item("theta", self.inner.start.theta)?;
         Ok(d)
+    }
+
+    /// The start feet, when the scene gives them: `{"left": {"x", "y", "theta"}, "right": …,
+    /// "first_swing": "left" | "right" | None}`; None for the parallel normal start.
+    #[getter]
+    fn feet<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(f) = self.inner.feet else { return Ok(None) };
+        let pose = |p: footplan_core::geometry::Pose2| -> PyResult<Bound<'py, PyDict>> {
+            let d = PyDict::new(py);
+            d.set_item("x", p.x)?;
+            d.set_item("y", p.y)?;
+            d.set_item("theta", p.theta)?;
+            Ok(d)
+        };
+        let d = PyDict::new(py);
+        d.set_item("left", pose(f.left)?)?;
+        d.set_item("right", pose(f.right)?)?;
+        d.set_item("first_swing", f.first_swing.map(|s| s.name()))?;
+        Ok(Some(d))
+    }
+
+    /// The same scene starting from the two sole poses `left` and `right` (dicts or tuples
+    /// `(x, y, theta)`), lifting `first_swing` ("left", "right" or None: the planner's choice)
+    /// first — how a controller replans from where its feet are.
+    #[pyo3(signature = (left, right, first_swing = None))]
+    fn with_feet(
+        &self,
+        left: &Bound<'_, PyAny>,
+        right: &Bound<'_, PyAny>,
+        first_swing: Option<String>,
+    ) -> PyResult<Self> {
+        let mut feet = serde_json::Map::new();
+        feet.insert("left".into(), pose_value(left, "start.left")?);
+        feet.insert("right".into(), pose_value(right, "start.right")?);
+        if let Some(f) = first_swing {
+            feet.insert("first_swing".into(), serde_json::Value::String(f));
+        }
+        // The feet are read by the scene parser (its validation and messages) from a scene of
+        // their own; the rest of this scene is kept as it is.
+        let probe = serde_json::json!({"start": feet, "goal": {"x": 0, "y": 0}, "obstacles": []});
+        let parsed = Scene::from_json(&probe.to_string()).py()?;
+        let feet =
+            parsed.feet.ok_or_else(|| SceneError::new_err("invalid scene: start: expected the left and right feet"))?;
+        Ok(Self { inner: self.inner.clone().with_feet(feet) })
     }
 
     /// The goal: `{"x", "y", "theta"}`, theta None when any heading will do.

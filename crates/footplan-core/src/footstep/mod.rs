@@ -15,6 +15,7 @@ mod kind;
 mod legal;
 mod model;
 mod stance;
+mod start;
 mod types;
 mod verify;
 
@@ -22,8 +23,9 @@ pub use kind::{EXTENDED_FORWARD, step_kind};
 pub use legal::{PassOver, StepRules, SwingPosture, Violation, check_footstep};
 pub use model::{RobotStepModel, StepModel};
 pub use stance::Stance;
+pub use start::check_start;
 pub use types::{AlternativePath, Footstep, Plan, PlanMethod, PlanStats, PlanStatus, RobotSummary, StepKind};
-pub use verify::check_plan;
+pub use verify::{check_plan, check_plan_with};
 
 /// Numerical slack for "no twist" and "already there" decisions (metres or radians), the one
 /// every planner uses.
@@ -32,6 +34,27 @@ pub use verify::check_plan;
 /// assert_eq!(footplan_core::footstep::EPS, 1e-9);
 /// ```
 pub const EPS: f64 = 1e-9;
+
+/// The heading a plan ends with, facing from `current`: the goal's heading `goal` moved toward
+/// `current` by at most `tolerance` (so a tolerance saves exactly the turning it allows), or
+/// `current` itself when the goal has no heading.
+///
+/// ```
+/// use footplan_core::footstep::final_heading;
+/// assert_eq!(final_heading(Some(1.0), 0.0, 0.0), 1.0);
+/// assert!((final_heading(Some(1.0), 0.0, 0.25) - 0.75).abs() < 1e-12);
+/// assert_eq!(final_heading(Some(1.0), 0.9, 0.25), 0.9);
+/// assert_eq!(final_heading(None, 0.3, 0.0), 0.3);
+/// ```
+pub fn final_heading(goal: Option<f64>, current: f64, tolerance: f64) -> f64 {
+    match goal {
+        None => current,
+        Some(t) => {
+            let d = crate::geometry::wrap_angle(current - t);
+            if d.abs() <= tolerance { current } else { t + d.clamp(-tolerance, tolerance) }
+        }
+    }
+}
 
 /// One splitmix64 finalising round: a well-mixed 64-bit hash of `z`, the mixer behind every
 /// hashed key of the planners (lattice cells, pivot identities).

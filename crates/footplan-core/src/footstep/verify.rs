@@ -15,8 +15,10 @@ use crate::scene::Scene;
 /// type-1 obstacle lower than its swing height; the soles never overlap each other; every
 /// placement lies in the model's usable stepping area (enhanced for enhanced steps) relative to
 /// the stance foot; the arms clear every type-3 obstacle at every stance; the final stance is
-/// within `goal_tolerance` of the goal (and faces its heading if given); the cost is the sum
-/// of the step costs; no listed alternative is cheaper than the chosen path.
+/// within `goal_tolerance` of the goal (and faces its heading if given, within 1e-6 rad: see
+/// [`check_plan_with`] for a heading tolerance); the cost is the sum of the step costs; no
+/// listed alternative is cheaper than the chosen path; with start feet, the first step lifts
+/// the foot they name.
 ///
 /// ```
 /// use footplan_core::planner::{check_plan, plan_with_model, PlanOptions};
@@ -29,6 +31,29 @@ use crate::scene::Scene;
 /// assert!(check_plan(&p, &scene, &model, 0.02).unwrap_err().contains("cost"));
 /// ```
 pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolerance: f64) -> Result<(), String> {
+    check_plan_with(plan, scene, model, goal_tolerance, 0.0)
+}
+
+/// [`check_plan`] with the final heading allowed to miss a goal heading by up to
+/// `heading_tolerance` radians (plus 1e-6), as `PlanOptions::heading_tolerance` lets a planner.
+///
+/// ```
+/// use footplan_core::planner::{check_plan, check_plan_with, plan_with_model, PlanOptions};
+/// use footplan_core::scene::Scene;
+/// let scene = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":1.5,"y":0,"theta":0.3},"obstacles":[]}"#).unwrap();
+/// let model = footplan_core::robot::WalkingParams::example();
+/// let opts = PlanOptions { heading_tolerance: 0.3, ..Default::default() };
+/// let p = plan_with_model(&scene, &model, &opts).unwrap();
+/// assert!(check_plan_with(&p, &scene, &model, 0.02, 0.3).is_ok());
+/// assert!(check_plan(&p, &scene, &model, 0.02).unwrap_err().contains("final heading"));
+/// ```
+pub fn check_plan_with(
+    plan: &Plan,
+    scene: &Scene,
+    model: &dyn StepModel,
+    goal_tolerance: f64,
+    heading_tolerance: f64,
+) -> Result<(), String> {
     if !plan.found {
         return if plan.footsteps.is_empty() {
             Ok(())
@@ -42,7 +67,7 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
     if steps.len() < 2 || steps[0].kind != StepKind::Initial || steps[1].kind != StepKind::Initial {
         return Err("the first two footsteps must be the initial feet".into());
     }
-    let start = Stance::from_body(&scene.start, p.stance_width);
+    let start = Stance::start_of(scene, p.stance_width);
     let mut st = start;
     for s in &steps[..2] {
         let expect = start.foot(s.foot);
@@ -53,6 +78,15 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
     }
     if steps[0].foot == steps[1].foot {
         return Err("the initial feet must be one left and one right".into());
+    }
+    if let (Some(first), Some(s)) = (scene.feet.and_then(|f| f.first_swing), steps.get(2))
+        && s.foot != first
+    {
+        return Err(format!(
+            "the first step moves the {} foot, the scene asks for the {}",
+            s.foot.name(),
+            first.name()
+        ));
     }
     let mut cost = 0u32;
     for (k, s) in steps.iter().enumerate().skip(2) {
@@ -106,7 +140,7 @@ pub fn check_plan(plan: &Plan, scene: &Scene, model: &dyn StepModel, goal_tolera
         return Err("final stance is not the parallel normal stance".into());
     }
     if let Some(theta) = scene.goal.theta
-        && wrap_angle(body.theta - theta).abs() > 1e-6
+        && wrap_angle(body.theta - theta).abs() > heading_tolerance + 1e-6
     {
         return Err(format!("final heading {:.4} differs from the goal's {theta:.4}", body.theta));
     }

@@ -12,7 +12,7 @@ pub use options::{PlanError, PlanOptions, PlannerKind, SearchMode};
 use crate::collision::CollisionWorld;
 pub use crate::footstep::{
     AlternativePath, Footstep, Plan, PlanMethod, PlanStats, PlanStatus, RobotStepModel, RobotSummary, Stance, StepKind,
-    StepModel, check_plan,
+    StepModel, check_plan, check_plan_with,
 };
 use crate::scene::Scene;
 use crate::search::{Budget, PlanBuilder};
@@ -36,6 +36,7 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     opts.validate()?;
     model.params().validate().map_err(PlanError::Config)?;
     scene.validate_for(model.params())?;
+    crate::footstep::check_start(scene, model)?;
     let plan = match opts.planner {
         PlannerKind::HumanLike => human_like(scene, model, opts)?,
         PlannerKind::AStar => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::AStar))?,
@@ -143,6 +144,7 @@ pub fn astar_options(opts: &PlanOptions, mode: astar::AStarMode) -> astar::AStar
         timeout_ms: opts.timeout_ms,
         clearance: opts.clearance,
         goal_tolerance: opts.goal_tolerance,
+        heading_tolerance: opts.heading_tolerance,
         ..Default::default()
     }
 }

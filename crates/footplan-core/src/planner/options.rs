@@ -111,6 +111,9 @@ pub struct PlanOptions {
     pub clearance: f64,
     /// How close the final body centre must be to the goal, metres.
     pub goal_tolerance: f64,
+    /// How far the final heading may differ from a goal heading, radians (0: exactly; a
+    /// larger tolerance saves the last turning steps). Ignored for a goal without a heading.
+    pub heading_tolerance: f64,
     /// After the search, walk the best path again, heading straight for later waypoints in
     /// clear view where that is cheaper (human-like look-ahead); off, the plan is the tree's
     /// best path as the search found it.
@@ -138,6 +141,7 @@ impl Default for PlanOptions {
             timeout_ms: None,
             clearance: 0.03,
             goal_tolerance: 0.02,
+            heading_tolerance: 0.0,
             shortcut: true,
             merge_pivots: true,
             widen: true,
@@ -185,8 +189,17 @@ impl PlanOptions {
                 self.goal_tolerance
             )));
         }
+        check_heading_tolerance(self.heading_tolerance)?;
         Ok(())
     }
+}
+
+/// The heading tolerance rule both planners' options share: within [0, π] radians.
+pub(crate) fn check_heading_tolerance(t: f64) -> Result<(), PlanError> {
+    if !(t.is_finite() && (0.0..=std::f64::consts::PI).contains(&t)) {
+        return Err(PlanError::Config(format!("heading_tolerance must be within [0, π] rad, got {t}")));
+    }
+    Ok(())
 }
 
 /// The budget rule every planner's options share: at least one node, a positive timeout.

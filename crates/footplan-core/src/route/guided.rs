@@ -44,6 +44,7 @@ pub fn leg_scene(scene: &Scene, from: Pose2, target: Point2<f64>) -> Scene {
     Scene {
         name: scene.name.clone(),
         start: from,
+        feet: None,
         goal: Goal::new(target.x, target.y, if last { scene.goal.theta } else { None }),
         obstacles: scene.obstacles.clone(),
     }

@@ -288,7 +288,7 @@ pub fn random_room(obstacles: usize, seed: u64, density: f64, params: &WalkingPa
     // The stance clearance above is generous, so this loop normally runs once; it guarantees
     // validity for any walking parameters.
     loop {
-        let scene = Scene { name: Some(name.clone()), start, goal, obstacles: list };
+        let scene = Scene { name: Some(name.clone()), start, feet: None, goal, obstacles: list };
         #[cfg(debug_assertions)]
         if scene.obstacles.len() <= 2_000 {
             let again = Scene::new(scene.name.clone(), scene.start, scene.goal, scene.obstacles.clone());

@@ -8,11 +8,12 @@ use serde::Serialize;
 use serde_json::{Map, Value};
 
 use super::obstacle::{check_coordinate, check_height, check_outline};
-use super::{Goal, Obstacle, Scene, SceneError, one_line};
-use crate::geometry::Pose2;
+use super::{Goal, Obstacle, Scene, SceneError, StartFeet, one_line};
+use crate::geometry::{Foot, Pose2};
 
 const SCENE_FIELDS: &[&str] = &["name", "start", "goal", "obstacles"];
 const POSE_FIELDS: &[&str] = &["x", "y", "theta"];
+const FEET_FIELDS: &[&str] = &["left", "right", "first_swing"];
 const OBSTACLE_FIELDS: &[&str] = &["id", "corners", "height"];
 
 pub(super) fn parse(text: &str) -> Result<Scene, SceneError> {
@@ -85,6 +86,37 @@ fn pose_fields(v: &Value, path: &str) -> Result<(f64, f64, Option<f64>), SceneEr
     Ok((x, y, theta))
 }
 
+/// The start: a body pose `{x, y, theta}`, or the feet `{left: pose, right: pose,
+/// first_swing: "left" | "right"}` (each pose needs its `theta`).
+fn start_fields(v: &Value) -> Result<(Pose2, Option<StartFeet>), SceneError> {
+    let feet_form = v.as_object().is_some_and(|m| FEET_FIELDS.iter().any(|k| m.contains_key(*k)));
+    if !feet_form {
+        let (x, y, theta) = pose_fields(v, "start")?;
+        return Ok((Pose2::new(x, y, theta.unwrap_or(0.0)), None));
+    }
+    let m = object(v, "start", FEET_FIELDS)?;
+    let sole = |foot: &str| -> Result<Pose2, SceneError> {
+        let path = format!("start.{foot}");
+        let (x, y, theta) = pose_fields(required(m, "start", foot)?, &path)?;
+        let theta = theta.ok_or_else(|| SceneError::invalid(join(&path, "theta"), "missing required field"))?;
+        Ok(Pose2::new(x, y, theta))
+    };
+    let (left, right) = (sole("left")?, sole("right")?);
+    let first_swing = match m.get("first_swing") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) if s == "left" => Some(Foot::Left),
+        Some(Value::String(s)) if s == "right" => Some(Foot::Right),
+        Some(other) => {
+            return Err(SceneError::invalid(
+                "start.first_swing",
+                format!("expected \"left\" or \"right\", got {}", kind(other)),
+            ));
+        }
+    };
+    let feet = StartFeet::new(left, right, first_swing)?;
+    Ok((feet.body(), Some(feet)))
+}
+
 fn obstacle_id(v: &Value, path: &str) -> Result<u32, SceneError> {
     let bad = || SceneError::invalid(path, format!("must be a positive integer, got {}", kind(v)));
     let Value::Number(n) = v else { return Err(bad()) };
@@ -150,7 +182,7 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
         Some(Value::String(s)) => Some(s.clone()),
         Some(other) => return Err(SceneError::invalid("name", format!("expected a string, got {}", kind(other)))),
     };
-    let (sx, sy, st) = pose_fields(required(m, "", "start")?, "start")?;
+    let (start, feet) = start_fields(required(m, "", "start")?)?;
     let (gx, gy, gt) = pose_fields(required(m, "", "goal")?, "goal")?;
     let ov = required(m, "", "obstacles")?;
     let Value::Array(list) = ov else {
@@ -190,7 +222,7 @@ pub(super) fn from_value(v: &Value) -> Result<Scene, SceneError> {
         };
         obstacles.push(Obstacle { id, corners: p.corners, height: p.height });
     }
-    Ok(Scene { name, start: Pose2::new(sx, sy, st.unwrap_or(0.0)), goal: Goal::new(gx, gy, gt), obstacles })
+    Ok(Scene { name, start, feet, goal: Goal::new(gx, gy, gt), obstacles })
 }
 
 #[derive(Serialize)]
@@ -208,12 +240,29 @@ pub(super) struct FileObstacle {
     height: f64,
 }
 
+/// The start feet, for writing.
+#[derive(Serialize)]
+pub(super) struct FileFeet {
+    left: FilePose,
+    right: FilePose,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first_swing: Option<&'static str>,
+}
+
+/// Either form of the start.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub(super) enum FileStart {
+    Pose(FilePose),
+    Feet(FileFeet),
+}
+
 /// The file shape, for writing.
 #[derive(Serialize)]
 pub(super) struct FileScene {
     #[serde(skip_serializing_if = "Option::is_none")]
     name: Option<String>,
-    start: FilePose,
+    start: FileStart,
     goal: FilePose,
     obstacles: Vec<FileObstacle>,
 }
@@ -234,7 +283,14 @@ impl From<&Scene> for FileScene {
     fn from(s: &Scene) -> FileScene {
         FileScene {
             name: s.name.clone(),
-            start: FilePose { x: s.start.x, y: s.start.y, theta: Some(s.start.theta) },
+            start: match &s.feet {
+                None => FileStart::Pose(FilePose { x: s.start.x, y: s.start.y, theta: Some(s.start.theta) }),
+                Some(f) => FileStart::Feet(FileFeet {
+                    left: FilePose { x: f.left.x, y: f.left.y, theta: Some(f.left.theta) },
+                    right: FilePose { x: f.right.x, y: f.right.y, theta: Some(f.right.theta) },
+                    first_swing: f.first_swing.map(Foot::name),
+                }),
+            },
             goal: FilePose::from(&s.goal),
             obstacles: s.obstacles.iter().map(FileObstacle::from).collect(),
         }
@@ -261,7 +317,17 @@ pub(super) fn write(s: &Scene) -> String {
         let quoted = serde_json::to_string(name).unwrap_or_else(|_| "\"\"".to_string());
         out.push_str(&format!("  \"name\": {quoted},\n"));
     }
-    out.push_str(&format!("  \"start\": {},\n", pose_text(s.start.x, s.start.y, Some(s.start.theta))));
+    match &s.feet {
+        None => out.push_str(&format!("  \"start\": {},\n", pose_text(s.start.x, s.start.y, Some(s.start.theta)))),
+        Some(f) => {
+            let first = f.first_swing.map_or(String::new(), |foot| format!(", \"first_swing\": \"{}\"", foot.name()));
+            out.push_str(&format!(
+                "  \"start\": {{\"left\": {}, \"right\": {}{first}}},\n",
+                pose_text(f.left.x, f.left.y, Some(f.left.theta)),
+                pose_text(f.right.x, f.right.y, Some(f.right.theta))
+            ));
+        }
+    }
     out.push_str(&format!("  \"goal\": {},\n", pose_text(s.goal.x, s.goal.y, s.goal.theta)));
     if s.obstacles.is_empty() {
         out.push_str("  \"obstacles\": []\n}\n");

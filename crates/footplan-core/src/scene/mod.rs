@@ -21,6 +21,7 @@
 //! assert_eq!(Scene::from_json(&scene.to_json()).unwrap(), scene);
 //! ```
 
+mod feet;
 pub mod generate;
 mod json;
 mod obstacle;
@@ -32,6 +33,7 @@ use std::path::Path;
 use crate::geometry::{Foot, Pose2, sole_corners};
 use crate::robot::WalkingParams;
 
+pub use feet::StartFeet;
 use obstacle::check_coordinate;
 pub use obstacle::{MAX_COORDINATE, MAX_HEIGHT, MIN_CORNER_DISTANCE, MIN_CORNER_SINE, Obstacle, ObstacleType};
 
@@ -101,6 +103,10 @@ pub enum SceneError {
         /// Ids of the obstacles hit, ascending.
         obstacles: Vec<u32>,
     },
+    /// The start feet are not a stance the robot can stand in (soles overlapping, or one foot
+    /// outside the other's stepping area) or cannot lift the foot asked to move first.
+    #[error("start: {0}")]
+    StartFeet(String),
     /// The walking parameters given to [`Scene::validate_for`] are themselves invalid.
     #[error("cannot validate scene: {0}")]
     Params(String),
@@ -212,9 +218,13 @@ pub fn stance_soles(mid: &Pose2, p: &WalkingParams) -> (Pose2, Pose2) {
 pub struct Scene {
     /// Optional label.
     pub name: Option<String>,
-    /// Midpoint between the two sole centres of the start stance (normal stance, feet
-    /// parallel) and its heading.
+    /// Midpoint between the two sole centres of the start stance and its heading: with `feet`
+    /// `None`, the stance is the parallel normal stance around it; with `feet`, the body pose
+    /// of those feet ([`StartFeet::body`]).
     pub start: Pose2,
+    /// The start as two sole poses and the first foot to lift ([`Scene::with_feet`]), when
+    /// the robot does not stand in the parallel normal stance or must lift a given foot first.
+    pub feet: Option<StartFeet>,
     /// Where to go.
     pub goal: Goal,
     /// The obstacles, in file order, with unique positive ids.
@@ -269,7 +279,7 @@ impl Scene {
             }
             checked.push(o);
         }
-        Ok(Scene { name, start, goal, obstacles: checked })
+        Ok(Scene { name, start, feet: None, goal, obstacles: checked })
     }
 
     /// Parses and validates scene JSON (format in `docs/scene-format.md`). Obstacles without
@@ -339,7 +349,36 @@ impl Scene {
         self.obstacles.iter().find(|o| o.id == id)
     }
 
-    /// The sole poses `(left, right)` of the start stance (see [`stance_soles`]).
+    /// The scene starting from `feet` instead: `start` becomes their body pose.
+    ///
+    /// ```
+    /// use footplan_core::{geometry::{Foot, Pose2}, scene::{Scene, StartFeet}};
+    /// let s = Scene::from_json(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": []}"#).unwrap();
+    /// let feet = StartFeet::new(Pose2::new(0.2, 0.08, 0.0), Pose2::new(0.0, -0.08, 0.0), Some(Foot::Right)).unwrap();
+    /// let s = s.with_feet(feet);
+    /// assert!((s.start.x - 0.1).abs() < 1e-12);
+    /// assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+    /// ```
+    pub fn with_feet(mut self, feet: StartFeet) -> Scene {
+        self.start = feet.body();
+        self.feet = Some(feet);
+        self
+    }
+
+    /// The start feet: [`Scene::feet`] when given, else the parallel normal stance around
+    /// `start`, `stance_width` apart, with no first foot.
+    ///
+    /// ```
+    /// use footplan_core::scene::Scene;
+    /// let s = Scene::from_json(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0}, "obstacles": []}"#).unwrap();
+    /// assert!((s.start_feet(0.16).left.y - 0.08).abs() < 1e-12);
+    /// ```
+    pub fn start_feet(&self, stance_width: f64) -> StartFeet {
+        self.feet.unwrap_or_else(|| StartFeet::beside(&self.start, stance_width))
+    }
+
+    /// The sole poses `(left, right)` of the start stance: the given feet, or the parallel
+    /// normal stance (see [`stance_soles`]).
     ///
     /// ```
     /// use footplan_core::{robot::WalkingParams, scene::Scene};
@@ -350,7 +389,10 @@ impl Scene {
     /// assert!(l.x < 0.0 && r.x > 0.0); // facing +y, the left foot is at -x
     /// ```
     pub fn start_stance(&self, p: &WalkingParams) -> (Pose2, Pose2) {
-        stance_soles(&self.start, p)
+        match self.feet {
+            Some(f) => (f.left, f.right),
+            None => stance_soles(&self.start, p),
+        }
     }
 
     /// The sole poses `(left, right)` of the goal stance, when the goal has a heading.
@@ -378,8 +420,13 @@ impl Scene {
     /// ```
     pub fn stance_collision(&self, mid: &Pose2, p: &WalkingParams) -> Option<(Foot, u32)> {
         let (l, r) = stance_soles(mid, p);
+        self.soles_collision(&l, &r, p)
+    }
+
+    /// The first obstacle a sole at `l` or `r` overlaps, with the sole's foot.
+    fn soles_collision(&self, l: &Pose2, r: &Pose2, p: &WalkingParams) -> Option<(Foot, u32)> {
         for (foot, pose) in [(Foot::Left, l), (Foot::Right, r)] {
-            let sole = sole_corners(&pose, p.foot_length, p.foot_width);
+            let sole = sole_corners(pose, p.foot_length, p.foot_width);
             if let Some(o) = self.obstacles.iter().find(|o| o.overlaps_polygon(&sole)) {
                 return Some((foot, o.id));
             }
@@ -402,8 +449,16 @@ impl Scene {
     /// ```
     pub fn validate_for(&self, p: &WalkingParams) -> Result<(), SceneError> {
         p.validate().map_err(|m| SceneError::Params(one_line(&m)))?;
-        if let Some((foot, obstacle)) = self.stance_collision(&self.start, p) {
+        let (left, right) = self.start_stance(p);
+        if let Some((foot, obstacle)) = self.soles_collision(&left, &right, p) {
             return Err(SceneError::StanceOverlap { stance: "start", foot, obstacle });
+        }
+        if self.feet.is_some() {
+            let (a, b) =
+                (sole_corners(&left, p.foot_length, p.foot_width), sole_corners(&right, p.foot_length, p.foot_width));
+            if crate::geometry::convex_overlap(&a, &b, 0.0) {
+                return Err(SceneError::StartFeet("the left and right soles overlap".into()));
+            }
         }
         match self.goal.pose() {
             Some(g) => {

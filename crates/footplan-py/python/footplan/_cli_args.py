@@ -93,6 +93,9 @@ def _plan_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--goal-tolerance", type=_positive_float, default=None, metavar="M",
                    help=f"how close the final stance midpoint must come to the goal, metres "
                         f"(default: {D['goal_tolerance']})")
+    g.add_argument("--heading-tolerance", type=_non_negative_float, default=None, metavar="RAD",
+                   help=f"how far the final heading may differ from the goal's, radians; saves the "
+                        f"last turning steps (default: {D['heading_tolerance']}, exactly)")
     g.add_argument("--shortcut", action=argparse.BooleanOptionalAction, default=None,
                    help=f"walk the best path again, heading straight for later waypoints in clear "
                         f"view where cheaper (default: {'on' if D['shortcut'] else 'off'})")

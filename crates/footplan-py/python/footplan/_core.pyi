@@ -100,7 +100,7 @@ def stepping_area(
 class Scene:
     def __init__(
         self,
-        start: _PoseLike,
+        start: Union[_PoseLike, Dict[str, Any]],
         goal: _PoseLike,
         obstacles: Optional[Sequence[_ObstacleLike]] = None,
         name: Optional[str] = None,
@@ -114,6 +114,9 @@ class Scene:
     def name(self) -> Optional[str]: ...
     @property
     def start(self) -> Dict[str, float]: ...
+    @property
+    def feet(self) -> Optional[Dict[str, Any]]: ...
+    def with_feet(self, left: _PoseLike, right: _PoseLike, first_swing: Optional[str] = None) -> "Scene": ...
     @property
     def goal(self) -> Dict[str, Optional[float]]: ...
     @property
@@ -181,6 +184,7 @@ def plan(
     timeout_ms: Optional[float] = None,
     clearance: Optional[float] = None,
     goal_tolerance: Optional[float] = None,
+    heading_tolerance: Optional[float] = None,
     shortcut: Optional[bool] = None,
     merge_pivots: Optional[bool] = None,
 ) -> Plan:

@@ -16,6 +16,8 @@ pub(super) struct Heuristic {
     route: Option<Route>,
     goal: Point2<f64>,
     goal_theta: Option<f64>,
+    /// How far the final heading may miss the goal's, radians.
+    heading_tolerance: f64,
     tolerance: f64,
     /// Amortised body-centre displacement per unit of step cost (`state::amortised_rate`).
     rate: f64,
@@ -59,6 +61,7 @@ impl Heuristic {
             goal: scene.goal.position(),
             goal_theta: scene.goal.theta,
             tolerance: opts.goal_tolerance,
+            heading_tolerance: opts.heading_tolerance,
             rate: rate.0,
             c_root: rate.1,
             greedy: opts.mode == AStarMode::Greedy,
@@ -120,7 +123,9 @@ impl Heuristic {
         let straight = (here - self.goal).norm();
         let d = self.route.as_ref().and_then(|r| r.cost_to_go(&here)).map_or(straight, |c| c.max(straight));
         let by_distance = ((d - self.tolerance) / self.rate - self.last_cost(last) / 2.0).max(0.0);
-        let by_heading = self.goal_theta.map_or(0.0, |t| 2.0 * wrap_angle(t - body.theta).abs() / self.max_turn);
+        let by_heading = self.goal_theta.map_or(0.0, |t| {
+            2.0 * (wrap_angle(t - body.theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
+        });
         by_distance.max(by_heading)
     }
 }

@@ -99,6 +99,8 @@ pub struct AStarOptions {
     pub clearance: f64,
     /// How close the final body centre must be to the goal, metres.
     pub goal_tolerance: f64,
+    /// How far the final heading may differ from a goal heading, radians.
+    pub heading_tolerance: f64,
 }
 
 impl Default for AStarOptions {
@@ -115,6 +117,7 @@ impl Default for AStarOptions {
             timeout_ms: None,
             clearance: 0.03,
             goal_tolerance: 0.02,
+            heading_tolerance: 0.0,
         }
     }
 }
@@ -151,6 +154,7 @@ impl AStarOptions {
         if !(self.goal_tolerance.is_finite() && self.goal_tolerance > 0.0) {
             return Err(PlanError::Config(format!("goal_tolerance must be positive, got {}", self.goal_tolerance)));
         }
+        crate::planner::options::check_heading_tolerance(self.heading_tolerance)?;
         Ok(())
     }
 }

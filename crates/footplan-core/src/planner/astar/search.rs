@@ -67,7 +67,10 @@ struct Search<'a> {
     greedy: bool,
     goal: Point2<f64>,
     goal_theta: Option<f64>,
-    start: Pose2,
+    /// The stance the plan starts from ([`Stance::start_of`]).
+    start_stance: Stance,
+    /// The foot the scene asks to lift first.
+    first_swing: Option<Foot>,
     /// Usable placements per stance foot (index 0 = left stance, 1 = right stance).
     /// Per stance foot: the set's placements and whether each may only be used to step over a
     /// type-1 obstacle (a high step outside the normal area).
@@ -155,7 +158,8 @@ impl<'a> Search<'a> {
             greedy,
             goal: scene.goal.position(),
             goal_theta: scene.goal.theta,
-            start: scene.start,
+            start_stance: Stance::start_of(scene, p.stance_width),
+            first_swing: scene.feet.and_then(|f| f.first_swing),
             moves,
             max_disp,
             max_turn,
@@ -206,7 +210,7 @@ impl<'a> Search<'a> {
     }
 
     fn run(&mut self) {
-        let start = Stance::from_body(&self.start, self.p.stance_width);
+        let start = self.start_stance;
         // Already there: a plan of the two initial feet.
         if self.is_goal_stance(&start) {
             let root = self.nodes.push(Node {
@@ -224,9 +228,12 @@ impl<'a> Search<'a> {
             self.proven = !self.greedy;
             return;
         }
-        // Either foot may swing first: one root per stance foot.
+        // Either foot may swing first (one root per stance foot), unless the scene names it.
         let h = self.heuristic(&start, StepKind::Initial);
         for support in [Foot::Left, Foot::Right] {
+            if self.first_swing.is_some_and(|f| f == support) {
+                continue;
+            }
             let idx = self.nodes.push(Node {
                 stance: start,
                 support,
@@ -361,7 +368,9 @@ impl<'a> Search<'a> {
         (st.body().position() - self.goal).norm() <= self.opts.goal_tolerance
             && (beside.position() - st.right.position()).norm() <= 1e-7
             && wrap_angle(st.left.theta - st.right.theta).abs() <= 1e-9
-            && self.goal_theta.is_none_or(|t| wrap_angle(st.body().theta - t).abs() <= 1e-7)
+            && self
+                .goal_theta
+                .is_none_or(|t| wrap_angle(st.body().theta - t).abs() <= self.opts.heading_tolerance + 1e-7)
     }
 
     /// Checks one step of `foot` from `stance` to `new` (`rel`: `new` in the stance sole's
@@ -474,7 +483,7 @@ impl<'a> Search<'a> {
         if dist > 8.0 * self.max_disp {
             return;
         }
-        let heading = self.goal_theta.unwrap_or(here.theta);
+        let heading = crate::footstep::final_heading(self.goal_theta, here.theta, self.opts.heading_tolerance);
         let target = Stance::from_body(&Pose2::new(self.goal.x, self.goal.y, heading), p.stance_width);
         let a = target.foot(swing);
         let rel_a = here.relative(&a);
@@ -540,8 +549,7 @@ impl<'a> Search<'a> {
         let name = if self.greedy { "greedy" } else { "astar" };
         let mut plan = PlanBuilder::new(name, &self.p);
         if let Some(sol) = self.solution {
-            let start = Stance::from_body(&scene.start, self.p.stance_width);
-            let footsteps = plan.found(&start, self.nodes[sol].g);
+            let footsteps = plan.found(&self.start_stance, self.nodes[sol].g);
             let mut waypoints = vec![[scene.start.x, scene.start.y]];
             for id in self.nodes.path_from_root(sol) {
                 let n = &self.nodes[id];

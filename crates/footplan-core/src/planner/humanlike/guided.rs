@@ -186,7 +186,7 @@ pub(crate) fn plan_guided(
     let mut footsteps: Vec<Footstep> = Vec::new();
     let mut waypoints = vec![[scene.start.x, scene.start.y]];
     let (mut nodes, mut expanded) = (0usize, 0usize);
-    let mut frames = vec![frame(Stance::from_body(&scene.start, p.stance_width), 0, 0, 1, 0)];
+    let mut frames = vec![frame(Stance::start_of(scene, p.stance_width), 0, 0, 1, 0)];
     let mut cost = None;
     for _ in 0..MAX_LEGS {
         let Some(top) = frames.last_mut() else { break };
@@ -250,7 +250,7 @@ pub(crate) fn plan_guided(
     // Legs are planned one by one and joined where one ended: the joined plan must still pass
     // the one legality rule as a whole (a junction's first step is checked against the stance
     // the previous leg left). A plan that does not is no answer; the chain goes on to the A*.
-    if crate::footstep::check_plan(&out, scene, model, opts.goal_tolerance).is_err() {
+    if crate::footstep::check_plan_with(&out, scene, model, opts.goal_tolerance, opts.heading_tolerance).is_err() {
         return Guided::Failed;
     }
     Guided::Found(Box::new(out))

@@ -20,6 +20,7 @@ mod branch;
 mod guided;
 mod segments;
 mod shortcut;
+mod start;
 mod step_over;
 mod steps;
 
@@ -201,6 +202,9 @@ pub(crate) fn plan(
     opts: &PlanOptions,
     started: Instant,
 ) -> Plan {
+    if scene.feet.is_some() {
+        return start::plan_from_feet(scene, world, model, opts, started);
+    }
     let p = *model.params();
     let leg = Leg {
         start: Stance::from_body(&scene.start, p.stance_width),

@@ -221,7 +221,8 @@ impl Search<'_> {
 
     /// At the goal, turns in place to its heading, if it has one.
     pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), SegmentFail> {
-        if let Some(theta) = self.goal_theta {
+        if let Some(goal) = self.goal_theta {
+            let theta = crate::footstep::final_heading(Some(goal), st.body().theta, self.opts.heading_tolerance);
             self.reserve(steps::turn_in_place_steps(st, theta, &self.p) as f64)?;
             steps::turn_in_place(&mut self.scratch, st, theta, &self.p);
             if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
