@@ -2,8 +2,8 @@
 //! plausible walking parameters and plans a 3 m walk around a box; quadrupeds and arms are
 //! refused as not bipeds. The package is found through `EXAMPLE_ROBOT_DATA_DIR` (its
 //! `robots` folder) or in a virtual environment of this checkout; without it the test says
-//! so and passes (the Python suite, which installs it through the `test` extra, runs the
-//! same checks in CI).
+//! so and passes, unless `FOOTPLAN_REQUIRE_EXAMPLE_DATA` is set: `.ci/test` sets it and runs
+//! this file again once the `test` extra has installed the package, so in CI it cannot skip.
 
 use std::path::{Path, PathBuf};
 
@@ -44,6 +44,10 @@ fn data_dir() -> Option<PathBuf> {
             }
         }
     }
+    assert!(
+        std::env::var_os("FOOTPLAN_REQUIRE_EXAMPLE_DATA").is_none(),
+        "FOOTPLAN_REQUIRE_EXAMPLE_DATA is set but example-robot-data was not found"
+    );
     None
 }
 
