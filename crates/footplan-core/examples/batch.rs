@@ -4,7 +4,8 @@
 //!
 //! Usage: `cargo run --release -p footplan-core --example batch -- [--rooms N] [--seed S]
 //! [--astar-nodes N]` (0 skips the A* column; `FOOTPLAN_BATCH_DUMP=DIR` writes the walkable rooms
-//! the human-like planner misses there as scene JSON). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
+//! the human-like planner misses there as scene JSON, and with `FOOTPLAN_BATCH_SLOW_MS=T` also those
+//! it takes longer than T ms over). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
 //! obstacles (half from `random_room`, which keeps 0.3 m between obstacles, half placed
 //! uniformly with bounding circles merely disjoint), 17 % 6 m rooms of 30 obstacles with
 //! random start, goal and headings, and 5 % 15 m rooms of 200 obstacles. The human-like planner
@@ -285,6 +286,16 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
             {
                 let bound = (r.length() / params.max_step_length).ceil().max(1.0);
                 t.bound_ratio.push(f64::from(p.cost) / bound);
+            }
+            let slow = std::env::var("FOOTPLAN_BATCH_SLOW_MS").ok().and_then(|v| v.parse::<f64>().ok());
+            if let (Some(limit), Some(dir)) = (slow, std::env::var_os("FOOTPLAN_BATCH_DUMP"))
+                && ms > limit
+            {
+                let path = std::path::Path::new(&dir).join(format!("slow_{s}.json"));
+                eprintln!("{} seed {s}: {ms:.1} ms ({:?}) -> {}", kind.name, p.stats.method, path.display());
+                if let Err(e) = std::fs::write(&path, scene.to_json()) {
+                    eprintln!("{}: {e}", path.display());
+                }
             }
             if !p.found {
                 eprintln!("{} seed {s}: walkable, human-like {}", kind.name, p.status.name());
