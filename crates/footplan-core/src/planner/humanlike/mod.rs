@@ -205,13 +205,7 @@ pub(crate) fn plan(
     if scene.feet.is_some() {
         return start::plan_from_feet(scene, world, model, opts, started);
     }
-    let p = *model.params();
-    let leg = Leg {
-        start: Stance::from_body(&scene.start, p.stance_width),
-        start_xy: [scene.start.x, scene.start.y],
-        goal: scene.goal.position(),
-        goal_theta: scene.goal.theta,
-    };
+    let leg = Leg::to_goal(scene, Stance::from_body(&scene.start, model.params().stance_width));
     plan_leg(world, model, opts, &leg, started)
 }
 
@@ -226,6 +220,18 @@ pub(crate) struct Leg {
     pub goal: Point2<f64>,
     /// Its heading, if any.
     pub goal_theta: Option<f64>,
+}
+
+impl Leg {
+    /// The first leg of `scene`: from `start` to the scene's goal and its heading.
+    pub(crate) fn to_goal(scene: &Scene, start: Stance) -> Leg {
+        Leg {
+            start,
+            start_xy: [scene.start.x, scene.start.y],
+            goal: scene.goal.position(),
+            goal_theta: scene.goal.theta,
+        }
+    }
 }
 
 /// The chapter's tree from `leg.start` to `leg.goal` in `world`, budget counted from `started`.

@@ -25,12 +25,7 @@ pub(super) fn plan_from_feet(
     let p = *model.params();
     let start = Stance::start_of(scene, p.stance_width);
     let feet = scene.start_feet(p.stance_width);
-    let leg = |stance: Stance| Leg {
-        start: stance,
-        start_xy: [scene.start.x, scene.start.y],
-        goal: scene.goal.position(),
-        goal_theta: scene.goal.theta,
-    };
+    let leg = |stance: Stance| Leg::to_goal(scene, stance);
     let legal = |plan: &Plan| check_plan_with(plan, scene, model, opts.goal_tolerance, opts.heading_tolerance).is_ok();
     let direct = plan_leg(world, model, opts, &leg(start), started);
     if direct.status == PlanStatus::BudgetExhausted && !direct.found {
