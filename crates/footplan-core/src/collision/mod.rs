@@ -1,8 +1,8 @@
 //! Collision detection (section 5.2): the chapter's mesh of segments between a current and a
-//! destination stance, tested against a parry BVH of obstacle edges, plus the footprint
+//! destination stance, ray-cast against the obstacle edges a parry BVH finds, plus the footprint
 //! queries (soles, swing sweeps, arms) every planner and every invariant test shares.
 //!
-//! One index is built per scene: parry BVHs over the obstacle *outlines* ([`index`], tiled so a
+//! One index is built per scene: parry BVHs over the obstacle *outlines* (`index`, tiled so a
 //! time budget can stop the build). Sole and arm rectangles query it directly; the mesh lines
 //! take the edges of the obstacles it yields and ray-cast them with parry's `Segment`. No query
 //! loops over all obstacles.
