@@ -119,3 +119,84 @@ fn leg_count_other_than_two_is_not_a_biped() {
     let e = Robot::from_urdf_str(&three, None).expect_err("refused").to_string();
     assert!(e.starts_with("not a biped: found 3 leg chains ("), "{e}");
 }
+
+const SAIKA_SIDECAR: &str = include_str!("../assets/saika3.footplan.json");
+
+/// The bundled URDF hung, by a fixed joint turned `yaw` about z, under a new massless root
+/// link: the same robot whose root frame no longer has x forward and y to its left.
+fn turned(yaw: f64) -> String {
+    let head = "<robot name=\"saika3\">";
+    assert!(SAIKA_URDF.contains(head));
+    SAIKA_URDF.replace(
+        head,
+        &format!(
+            r#"{head}<link name="world_frame"/><joint name="turn" type="fixed"><parent link="world_frame"/><child link="pelvis"/><origin xyz="0.2 -0.1 0" rpy="0 0 {yaw}"/></joint>"#
+        ),
+    )
+}
+
+/// Every walking parameter of `a` equals `b`'s within `tol`.
+fn assert_same_params(a: &Robot, b: &Robot, tol: f64, what: &str) {
+    let pa = serde_json::to_value(a.walking_params().expect("params")).expect("json");
+    let pb = serde_json::to_value(b.walking_params().expect("params")).expect("json");
+    let (pa, pb) = (pa.as_object().expect("object"), pb.as_object().expect("object"));
+    assert_eq!(pa.len(), pb.len());
+    for (k, va) in pa {
+        let (x, y) = (va.as_f64().expect("number"), pb[k].as_f64().expect("number"));
+        assert!((x - y).abs() <= tol, "{what}: {k} {x} vs {y}");
+    }
+}
+
+#[test]
+fn a_turned_root_frame_gives_the_same_robot_walking_forward() {
+    let original = Robot::saika3().expect("bundled");
+    let bare_original = bare();
+    for yaw in [std::f64::consts::PI, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2] {
+        let urdf = turned(yaw);
+        // With the bundled sidecar (legs named) and without any (legs found from the tree).
+        for (sidecar, reference) in [(Some(SAIKA_SIDECAR), &original), (None, &bare_original)] {
+            let what = format!("yaw {yaw}, sidecar {}", sidecar.is_some());
+            let r = Robot::from_urdf_str(&urdf, sidecar).unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert!((r.heading() - yaw).abs() < 1e-12, "{what}: heading {}", r.heading());
+            assert_eq!(r.foot_link_name(footplan::geometry::Foot::Left), "l_foot", "{what}");
+            assert!(r.has_closed_form_ik(), "{what}: the legs are still the closed-form shape");
+            assert_same_params(&r, reference, 1e-6, &what);
+            assert!((r.postures().enhanced.knee - reference.postures().enhanced.knee).abs() < 1e-12);
+        }
+    }
+    // Unturned, the new root (offset only) changes nothing but round-off.
+    let r = Robot::from_urdf_str(&turned(0.0), Some(SAIKA_SIDECAR)).expect("loads");
+    assert_eq!(r.heading(), 0.0);
+    assert_same_params(&r, &original, 1e-12, "yaw 0");
+}
+
+#[test]
+fn a_sidecar_left_foot_on_the_robots_right_is_refused() {
+    // Turned half a turn, the root's +y is the robot's right; a sidecar naming legs by the root
+    // frame would call r_foot the left one.
+    let swapped =
+        SAIKA_SIDECAR.replace("\"left\"", "\"tmp\"").replace("\"right\"", "\"left\"").replace("\"tmp\"", "\"right\"");
+    match Robot::from_urdf_str(&turned(std::f64::consts::PI), Some(&swapped)) {
+        Err(RobotError::Feet { message }) => {
+            assert!(message.contains("'r_foot' is on the robot's right") && message.contains("root -x"), "{message}");
+        }
+        other => panic!("expected a feet error, got {other:?}"),
+    }
+}
+
+#[test]
+fn knees_and_toes_that_disagree_about_forward_are_refused() {
+    // The soles moved 6 cm behind the ankles: the toes point backward, the knees flex forward.
+    let back = FOOT_BOX.replace("xyz=\"0 ", "xyz=\"-0.06 ");
+    let urdf = with_feet(&back);
+    match Robot::from_urdf_str(&urdf, None) {
+        Err(RobotError::Feet { message }) => {
+            assert!(message.contains("knees flex as if forward were root +x"), "{message}");
+            assert!(message.contains("toes point to root -x"), "{message}");
+        }
+        other => panic!("expected a feet error, got {other:?}"),
+    }
+    // 2 cm ahead, both agree: the root frame stands.
+    let urdf = with_feet(&FOOT_BOX.replace("xyz=\"0 ", "xyz=\"0.02 "));
+    assert_eq!(Robot::from_urdf_str(&urdf, None).expect("loads").heading(), 0.0);
+}

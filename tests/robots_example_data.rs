@@ -83,6 +83,27 @@ fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
     }
 }
 
+/// iCub's root frame has x pointing backward and y to the robot's right: the knees (they flex
+/// to negative angles) and the feet (the toes reach further than the heels) say so, and the
+/// analysis runs in the robot's own frame: l_ankle_2 is its left foot and it can step over a
+/// gap.
+#[test]
+fn icub_faces_its_own_forward() {
+    use footplan::geometry::Foot;
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    let r = Robot::from_urdf_file(dir.join("icub_description/robots/icub_reduced.urdf")).expect("loads");
+    assert!((r.heading() - std::f64::consts::PI).abs() < 1e-12, "heading {}", r.heading());
+    assert_eq!((r.foot_link_name(Foot::Left), r.foot_link_name(Foot::Right)), ("l_ankle_2", "r_ankle_2"));
+    let p = r.walking_params().expect("params");
+    assert!(p.step_over_width > 0.02, "gap {}", p.step_over_width);
+    // Left is the robot's left: the left sole lies at root -y (the root's y points right).
+    let q = vec![0.0; r.joint_names().len()];
+    assert!(r.sole_pose(Foot::Left, &q).expect("sole").y < r.sole_pose(Foot::Right, &q).expect("sole").y);
+}
+
 /// simple_humanoid's feet have no geometry at all: refused with the sidecar hint; with a
 /// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, for a
 /// reason the message names: its ankle pitch bends one way only ([0, 2.618] rad), so no flat-foot

@@ -203,14 +203,15 @@ fn twist_reach(robot: &Robot, support: Foot, sign: f64) -> f64 {
 /// Number of twist samples checked by the extended-step search.
 const EXTENDED_SAMPLES: usize = 16;
 
-/// Largest s such that, for every sampled t in [0, max_twist], the swing foot turned
-/// outward by t and moved s along its new heading, `(s cos t, ∓(w + s sin t), ∓t)`, is usable.
-fn extended_reach(robot: &Robot, support: Foot, max_twist: f64) -> f64 {
+/// Largest s such that, for every sampled t in [0, max_twist · upto / 16], the swing foot
+/// turned outward by t and moved s along its new heading, `(s cos t, ∓(w + s sin t), ∓t)`, is
+/// usable.
+fn extended_reach(robot: &Robot, support: Foot, max_twist: f64, upto: usize) -> f64 {
     let w = robot.stance_width();
     let side = -support.side();
     reach(
         |s| {
-            (0..=EXTENDED_SAMPLES).all(|k| {
+            (0..=upto).all(|k| {
                 let t = max_twist * k as f64 / EXTENDED_SAMPLES as f64;
                 robot.is_usable_step_strict(
                     Posture::Normal,
@@ -231,7 +232,14 @@ pub(crate) fn derive_params(robot: &Robot) -> Result<WalkingParams, RobotError> 
     let max_step_length = both(&|s| straight_reach(robot, Posture::Normal, s, 0.0));
     let lateral_range = both(&|s| lateral_reach(robot, Posture::Normal, s, 0.0));
     let max_twist = both(&|s| twist_reach(robot, s, 1.0).min(twist_reach(robot, s, -1.0)));
-    let extended_step_length = both(&|s| extended_reach(robot, s, max_twist));
+    // At the full twist the foot may not move at all when the joint that bounds the twist is
+    // the one the extension tightens (iCub's hip roll): then the largest sampled fraction of
+    // the twist at which it can still move sets the figure (the planner checks each step).
+    let extended_step_length = (1..=EXTENDED_SAMPLES)
+        .rev()
+        .map(|upto| both(&|s| extended_reach(robot, s, max_twist, upto)))
+        .find(|&e| e > 0.0)
+        .unwrap_or(0.0);
     let enhanced_reach = both(&|s| straight_reach(robot, Posture::Enhanced, s, 0.0));
     let (arm_span, arm_height, widest_arm) = robot.arm_extent()?;
     let h = robot.swing_heights();

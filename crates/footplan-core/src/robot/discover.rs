@@ -30,7 +30,7 @@ fn body_links(model: &KinematicModel, link: usize) -> Vec<usize> {
     out
 }
 
-/// The foot links, left first: the ends of the two lowest chains from the base, grouped by
+/// The two foot links (higher root y first): the ends of the two lowest chains from the base, grouped by
 /// the first movable joint of their path (so a gripper's two fingers are one chain).
 pub(crate) fn find_feet(model: &KinematicModel) -> Result<[usize; 2], RobotError> {
     let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
@@ -81,18 +81,9 @@ pub(crate) fn find_feet(model: &KinematicModel) -> Result<[usize; 2], RobotError
         let names: Vec<&str> = groups.iter().map(|g| model.links()[g.1].name.as_str()).collect();
         return Err(RobotError::NotBiped { count: groups.len(), chains: names.join(", ") });
     }
+    // Ordered by root y; the loader reorders them by the robot's own left (heading.rs).
     let (a, b) = (groups[0].1, groups[1].1);
-    let (ya, yb) = (t0[a].translation.vector.y, t0[b].translation.vector.y);
-    if (ya - yb).abs() < 1e-9 {
-        return Err(RobotError::Feet {
-            message: format!(
-                "cannot tell left from right: candidate feet '{}' and '{}' are at the same y",
-                model.links()[a].name,
-                model.links()[b].name
-            ),
-        });
-    }
-    Ok(if ya > yb { [a, b] } else { [b, a] })
+    Ok(if t0[a].translation.vector.y >= t0[b].translation.vector.y { [a, b] } else { [b, a] })
 }
 
 /// The sole of a foot found from its geometry at q = 0: centre in the **foot link** frame (on

@@ -5,19 +5,22 @@
 use nalgebra::{Isometry3, Matrix6, Translation3, UnitQuaternion, Vector3, Vector6};
 
 use super::error::RobotError;
+use super::heading::Heading;
 use super::model::{JointKind, KinematicModel};
 use crate::geometry::Foot;
 
 /// Residual (m, rad) below which an IK solution is accepted.
 pub(crate) const IK_TOL: f64 = 1e-9;
 
-/// Geometry of an analytic leg, measured at q = 0 in the root frame.
+/// Geometry of an analytic leg, measured at q = 0 in the walking frame (the root frame turned
+/// to face the robot's forward, `heading.rs`).
 #[derive(Debug, Clone)]
 pub(crate) struct Analytic {
+    walk: Heading,
     hip: Vector3<f64>,
     l1: f64,
     l2: f64,
-    /// +1/−1 per joint: the sign of its axis along the expected root axis.
+    /// +1/−1 per joint: the sign of its axis along the expected walking-frame axis.
     signs: [f64; 6],
 }
 
@@ -60,6 +63,7 @@ impl Leg {
         foot: Foot,
         foot_link: usize,
         joint_names: Option<&[String]>,
+        walk: Heading,
     ) -> Result<Self, RobotError> {
         let fname = foot.name();
         let chain = model.chain_to(foot_link);
@@ -111,26 +115,27 @@ impl Leg {
         if !(l1 > 1e-6 && l2 > 1e-6) {
             return Err(RobotError::Leg { foot: fname, message: "thigh or shank has zero length".into() });
         }
-        let analytic = Self::analytic_geometry(model, &t0, &joint_idx, foot_link);
+        let analytic = Self::analytic_geometry(model, &t0, &joint_idx, foot_link, walk);
         Ok(Self { foot, foot_link, chain, q_idx, joint_idx, ankle_to_foot, analytic, straight_length, l1, l2 })
     }
 
-    /// Recognizes the closed-form leg: all joint frames root-aligned at q = 0, axes along
-    /// z, x, y, y, y, x (either sign), the hip axes through one point, the knee straight
-    /// below it, the ankle axes through one point straight below the knee.
+    /// Recognizes the closed-form leg: all joint frames aligned with the walking frame at
+    /// q = 0, axes along z, x, y, y, y, x (either sign), the hip axes through one point, the
+    /// knee straight below it, the ankle axes through one point straight below the knee.
     fn analytic_geometry(
         model: &KinematicModel,
         t0: &[Isometry3<f64>],
         joint_idx: &[usize; 6],
         foot_link: usize,
+        walk: Heading,
     ) -> Option<Analytic> {
         const E: f64 = 1e-9;
+        let to_walk = walk.inverse().rotation();
         let expected = [Vector3::z(), Vector3::x(), Vector3::y(), Vector3::y(), Vector3::y(), Vector3::x()];
         let mut signs = [1.0; 6];
         for (k, &j) in joint_idx.iter().enumerate() {
             let ji = &model.joints()[j];
-            let f = t0[ji.child];
-            if f.rotation.angle() > E {
+            if (to_walk * t0[ji.child].rotation).angle() > E {
                 return None;
             }
             let d = ji.axis.dot(&expected[k]);
@@ -139,10 +144,10 @@ impl Leg {
             }
             signs[k] = d.signum();
         }
-        if t0[foot_link].rotation.angle() > E {
+        if (to_walk * t0[foot_link].rotation).angle() > E {
             return None;
         }
-        let p = |k: usize| t0[model.joints()[joint_idx[k]].child].translation.vector;
+        let p = |k: usize| walk.to_walk(t0[model.joints()[joint_idx[k]].child].translation.vector);
         let (hip, roll, pitch, knee, ap, ar) = (p(0), p(1), p(2), p(3), p(4), p(5));
         let flat = |a: Vector3<f64>, b: Vector3<f64>| (a.x - b.x).abs() < E && (a.y - b.y).abs() < E;
         if (roll - hip).norm() > E
@@ -158,7 +163,7 @@ impl Leg {
         if l1 <= 0.0 || l2 <= 0.0 {
             return None;
         }
-        Some(Analytic { hip, l1, l2, signs })
+        Some(Analytic { walk, hip, l1, l2, signs })
     }
 
     pub(crate) fn is_analytic(&self) -> bool {
@@ -206,7 +211,8 @@ impl Leg {
     }
 
     pub(crate) fn closed_form(&self, a: &Analytic, target: &Isometry3<f64>) -> Option<[f64; 6]> {
-        let ankle = target * self.ankle_to_foot.inverse();
+        // In the walking frame, where the leg's axes are z, x, y, y, y, x.
+        let ankle = a.walk.inverse().rotation() * (target * self.ankle_to_foot.inverse());
         // The foot must be flat: its rotation a pure yaw, which the hip yaw alone supplies.
         let (roll, pitch, yaw) = ankle.rotation.euler_angles();
         if roll.abs() > 1e-12 || pitch.abs() > 1e-12 {

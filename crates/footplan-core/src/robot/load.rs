@@ -3,8 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use nalgebra::{Isometry3, Translation3};
+use nalgebra::{Isometry3, Point3, Translation3};
 
+use super::heading::{self, SoleHint};
 use super::legs::Leg;
 use super::{
     KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, area, bounds, discover,
@@ -98,7 +99,58 @@ impl Robot {
 
     fn build(model: KinematicModel, sidecar: Option<Sidecar>, src: MeshSource) -> Result<Robot, RobotError> {
         let sidecar = sidecar.unwrap_or_default();
-        let feet = feet_from_sidecar(&model, &sidecar)?.map_or_else(|| discover::find_feet(&model), Ok)?;
+        let named = feet_from_sidecar(&model, &sidecar)?;
+        let mut feet = named.map_or_else(|| discover::find_feet(&model), Ok)?;
+        let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
+        // Soles in each foot link's frame: from the sidecar (given for the left foot, y
+        // mirrored for the right), else from the lowest face of the foot's geometry (length
+        // along root x, width along root y), read once per foot.
+        let mut geometric = [None, None];
+        for (k, &fl) in feet.iter().enumerate() {
+            if sidecar.sole.is_none() {
+                geometric[k] = Some(discover::find_sole(&model, fl, &src)?);
+            }
+        }
+        let sole_of = |found: Option<discover::FoundSole>, left: bool| match (sidecar.sole, found) {
+            (Some(s), _) => {
+                let y = if left { s.offset[1] } else { -s.offset[1] };
+                (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
+            }
+            (None, Some(found)) => (found.centre.coords, found.length, found.width),
+            (None, None) => (nalgebra::Vector3::zeros(), 0.0, 0.0),
+        };
+        // Which way the robot faces, from its knees and feet; left is then its +y.
+        let hints = [0, 1].map(|k| {
+            let (c, along_x, along_y) = sole_of(geometric[k], k == 0);
+            SoleHint { centre: t0[feet[k]] * Point3::from(c), along_x, along_y }
+        });
+        let walk = heading::find_heading(&model, feet, hints)?;
+        let side_y = |f: usize| walk.to_walk(t0[f].translation.vector).y;
+        let (ya, yb) = (side_y(feet[0]), side_y(feet[1]));
+        if (ya - yb).abs() < 1e-9 {
+            return Err(RobotError::Feet {
+                message: format!(
+                    "cannot tell left from right: feet '{}' and '{}' are side by side along the robot's forward ({})",
+                    model.links()[feet[0]].name,
+                    model.links()[feet[1]].name,
+                    walk.describe()
+                ),
+            });
+        }
+        let swapped = ya < yb;
+        if swapped && named.is_some() {
+            return Err(RobotError::Feet {
+                message: format!(
+                    "the sidecar's left foot '{}' is on the robot's right (forward is {}, from its knees and feet)",
+                    model.links()[feet[0]].name,
+                    walk.describe()
+                ),
+            });
+        }
+        if swapped {
+            feet.swap(0, 1);
+            geometric.swap(0, 1);
+        }
         let names = |f: Foot| {
             sidecar.legs.as_ref().map(|l| match f {
                 Foot::Left => l.left.joints.clone(),
@@ -106,36 +158,26 @@ impl Robot {
             })
         };
         let (ln, rn) = (names(Foot::Left), names(Foot::Right));
-        let left = Leg::new(&model, Foot::Left, feet[0], ln.as_deref())?;
-        let right = Leg::new(&model, Foot::Right, feet[1], rn.as_deref())?;
+        let left = Leg::new(&model, Foot::Left, feet[0], ln.as_deref(), walk)?;
+        let right = Leg::new(&model, Foot::Right, feet[1], rn.as_deref(), walk)?;
         if left.q_idx.iter().any(|i| right.q_idx.contains(i)) {
             return Err(RobotError::Feet { message: "the two legs share joints".into() });
         }
-        let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
-        // Sole frames: from the sidecar, else from the lowest face of the foot's geometry.
+        // Sole frames: at the sole centre, aligned with the walking frame at q = 0.
         let mut soles = [Isometry3::identity(); 2];
         let mut dims = [(0.0, 0.0); 2];
         for (k, &fl) in feet.iter().enumerate() {
-            let r0 = t0[fl].rotation;
-            let (centre, l, w) = match sidecar.sole {
-                Some(s) => {
-                    let y = if k == 1 { -s.offset[1] } else { s.offset[1] };
-                    (nalgebra::Vector3::new(s.offset[0], y, s.offset[2]), s.length, s.width)
-                }
-                None => {
-                    let found = discover::find_sole(&model, fl, &src)?;
-                    (found.centre.coords, found.length, found.width)
-                }
-            };
-            soles[k] = Isometry3::from_parts(Translation3::from(centre), r0.inverse());
-            dims[k] = (l, w);
+            let (centre, l, w) = sole_of(geometric[k], k == 0);
+            soles[k] = Isometry3::from_parts(Translation3::from(centre), t0[fl].rotation.inverse() * walk.rotation());
+            // A geometric sole's length is along root x: along root y when the robot faces y.
+            dims[k] = if sidecar.sole.is_none() && walk.swaps_axes() { (w, l) } else { (l, w) };
         }
         let names = [model.links()[feet[0]].name.as_str(), model.links()[feet[1]].name.as_str()];
         let (foot_length, foot_width) = bounds::common_sole(dims, names)?;
         let sole0 = [t0[feet[0]] * soles[0], t0[feet[1]] * soles[1]];
         let stance_width = match sidecar.stance_width {
             Some(w) => w,
-            None => (sole0[0].translation.vector.y - sole0[1].translation.vector.y).abs(),
+            None => walk.to_walk(sole0[0].translation.vector - sole0[1].translation.vector).y.abs(),
         };
         if stance_width <= foot_width {
             return Err(RobotError::Feet {
@@ -160,6 +202,7 @@ impl Robot {
         let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
         let mut robot = Robot {
             model,
+            walk,
             legs: [left, right],
             soles,
             foot_length,

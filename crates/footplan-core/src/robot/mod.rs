@@ -6,8 +6,9 @@
 //! Frames. Kinematic queries ([`Robot::forward_kinematics`], [`Robot::center_of_mass`],
 //! [`Robot::zmp`]) use the URDF root (pelvis) frame. Stepping queries use the **support sole
 //! frame**: origin at the support sole centre on the floor, x along the support foot, y to its
-//! left, z up. In every posture the pelvis is upright and aligned with the support foot, so the
-//! root x-y plane is parallel to the floor.
+//! left, z up. In every posture the pelvis is upright and faces along the support foot: its
+//! forward (found from the knees and feet, [`Robot::heading`]) along the foot's x, so the root
+//! x-y plane is parallel to the floor.
 //!
 //! ```
 //! use footplan_core::{geometry::{Foot, Pose2}, robot::{Posture, Robot}};
@@ -23,6 +24,7 @@ mod area;
 mod bounds;
 mod discover;
 mod error;
+mod heading;
 mod input;
 mod legs;
 mod load;
@@ -32,7 +34,7 @@ mod shapes;
 mod sidecar;
 mod stability;
 
-use nalgebra::{Isometry3, Point2, Point3};
+use nalgebra::{Isometry3, Point2, Point3, Translation3};
 
 pub use area::{SteppingArea, SteppingAreaOptions};
 pub use error::RobotError;
@@ -47,6 +49,7 @@ pub use sidecar::{LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpe
 pub use stability::{convex_hull, is_statically_stable, support_polygon};
 
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};
+use heading::Heading;
 use legs::{Ik, Leg, iso};
 
 /// Tolerance for "on the boundary counts as usable" (m, rad).
@@ -131,8 +134,10 @@ struct Stance {
 #[derive(Debug, Clone)]
 pub struct Robot {
     model: KinematicModel,
+    /// The walking frame (x = the robot's forward) relative to the root frame.
+    walk: Heading,
     legs: [Leg; 2],
-    /// Sole centre frame in each foot link's frame (root-aligned at q = 0).
+    /// Sole centre frame in each foot link's frame (walking-frame aligned at q = 0).
     soles: [Isometry3<f64>; 2],
     foot_length: f64,
     foot_width: f64,
@@ -174,14 +179,16 @@ impl Robot {
         z0 - leg.straight_length + d
     }
 
-    /// Finds the pelvis position (upright, yaw 0, posture height) that puts the ZMP at the
+    /// Finds the pelvis position (upright, facing +x, posture height) that puts the ZMP at the
     /// origin of the frame the feet are given in, with the feet at the given sole poses.
     fn balance(&self, posture: Posture, feet: &[(Foot, Pose2)]) -> Result<Stance, RobotError> {
         let z = self.pelvis_height(posture);
         let t0 = self.model.fk_unchecked(&vec![0.0; self.model.dof()]);
         // Start with the pelvis where it stands above the first foot at q = 0.
-        let s0 =
-            (t0[self.legs[foot_index(feet[0].0)].foot_link] * self.soles[foot_index(feet[0].0)]).translation.vector;
+        let s0 = self.walk.to_walk(
+            (t0[self.legs[foot_index(feet[0].0)].foot_link] * self.soles[foot_index(feet[0].0)]).translation.vector,
+        );
+        let facing = self.walk.inverse().rotation();
         let (mut x, mut y) = (feet[0].1.x - s0.x, feet[0].1.y - s0.y);
         let mut q = vec![0.0; self.model.dof()];
         for leg in &self.legs {
@@ -191,7 +198,7 @@ impl Robot {
             q[leg.q_idx[3]] = bend.clamp(j.lower, j.upper);
         }
         for _ in 0..200 {
-            let pelvis = iso(x, y, z, 0.0);
+            let pelvis = Isometry3::from_parts(Translation3::new(x, y, z), facing);
             for &(f, sole) in feet {
                 let leg = &self.legs[foot_index(f)];
                 let target = self.foot_target(&pelvis, f, &sole);
@@ -230,6 +237,18 @@ impl Robot {
     /// ```
     pub fn name(&self) -> &str {
         self.model.name()
+    }
+
+    /// The robot's forward direction as a yaw in the URDF root frame (rad): 0 when the root's
+    /// x is forward (REP-103), π for a root whose x points backward (iCub). Found from the
+    /// legs (the side the knees flex to, the side the toes point to); the stepping analysis,
+    /// the sole dimensions and which foot is the left one all use this frame.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::Robot::saika3().unwrap().heading(), 0.0);
+    /// ```
+    pub fn heading(&self) -> f64 {
+        self.walk.yaw()
     }
 
     /// The underlying kinematic tree.
