@@ -104,10 +104,12 @@ fn icub_faces_its_own_forward() {
     assert!(r.sole_pose(Foot::Left, &q).expect("sole").y < r.sole_pose(Foot::Right, &q).expect("sole").y);
 }
 
-/// simple_humanoid's feet have no geometry at all: refused with the sidecar hint; with a
-/// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, for a
-/// reason the message names: its ankle pitch bends one way only ([0, 2.618] rad), so no flat-foot
-/// posture balances.
+/// simple_humanoid's feet have no geometry at all: refused with the sidecar hint. With a
+/// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, for the
+/// robot's own reason: every pitch axis is +y and its right knee and right ankle pitch both
+/// range over [0, 2.618] rad, so over a flat foot a bent right knee leaves the shank leaning
+/// with the knee behind the ankle and the hip behind both; with the weight over the foot the
+/// ankle pitch would have to go negative (-0.185 rad at the default 0.6 rad bend).
 #[test]
 fn simple_humanoid_is_refused_with_the_reason() {
     let Some(dir) = data_dir() else {
@@ -122,9 +124,29 @@ fn simple_humanoid_is_refused_with_the_reason() {
     let side = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/robots/simple_humanoid.footplan.json");
     let opts = footplan::robot::LoadOptions { sidecar: Some(side), ..Default::default() };
     match Robot::from_urdf_file_with(&urdf, &opts) {
-        Err(RobotError::Analysis(m)) => assert!(m.contains("cannot balance") && m.contains("ANKLE_P"), "{m}"),
+        Err(RobotError::Analysis(m)) => {
+            // Judged where the weight ends up (not where the search starts), with the value.
+            assert!(m.contains("cannot balance the normal posture (knee 0.60 rad)"), "{m}");
+            assert!(m.contains("joint 'RLEG_ANKLE_P' would need -0.18"), "{m}");
+            assert!(m.contains("outside [0.0000, 2.6180]"), "{m}");
+            assert!(m.contains("no shallower bend balances either"), "{m}");
+        }
         other => panic!("expected an analysis error, got {other:?}"),
     }
+}
+
+/// Romeo's ankle pitch limit is met only while the posture search starts from the pelvis above
+/// the foot; where the weight ends up the ankles are within range, so the default bends hold.
+#[test]
+fn romeo_keeps_the_default_postures() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    let r = Robot::from_urdf_file(dir.join("romeo_description/urdf/romeo.urdf")).expect("loads");
+    let k = r.postures();
+    assert_eq!((k.normal.knee, k.enhanced.knee), (0.6, 1.2));
+    assert!(r.walking_params().expect("params").step_over_width > 0.05);
 }
 
 #[test]

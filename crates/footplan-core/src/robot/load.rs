@@ -15,6 +15,9 @@ use crate::geometry::{Foot, Pose2};
 
 const SAIKA3_URDF: &str = include_str!("../../assets/saika3.urdf");
 const SAIKA3_SIDECAR: &str = include_str!("../../assets/saika3.footplan.json");
+/// Posture search without a sidecar: enhanced knee bends tried, from the default down.
+const BENDS: u8 = 23;
+const BEND_STEP: f64 = 0.05;
 
 impl Robot {
     /// Loads a URDF file and, if present, the sidecar `<stem>.footplan.json` beside it.
@@ -227,13 +230,20 @@ impl Robot {
                 let first = robot.balance_postures();
                 if let Err(e) = first {
                     let d = PosturesSpec::default();
-                    let found = (0..23).map(|k| d.enhanced.knee - 0.05 * f64::from(k)).find(|&ke| {
+                    let found = (0..BENDS).map(|k| d.enhanced.knee - BEND_STEP * f64::from(k)).find(|&ke| {
                         robot.postures.enhanced.knee = ke;
                         robot.postures.normal.knee = d.normal.knee.min(ke / 2.0);
                         robot.balance_postures().is_ok()
                     });
                     if found.is_none() {
-                        return Err(e);
+                        return Err(match e {
+                            RobotError::Analysis(m) => RobotError::Analysis(format!(
+                                "{m}; no shallower bend balances either (enhanced knee {:.2} down to {:.2} rad, normal half of it)",
+                                d.enhanced.knee,
+                                d.enhanced.knee - BEND_STEP * f64::from(BENDS - 1)
+                            )),
+                            other => other,
+                        });
                     }
                 }
             }

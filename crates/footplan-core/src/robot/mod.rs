@@ -199,16 +199,18 @@ impl Robot {
         }
         for _ in 0..200 {
             let pelvis = Isometry3::from_parts(Translation3::new(x, y, z), facing);
+            // A joint limit only counts where the weight ends up: on the way there the pelvis
+            // passes positions (above the foot, say) the robot never stands in.
+            let mut limited = None;
             for &(f, sole) in feet {
                 let leg = &self.legs[foot_index(f)];
                 let target = self.foot_target(&pelvis, f, &sole);
                 let seed = leg.q_idx.map(|i| q[i]);
                 match leg.solve(&self.model, &q, &target, &seed) {
                     Ik::Ok(v) => leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a),
-                    Ik::Limited(_, j) => {
-                        return Err(RobotError::Unreachable {
-                            reason: format!("joint '{}' out of limits", self.model.joints()[j].name),
-                        });
+                    Ik::Limited(v, j) => {
+                        leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
+                        limited = limited.or(Some(j));
                     }
                     Ik::None => {
                         return Err(RobotError::Unreachable { reason: format!("{} foot out of reach", f.name()) });
@@ -217,6 +219,16 @@ impl Robot {
             }
             let c = pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
             if c.x.abs() < 1e-13 && c.y.abs() < 1e-13 {
+                if let Some(j) = limited {
+                    let joint = &self.model.joints()[j];
+                    let v = joint.q_index.map_or(f64::NAN, |i| q[i]);
+                    return Err(RobotError::Unreachable {
+                        reason: format!(
+                            "joint '{}' would need {v:.4} rad, outside [{:.4}, {:.4}]",
+                            joint.name, joint.lower, joint.upper
+                        ),
+                    });
+                }
                 return Ok(Stance { pelvis, q });
             }
             x -= c.x;
