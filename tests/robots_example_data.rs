@@ -125,28 +125,14 @@ fn simple_humanoid_is_refused_with_the_reason() {
     let opts = footplan::robot::LoadOptions { sidecar: Some(side), ..Default::default() };
     match Robot::from_urdf_file_with(&urdf, &opts) {
         Err(RobotError::Analysis(m)) => {
-            // Judged where the weight ends up (not where the search starts), with the value.
+            // Said where the weight ends up (not where the search starts), with the value.
             assert!(m.contains("cannot balance the normal posture (knee 0.60 rad)"), "{m}");
-            assert!(m.contains("joint 'RLEG_ANKLE_P' would need -0.18"), "{m}");
+            assert!(m.contains("with the weight shifted, joint 'RLEG_ANKLE_P' would need -0.18"), "{m}");
             assert!(m.contains("outside [0.0000, 2.6180]"), "{m}");
             assert!(m.contains("no shallower bend balances either"), "{m}");
         }
         other => panic!("expected an analysis error, got {other:?}"),
     }
-}
-
-/// Romeo's ankle pitch limit is met only while the posture search starts from the pelvis above
-/// the foot; where the weight ends up the ankles are within range, so the default bends hold.
-#[test]
-fn romeo_keeps_the_default_postures() {
-    let Some(dir) = data_dir() else {
-        eprintln!("skipped: example-robot-data not found");
-        return;
-    };
-    let r = Robot::from_urdf_file(dir.join("romeo_description/urdf/romeo.urdf")).expect("loads");
-    let k = r.postures();
-    assert_eq!((k.normal.knee, k.enhanced.knee), (0.6, 1.2));
-    assert!(r.walking_params().expect("params").step_over_width > 0.05);
 }
 
 #[test]

@@ -197,10 +197,12 @@ impl Robot {
             let bend: f64 = if j.upper >= -j.lower { 0.3 } else { -0.3 };
             q[leg.q_idx[3]] = bend.clamp(j.lower, j.upper);
         }
+        // The first joint found out of its limits on the way (pelvis x, y, the joint): it refuses
+        // the posture (a robot that would pass through it cannot shift its weight as modelled),
+        // but the iteration goes on so the refusal can say where the weight would end up.
+        let mut first_limited: Option<(f64, f64, usize)> = None;
         for _ in 0..200 {
             let pelvis = Isometry3::from_parts(Translation3::new(x, y, z), facing);
-            // A joint limit only counts where the weight ends up: on the way there the pelvis
-            // passes positions (above the foot, say) the robot never stands in.
             let mut limited = None;
             for &(f, sole) in feet {
                 let leg = &self.legs[foot_index(f)];
@@ -211,6 +213,7 @@ impl Robot {
                     Ik::Limited(v, j) => {
                         leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
                         limited = limited.or(Some(j));
+                        first_limited = first_limited.or(Some((x, y, j)));
                     }
                     Ik::None => {
                         return Err(RobotError::Unreachable { reason: format!("{} foot out of reach", f.name()) });
@@ -219,17 +222,25 @@ impl Robot {
             }
             let c = pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
             if c.x.abs() < 1e-13 && c.y.abs() < 1e-13 {
-                if let Some(j) = limited {
-                    let joint = &self.model.joints()[j];
-                    let v = joint.q_index.map_or(f64::NAN, |i| q[i]);
-                    return Err(RobotError::Unreachable {
+                return match (limited, first_limited) {
+                    (None, None) => Ok(Stance { pelvis, q }),
+                    (Some(j), _) => {
+                        let joint = &self.model.joints()[j];
+                        let v = joint.q_index.map_or(f64::NAN, |i| q[i]);
+                        Err(RobotError::Unreachable {
+                            reason: format!(
+                                "with the weight shifted, joint '{}' would need {v:.4} rad, outside [{:.4}, {:.4}]",
+                                joint.name, joint.lower, joint.upper
+                            ),
+                        })
+                    }
+                    (None, Some((px, py, j))) => Err(RobotError::Unreachable {
                         reason: format!(
-                            "joint '{}' would need {v:.4} rad, outside [{:.4}, {:.4}]",
-                            joint.name, joint.lower, joint.upper
+                            "joint '{}' leaves its limits while the weight shifts (pelvis at ({px:.4}, {py:.4}) m)",
+                            self.model.joints()[j].name
                         ),
-                    });
-                }
-                return Ok(Stance { pelvis, q });
+                    }),
+                };
             }
             x -= c.x;
             y -= c.y;
