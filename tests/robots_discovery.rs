@@ -200,3 +200,31 @@ fn knees_and_toes_that_disagree_about_forward_are_refused() {
     let urdf = with_feet(&FOOT_BOX.replace("xyz=\"0 ", "xyz=\"0.02 "));
     assert_eq!(Robot::from_urdf_str(&urdf, None).expect("loads").heading(), 0.0);
 }
+
+#[test]
+fn a_turned_root_frame_walks_with_the_same_leg_angles() {
+    use footplan::geometry::Pose2;
+    use footplan::planner::{PlanOptions, plan};
+    use footplan::scene::{Goal, Scene};
+    use footplan::walking::{WalkOptions, WalkPattern, WholeBody};
+    let scene =
+        Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal { x: 1.0, y: 0.3, theta: Some(0.5) }, vec![]).expect("scene");
+    let angles = |r: &Robot| {
+        let p = plan(&scene, r, &PlanOptions::default()).expect("plans");
+        assert!(p.found);
+        let w = WalkPattern::generate(&p, &scene, &WalkOptions::for_robot(r).expect("options")).expect("pattern");
+        let m = WholeBody::new(r).expect("legs").solve(&w).expect("reachable");
+        (m.q, m.pelvis)
+    };
+    let (q0, pelvis0) = angles(&Robot::saika3().expect("bundled"));
+    let turned = Robot::from_urdf_str(&turned(std::f64::consts::PI), Some(SAIKA_SIDECAR)).expect("loads");
+    let (q1, pelvis1) = angles(&turned);
+    assert_eq!(q0.len(), q1.len());
+    let worst = q0.iter().zip(&q1).flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs())).fold(0.0, f64::max);
+    assert!(worst < 1e-6, "leg angles differ by {worst}");
+    // The root (the new frame) faces backward: its yaw is the pelvis's plus pi.
+    for (a, b) in pelvis0.iter().zip(&pelvis1) {
+        let d = (b[3] - a[3] - std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI);
+        assert!(d.min(2.0 * std::f64::consts::PI - d) < 1e-6, "yaw {} vs {}", a[3], b[3]);
+    }
+}

@@ -1,6 +1,7 @@
-//! Whole-body leg angles per sample: the pelvis upright, its yaw the mean of the soles', its
-//! position chosen so the whole-body CoM (from the URDF masses) is the pattern's CoM, and each
-//! leg's six joints from damped least squares on the exact pose error (analytic Jacobian).
+//! Whole-body leg angles per sample: the pelvis upright, its yaw the mean of the soles' (less the
+//! robot's heading, so its forward runs along them), its position chosen so the whole-body CoM
+//! (from the URDF masses) is the pattern's CoM, and each leg's six joints from damped least
+//! squares on the exact pose error (analytic Jacobian).
 //!
 //! Only the robot's public kinematics are used (its leg IK solves a floor-level swing foot for
 //! a fixed posture pelvis, not an arbitrary pelvis and a lifted sole): the leg chains are found
@@ -191,7 +192,9 @@ impl<'a> WholeBody<'a> {
         let mut c_rel = self.robot.center_of_mass(&q)?.coords;
         for k in 0..n {
             let soles = [walk.left[k], walk.right[k]];
-            let yaw = (soles[0][3].sin() + soles[1][3].sin()).atan2(soles[0][3].cos() + soles[1][3].cos());
+            // The root faces the robot's forward (`Robot::heading`: π for iCub), the soles along it.
+            let yaw = (soles[0][3].sin() + soles[1][3].sin()).atan2(soles[0][3].cos() + soles[1][3].cos())
+                - self.robot.heading();
             let rot = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
             let com = Vector3::from(walk.com[k]);
             let mut p = com - rot * c_rel;
