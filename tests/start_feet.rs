@@ -190,9 +190,12 @@ fn a_heading_tolerance_saves_the_last_turn_and_is_checked() {
     use footplan::planner::check_plan_with;
     let s = Scene::new(None, Pose2::default(), Goal::new(2.0, 0.0, Some(1.2)), vec![]).expect("scene");
     for planner in [PlannerKind::HumanLike, PlannerKind::AStar] {
-        let strict = plan(&s, robot(), &PlanOptions { planner, ..Default::default() }).expect("plans");
+        // The A* on a node budget (deterministic): its anytime plans, not its proof of the optimum.
+        let max_nodes = Some(if planner == PlannerKind::AStar { 250_000 } else { 5_000_000 });
+        let strict = plan(&s, robot(), &PlanOptions { planner, max_nodes, ..Default::default() }).expect("plans");
         let loose =
-            plan(&s, robot(), &PlanOptions { planner, heading_tolerance: 0.5, ..Default::default() }).expect("plans");
+            plan(&s, robot(), &PlanOptions { planner, max_nodes, heading_tolerance: 0.5, ..Default::default() })
+                .expect("plans");
         assert!(strict.found && loose.found, "{planner:?}");
         assert!(loose.cost < strict.cost, "{planner:?}: {} not below {}", loose.cost, strict.cost);
         check_plan_with(&loose, &s, robot_model(), 0.02, 0.5).expect("within the tolerance");
