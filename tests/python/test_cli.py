@@ -408,3 +408,21 @@ def test_astar_memory_grows_by_its_documented_bytes_per_state(tmp_path):
         assert rc == 1  # budget exhausted: no plan
     per_state = (peaks[600_000] - peaks[50_000]) * 1024 / 550_000
     assert 20 < per_state < 200, (per_state, peaks)
+
+
+def test_chapter_flag_is_the_chapters_own_tree(tmp_path):
+    # --chapter = --no-shortcut --no-merge-pivots --no-widen --no-fallback, an explicit flag wins.
+    room = SCENES / "room20.json"
+    chapter = json.loads(run("plan", room, "--chapter", "--search", "exhaustive", "--json").stdout)
+    want = footplan.plan(footplan.Scene.load(room), search="exhaustive", shortcut=False, merge_pivots=False,
+                         widen=False, fallback=False)
+    assert [f["x"] for f in chapter["footsteps"]] == [f.x for f in want.footsteps]
+    assert chapter["stats"]["nodes"] == want.stats["nodes"]
+    assert chapter["stats"]["method"] == "tree"
+    # A walled-in goal: the chain proves it enclosed; without the fallback the tree just finds none.
+    boxed = tmp_path / "boxed.json"
+    boxed.write_text(boxed_in_scene().to_json())
+    enclosed = json.loads(run("plan", boxed, "--json").stdout)
+    bare = json.loads(run("plan", boxed, "--no-fallback", "--json").stdout)
+    assert enclosed["status"] == "enclosed" and "reason" in enclosed
+    assert bare["status"] == "no_path" and "reason" not in bare

@@ -210,7 +210,7 @@ def test_option_errors_name_the_rule(simple_scene, kwargs, fragment):
 def test_defaults_are_the_cores(simple_scene):
     d = footplan.PLAN_DEFAULTS
     assert list(d) == ["planner", "search", "mesh_lines", "max_nodes", "timeout_ms", "clearance",
-                       "goal_tolerance", "heading_tolerance", "shortcut", "merge_pivots"]
+                       "goal_tolerance", "heading_tolerance", "shortcut", "merge_pivots", "widen", "fallback"]
     assert d["planner"] in footplan.CHOICES["planner"] and d["search"] in footplan.CHOICES["search"]
     # Every default, given explicitly, plans exactly as leaving it out (None: no limit).
     given = {k: v for k, v in d.items() if v is not None}

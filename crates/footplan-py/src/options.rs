@@ -63,6 +63,8 @@ pub(crate) const PLAN_OPTION_NAMES: &[&str] = &[
     "heading_tolerance",
     "shortcut",
     "merge_pivots",
+    "widen",
+    "fallback",
 ];
 
 fn count(v: &Bound<'_, PyAny>, name: &str) -> PyResult<usize> {
@@ -98,6 +100,8 @@ fn apply(opts: &mut PlanOptions, name: &str, v: &Bound<'_, PyAny>) -> PyResult<(
         "heading_tolerance" => opts.heading_tolerance = number(v, name)?,
         "shortcut" => opts.shortcut = flag(v, name)?,
         "merge_pivots" => opts.merge_pivots = flag(v, name)?,
+        "widen" => opts.widen = flag(v, name)?,
+        "fallback" => opts.fallback = flag(v, name)?,
         other => {
             return Err(PlanError::new_err(format!(
                 "unknown plan option '{other}' (expected one of {})",
@@ -137,6 +141,8 @@ pub(crate) fn plan_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("heading_tolerance", o.heading_tolerance)?;
     d.set_item("shortcut", o.shortcut)?;
     d.set_item("merge_pivots", o.merge_pivots)?;
+    d.set_item("widen", o.widen)?;
+    d.set_item("fallback", o.fallback)?;
     Ok(d)
 }
 

@@ -254,7 +254,7 @@ fn invalid(message: &str) -> PyErr {
     signature = (scene, robot = None, **options),
     text_signature = "(scene, robot=None, *, planner=None, search=None, mesh_lines=None, max_nodes=None, \
                       timeout_ms=None, clearance=None, goal_tolerance=None, heading_tolerance=None, shortcut=None, \
-                      merge_pivots=None)"
+                      merge_pivots=None, widen=None, fallback=None)"
 )]
 pub(crate) fn plan(
     py: Python<'_>,

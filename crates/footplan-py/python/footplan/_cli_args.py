@@ -103,6 +103,16 @@ def _plan_options(p: argparse.ArgumentParser) -> None:
                    help=f"keep only the cheapest alternative reaching the same pivot anywhere in the "
                         f"tree; off: only within one intermediate path, as in the chapter "
                         f"(default: {'on' if D['merge_pivots'] else 'off'})")
+    g.add_argument("--widen", action=argparse.BooleanOptionalAction, default=None,
+                   help=f"when the first tree holds no way, search again with pivots reached exactly, "
+                        f"then with roomy berths (default: {'on' if D['widen'] else 'off'})")
+    g.add_argument("--fallback", action=argparse.BooleanOptionalAction, default=None,
+                   help=f"when the tree finds no plan: the 2D route (an enclosed goal ends the run), "
+                        f"the tree leg by leg along it, then the A* (default: {'on' if D['fallback'] else 'off'})")
+    g.add_argument("--chapter", action="store_true",
+                   help="the chapter's own tree and nothing more: --no-shortcut --no-merge-pivots "
+                        "--no-widen --no-fallback (an explicit flag still wins); with --search exhaustive "
+                        "it lists every alternative the chapter's rules trace")
 
 
 def _options(args: argparse.Namespace) -> dict:
@@ -110,7 +120,11 @@ def _options(args: argparse.Namespace) -> dict:
     Every core option has a flag of the same name (``mesh_lines``: ``--mesh-lines``)."""
     from . import PLAN_DEFAULTS
 
-    return {k: getattr(args, k) for k in PLAN_DEFAULTS if getattr(args, k) is not None}
+    opts = {k: getattr(args, k) for k in PLAN_DEFAULTS if getattr(args, k, None) is not None}
+    if getattr(args, "chapter", False):
+        for k in ("shortcut", "merge_pivots", "widen", "fallback"):
+            opts.setdefault(k, False)
+    return opts
 
 
 def _warn_slow(args: argparse.Namespace) -> None:

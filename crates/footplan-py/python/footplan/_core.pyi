@@ -187,6 +187,8 @@ def plan(
     heading_tolerance: Optional[float] = None,
     shortcut: Optional[bool] = None,
     merge_pivots: Optional[bool] = None,
+    widen: Optional[bool] = None,
+    fallback: Optional[bool] = None,
 ) -> Plan:
     """Every option left at None keeps the core's default (``PLAN_DEFAULTS``)."""
 
