@@ -119,3 +119,23 @@ fn the_route_keeps_its_budget_over_twenty_thousand_obstacles() {
     let r = Route::plan(&scene, &p, &RouteOptions::for_params(&p)).expect("a route");
     assert!((r.length() - 140.0).abs() < 0.5, "length {}", r.length());
 }
+
+#[test]
+fn the_whole_chain_keeps_one_node_budget() {
+    // Rooms where the tree finds no way and the guided legs answer (found by the batch tool):
+    // the chain's node count — tree, guided legs, A* — is what `max_nodes` bounds.
+    let robot = robot();
+    for name in ["uniform_1400013", "uniform_1500024", "uniform_1500038"] {
+        let path = format!("{}/tests/data/guided/{name}.json", env!("CARGO_MANIFEST_DIR"));
+        let scene = Scene::load(&path).expect("scene");
+        let full = plan(&scene, &robot, &PlanOptions::default()).expect("plans");
+        assert!(full.found && full.stats.method == Some(footplan_core::planner::PlanMethod::Guided), "{name}");
+        let n = full.stats.nodes;
+        for budget in [n / 3, n / 2, n - 1, n, 2 * n] {
+            let opts = PlanOptions { max_nodes: Some(budget), ..PlanOptions::default() };
+            let p = plan(&scene, &robot, &opts).expect("plans");
+            // One walk segment the tree reserves may pass the budget.
+            assert!(p.stats.nodes <= budget + 200, "{name}: {} nodes under {budget}", p.stats.nodes);
+        }
+    }
+}

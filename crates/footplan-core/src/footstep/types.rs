@@ -139,7 +139,9 @@ impl PlanStatus {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct PlanStats {
-    /// Nodes generated (tree nodes for the human-like planner, states for A*).
+    /// Nodes generated (tree nodes for the human-like planner, states for A*): for the
+    /// human-like chain, every link's that ran (tree, guided legs, A*), which is what
+    /// `max_nodes` bounds.
     pub nodes: usize,
     /// Nodes expanded.
     pub expanded: usize,

@@ -66,6 +66,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
         return Ok(tree);
     }
+    // Nodes spent so far: the tree's, then the failed guided walks'.
+    let mut used = tree.stats.nodes;
     let elapsed = |mut p: Plan| {
         p.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
         p
@@ -92,18 +94,24 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         let roomy =
             RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
         for guide in [Route::plan(scene, params, &roomy).ok(), Some(route)].into_iter().flatten() {
-            match humanlike::plan_guided(scene, &world, model, opts, &guide, started) {
-                humanlike::Guided::Found(p) => return Ok(elapsed(*p)),
+            let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), ..*opts };
+            match humanlike::plan_guided(scene, &world, model, &left, &guide, started) {
+                humanlike::Guided::Found(mut p) => {
+                    // The plan's node count is the whole chain's: the budget it was held to.
+                    p.stats.nodes += used;
+                    return Ok(elapsed(*p));
+                }
                 humanlike::Guided::Budget => {
                     let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
                     p.stats = tree.stats;
                     return Ok(elapsed(p));
                 }
-                humanlike::Guided::Failed => {}
+                humanlike::Guided::Failed { nodes } => used += nodes,
             }
         }
     }
-    let nodes = opts.max_nodes.map_or(FALLBACK_ASTAR_NODES, |n| n.min(FALLBACK_ASTAR_NODES));
+    // The A* gets what the tree and the legs left of the node budget (at most its own cap).
+    let nodes = opts.max_nodes.map_or(FALLBACK_ASTAR_NODES, |n| n.saturating_sub(used).clamp(1, FALLBACK_ASTAR_NODES));
     let a_opts = astar::AStarOptions {
         max_nodes: Some(nodes),
         timeout_ms: left(),
@@ -112,6 +120,7 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     let mut p = astar::plan_in(scene, &world, model, &a_opts)?;
     p.planner = "humanlike".into();
     p.stats.method = Some(PlanMethod::AStar);
+    p.stats.nodes += used;
     Ok(elapsed(p))
 }
 

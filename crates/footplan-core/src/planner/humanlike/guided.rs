@@ -21,8 +21,11 @@ pub(crate) enum Guided {
     Found(Box<Plan>),
     /// A leg ran out of the budget.
     Budget,
-    /// A leg found no way.
-    Failed,
+    /// No way along this route; the footsteps the legs generated trying.
+    Failed {
+        /// Nodes spent.
+        nodes: usize,
+    },
 }
 
 /// The targets to walk at: [`corners`], with points every `spacing` metres along the way
@@ -162,7 +165,7 @@ pub(crate) fn plan_guided(
     let margins = Margins::berths(&p);
     let mut targets = targets(route, opts.clearance + p.foot_width, 2.0 * p.max_step_length);
     free_targets(scene, &p, &margins, opts.clearance + 0.02, &mut targets);
-    let Some(last) = targets.len().checked_sub(1) else { return Guided::Failed };
+    let Some(last) = targets.len().checked_sub(1) else { return Guided::Failed { nodes: 0 } };
     let tolerance = opts.goal_tolerance.max(0.5 * p.max_step_length).min(1.0);
     let leg_opts = PlanOptions { goal_tolerance: tolerance, ..*opts };
     let frame = |stance: Stance, from: usize, steps: usize, waypoints: usize, cost: u32| {
@@ -213,7 +216,14 @@ pub(crate) fn plan_guided(
             Some(d.y.atan2(d.x))
         };
         let leg = Leg { start: stance, start_xy: [here.x, here.y], goal: targets[j], goal_theta };
-        let plan = plan_leg(world, model, if is_goal { opts } else { &leg_opts }, &leg, started);
+        // Every leg draws on what is left of the one node budget.
+        let left = opts.max_nodes.map(|m| m.saturating_sub(nodes));
+        if left == Some(0) {
+            return Guided::Budget;
+        }
+        let base = if is_goal { opts } else { &leg_opts };
+        let this_leg = PlanOptions { max_nodes: left, ..*base };
+        let plan = plan_leg(world, model, &this_leg, &leg, started);
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
         if plan.status == crate::footstep::PlanStatus::BudgetExhausted {
@@ -234,7 +244,7 @@ pub(crate) fn plan_guided(
         }
         frames.push(frame(reached, j + 1, footsteps.len(), waypoints.len(), base_cost + plan.cost));
     }
-    let Some(cost) = cost else { return Guided::Failed };
+    let Some(cost) = cost else { return Guided::Failed { nodes } };
     let mut out = Plan::empty("humanlike", &p, crate::footstep::PlanStatus::Found);
     out.found = true;
     out.cost = cost;
@@ -251,7 +261,7 @@ pub(crate) fn plan_guided(
     // the one legality rule as a whole (a junction's first step is checked against the stance
     // the previous leg left). A plan that does not is no answer; the chain goes on to the A*.
     if crate::footstep::check_plan_with(&out, scene, model, opts.goal_tolerance, opts.heading_tolerance).is_err() {
-        return Guided::Failed;
+        return Guided::Failed { nodes };
     }
     Guided::Found(Box::new(out))
 }

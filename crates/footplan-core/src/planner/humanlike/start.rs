@@ -52,7 +52,12 @@ pub(super) fn plan_from_feet(
         let mut settled = start;
         let mut first = Vec::with_capacity(1);
         steps::push(&mut first, &mut settled, foot, beside, StepKind::Straight, p.normal_swing_height);
-        let rest = plan_leg(world, model, opts, &leg(settled), started);
+        // The settled tree draws on what the direct one left of the node budget.
+        let left = opts.max_nodes.map(|m| m.saturating_sub(nodes));
+        if left == Some(0) {
+            return best.unwrap_or_else(|| no_plan(&p, PlanStatus::BudgetExhausted, nodes, started, None));
+        }
+        let rest = plan_leg(world, model, &PlanOptions { max_nodes: left, ..*opts }, &leg(settled), started);
         nodes += rest.stats.nodes;
         if rest.status == PlanStatus::BudgetExhausted && !rest.found {
             return best.unwrap_or_else(|| no_plan(&p, PlanStatus::BudgetExhausted, nodes, started, None));
