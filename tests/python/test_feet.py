@@ -31,6 +31,8 @@ def test_feet_in_the_constructor_and_with_feet_agree():
     assert a.start["x"] == pytest.approx(0.085)
     assert footplan.Scene.from_json(a.to_json()) == a
     assert footplan.Scene(start=(0, 0), goal=(3, 0)).feet is None
+    assert repr(a) == ("Scene(name=None, start={'left': (0.17, 0.08, 0), 'right': (0, -0.08, 0), "
+                       "'first_swing': 'right'}, goal=(3, 0, None), obstacles=0)")
 
 
 def test_bad_feet_are_scene_errors_naming_the_field():

@@ -270,11 +270,21 @@ impl PyScene {
         let s = &self.inner;
         let name = s.name.as_deref().map_or_else(|| "None".to_string(), |n| format!("'{n}'"));
         let goal_theta = s.goal.theta.map_or_else(|| "None".to_string(), |t| t.to_string());
+        let start = match &s.feet {
+            None => format!("({}, {}, {})", s.start.x, s.start.y, s.start.theta),
+            Some(f) => format!(
+                "{{'left': ({}, {}, {}), 'right': ({}, {}, {}), 'first_swing': {}}}",
+                f.left.x,
+                f.left.y,
+                f.left.theta,
+                f.right.x,
+                f.right.y,
+                f.right.theta,
+                f.first_swing.map_or_else(|| "None".to_string(), |g| format!("'{}'", g.name()))
+            ),
+        };
         format!(
-            "Scene(name={name}, start=({}, {}, {}), goal=({}, {}, {goal_theta}), obstacles={})",
-            s.start.x,
-            s.start.y,
-            s.start.theta,
+            "Scene(name={name}, start={start}, goal=({}, {}, {goal_theta}), obstacles={})",
             s.goal.x,
             s.goal.y,
             s.obstacles.len()
