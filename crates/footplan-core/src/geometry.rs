@@ -274,6 +274,18 @@ pub fn soles_beside(mid: &Pose2, stance_width: f64) -> (Pose2, Pose2) {
     (Pose2::new(mid.x + off.x, mid.y + off.y, mid.theta), Pose2::new(mid.x - off.x, mid.y - off.y, mid.theta))
 }
 
+/// Body pose of two soles: their midpoint and mean heading (the shorter way round).
+///
+/// ```
+/// use footplan_core::geometry::{soles_body, Pose2};
+/// let b = soles_body(&Pose2::new(0.0, 0.08, 0.2), &Pose2::new(0.0, -0.08, 0.0));
+/// assert!((b.theta - 0.1).abs() < 1e-12 && b.y.abs() < 1e-12);
+/// ```
+pub fn soles_body(left: &Pose2, right: &Pose2) -> Pose2 {
+    let d = wrap_angle(left.theta - right.theta);
+    Pose2::new((left.x + right.x) / 2.0, (left.y + right.y) / 2.0, wrap_angle(right.theta + d / 2.0))
+}
+
 /// Convex hull of `pts` by the monotone chain: sorts `pts` in place, writes the hull into
 /// `out` counter-clockwise from the lowest (x, y) point, dropping every point where the
 /// boundary turns by no more than `tol` (collinear points), and returns the vertex count.

@@ -658,8 +658,7 @@ impl MeshFrame {
 /// assert!((b.theta - 0.1).abs() < 1e-12 && b.y.abs() < 1e-12);
 /// ```
 pub fn stance_body(left: &Pose2, right: &Pose2) -> Pose2 {
-    let d = crate::geometry::wrap_angle(left.theta - right.theta);
-    Pose2::new((left.x + right.x) / 2.0, (left.y + right.y) / 2.0, crate::geometry::wrap_angle(right.theta + d / 2.0))
+    crate::geometry::soles_body(left, right)
 }
 
 /// A convex hull of at most eight points (two soles), stored inline so the search never

@@ -56,6 +56,21 @@ impl Stance {
         }
     }
 
+    /// The two `initial` footsteps that open a plan from this stance, left then right.
+    ///
+    /// ```
+    /// # use footplan_core::{planner::{Stance, StepKind}, geometry::Pose2};
+    /// let [l, r] = Stance::from_body(&Pose2::default(), 0.2).initial_footsteps();
+    /// assert!(l.kind == StepKind::Initial && r.pose.y < 0.0);
+    /// ```
+    pub fn initial_footsteps(&self) -> [crate::footstep::Footstep; 2] {
+        use crate::footstep::{Footstep, StepKind};
+        [
+            Footstep::new(Foot::Left, self.left, StepKind::Initial, 0.0),
+            Footstep::new(Foot::Right, self.right, StepKind::Initial, 0.0),
+        ]
+    }
+
     /// Replaces one foot's pose.
     ///
     /// ```

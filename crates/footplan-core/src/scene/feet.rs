@@ -3,7 +3,7 @@
 
 use super::SceneError;
 use super::obstacle::check_coordinate;
-use crate::geometry::{Foot, Pose2, wrap_angle};
+use crate::geometry::{Foot, Pose2};
 
 /// The two sole poses of the start stance and, optionally, the foot that must lift first.
 /// Feet need not be parallel or side by side: a stance in mid-stride, taken from a plan being
@@ -78,25 +78,6 @@ impl StartFeet {
     /// assert!((f.body().theta - 0.1).abs() < 1e-12);
     /// ```
     pub fn body(&self) -> Pose2 {
-        let d = wrap_angle(self.left.theta - self.right.theta);
-        Pose2::new(
-            (self.left.x + self.right.x) / 2.0,
-            (self.left.y + self.right.y) / 2.0,
-            wrap_angle(self.right.theta + d / 2.0),
-        )
-    }
-
-    /// True for the parallel stance of feet `stance_width` apart (within 1e-9): today's start.
-    ///
-    /// ```
-    /// # use footplan_core::{geometry::Pose2, scene::StartFeet};
-    /// assert!(StartFeet::beside(&Pose2::new(0.0, 0.0, 1.0), 0.16).is_parallel(0.16));
-    /// ```
-    pub fn is_parallel(&self, stance_width: f64) -> bool {
-        let beside = StartFeet::beside(&self.body(), stance_width);
-        let near = |a: &Pose2, b: &Pose2| {
-            (a.position() - b.position()).norm() < 1e-9 && wrap_angle(a.theta - b.theta).abs() < 1e-9
-        };
-        near(&beside.left, &self.left) && near(&beside.right, &self.right)
+        crate::geometry::soles_body(&self.left, &self.right)
     }
 }

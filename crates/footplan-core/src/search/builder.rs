@@ -1,6 +1,6 @@
 //! Turns a search's result into a [`Plan`]: the initial feet, the status, the statistics.
 
-use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, Stance, StepKind};
+use crate::footstep::{AlternativePath, Footstep, Plan, PlanStats, PlanStatus, Stance};
 use crate::robot::WalkingParams;
 use crate::search::{Budget, Exhausted};
 
@@ -47,8 +47,7 @@ impl PlanBuilder {
         plan.found = true;
         plan.cost = cost;
         plan.footsteps.clear();
-        plan.footsteps.push(Footstep::new(crate::geometry::Foot::Left, start.left, StepKind::Initial, 0.0));
-        plan.footsteps.push(Footstep::new(crate::geometry::Foot::Right, start.right, StepKind::Initial, 0.0));
+        plan.footsteps.extend(start.initial_footsteps());
         &mut plan.footsteps
     }
 

@@ -69,7 +69,7 @@ pub(super) fn plan_from_feet(
         let mut out = rest;
         // The given feet open the plan, then the settling step, then the tree's steps.
         let mut footsteps = Vec::with_capacity(out.footsteps.len() + 1);
-        footsteps.extend_from_slice(&initial_feet(&start));
+        footsteps.extend(start.initial_footsteps());
         footsteps.extend(first);
         footsteps.extend_from_slice(out.footsteps.get(2..).unwrap_or(&[]));
         out.footsteps = footsteps;
@@ -92,15 +92,6 @@ pub(super) fn plan_from_feet(
         None => "no plan from the given feet".to_string(),
     };
     no_plan(&p, PlanStatus::NoPath, nodes, started, Some(reason))
-}
-
-/// The two initial footsteps of a plan from `start`.
-fn initial_feet(start: &Stance) -> [crate::footstep::Footstep; 2] {
-    use crate::footstep::Footstep;
-    [
-        Footstep::new(Foot::Left, start.left, StepKind::Initial, 0.0),
-        Footstep::new(Foot::Right, start.right, StepKind::Initial, 0.0),
-    ]
 }
 
 fn no_plan(
