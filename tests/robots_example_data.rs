@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use footplan::geometry::Pose2;
 use footplan::planner::{PlanOptions, RobotStepModel, check_plan, plan};
-use footplan::robot::{Robot, RobotError};
+use footplan::robot::{JointLimits, Robot, RobotError};
 use footplan::scene::{Goal, Obstacle, Scene};
 
 /// The humanoids: every biped of the package with 6-joint legs and feet with geometry.
@@ -105,18 +105,20 @@ fn icub_faces_its_own_forward() {
 }
 
 /// simple_humanoid's feet have no geometry at all: refused with the sidecar hint. With a
-/// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, for the
-/// robot's own reason: every pitch axis is +y and its right knee and right ankle pitch both
-/// range over [0, 2.618] rad, so over a flat foot a bent right knee leaves the shank leaning
-/// with the knee behind the ankle and the hip behind both; with the weight over the foot the
-/// ankle pitch would have to go negative (-0.185 rad at the default 0.6 rad bend).
+/// sidecar giving the sole (an HRP-2-sized foot under the ankle) it is refused again, on its
+/// joint limits: every pitch axis is +y and its right knee and right ankle pitch both range over
+/// [0, 2.618] rad, so over a flat foot a bent right knee would need a negative ankle pitch
+/// (-0.185 rad at the default 0.6 rad bend). Those limits contradict the robot's own SRDF,
+/// whose half-sitting pose holds ankle pitches of -0.419 rad: told so by name
+/// (`joint_limits` "ignore"), it gets plausible parameters and plans the walk.
 #[test]
-fn simple_humanoid_is_refused_with_the_reason() {
+fn simple_humanoid_plans_once_told_its_limits_are_wrong() {
     let Some(dir) = data_dir() else {
         eprintln!("skipped: example-robot-data not found");
         return;
     };
-    let urdf = dir.join("simple_humanoid_description/urdf/simple_humanoid.urdf");
+    let base = dir.join("simple_humanoid_description");
+    let urdf = base.join("urdf/simple_humanoid.urdf");
     match Robot::from_urdf_file(&urdf) {
         Err(RobotError::Feet { message }) => assert!(message.contains("sidecar"), "{message}"),
         other => panic!("expected the sidecar hint, got {other:?}"),
@@ -130,9 +132,35 @@ fn simple_humanoid_is_refused_with_the_reason() {
             assert!(m.contains("with the weight shifted, joint 'RLEG_ANKLE_P' would need -0.18"), "{m}");
             assert!(m.contains("outside [0.0000, 2.6180]"), "{m}");
             assert!(m.contains("no shallower bend balances either"), "{m}");
+            assert!(m.contains("joint_limits \"ignore\""), "{m}");
         }
         other => panic!("expected an analysis error, got {other:?}"),
     }
+    // The evidence: the SRDF's half-sitting ankle pitch lies outside the URDF's range.
+    let srdf = std::fs::read_to_string(base.join("srdf/simple_humanoid.srdf")).expect("srdf");
+    let half_sitting = &srdf[srdf.find("name=\"half_sitting\"").expect("half_sitting")..];
+    let at = half_sitting.find("name=\"RLEG_ANKLE_P\"").expect("ankle in half_sitting");
+    let value: f64 = half_sitting[at..].split('"').nth(3).and_then(|v| v.parse().ok()).expect("value");
+    let strict =
+        footplan::robot::KinematicModel::from_urdf_str(&std::fs::read_to_string(&urdf).expect("urdf")).expect("model");
+    let ankle = strict.joints().iter().find(|j| j.name == "RLEG_ANKLE_P").expect("ankle joint");
+    assert!(!ankle.within_limits(value, 0.0), "half-sitting {value} within [{}, {}]", ankle.lower, ankle.upper);
+
+    let opts = footplan::robot::LoadOptions { joint_limits: Some(JointLimits::Ignore), ..opts };
+    let r = Robot::from_urdf_file_with(&urdf, &opts).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.joint_limits(), JointLimits::Ignore);
+    let p = r.walking_params().expect("params");
+    let ratio = p.max_step_length / r.leg_length();
+    eprintln!(
+        "simple_humanoid (limits ignored): step {:.4} gap {:.4} twist {:.3} ratio {ratio:.3}",
+        p.max_step_length, p.step_over_width, p.max_twist
+    );
+    assert!((0.05..=0.6).contains(&ratio), "step {} for leg {}", p.max_step_length, r.leg_length());
+    let scene = around_a_box();
+    let result = plan(&scene, &r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(result.found, "no plan ({:?})", result.status);
+    let model = RobotStepModel::new(&r).expect("model");
+    check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{e}"));
 }
 
 #[test]
@@ -159,9 +187,21 @@ fn table() {
     use footplan::geometry::Foot;
     use footplan::robot::Posture;
     let Some(dir) = data_dir() else { return };
-    for f in HUMANOIDS {
+    let simple = "simple_humanoid_description/urdf/simple_humanoid.urdf";
+    for f in HUMANOIDS.iter().copied().chain([simple]) {
         let t = std::time::Instant::now();
-        let r = Robot::from_urdf_file(dir.join(f)).expect("loads");
+        let opts = if f == simple {
+            footplan::robot::LoadOptions {
+                sidecar: Some(
+                    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/robots/simple_humanoid.footplan.json"),
+                ),
+                joint_limits: Some(JointLimits::Ignore),
+                ..Default::default()
+            }
+        } else {
+            Default::default()
+        };
+        let r = Robot::from_urdf_file_with(dir.join(f), &opts).expect("loads");
         let dt = t.elapsed();
         let p = r.walking_params().expect("params");
         let q = r.posture_q(Posture::Normal, Foot::Left).expect("q");

@@ -361,6 +361,8 @@ def test_ctrl_c_stops_planning_with_one_line_and_status_130(tmp_path):
 
 def test_package_dir_needs_a_robot(scene_file):
     assert_one_line_error(run("plan", scene_file, "--package-dir", "/tmp"), "--package-dir needs --robot")
+    assert_one_line_error(run("plan", scene_file, "--sidecar", "x.json"), "--sidecar needs --robot")
+    assert_one_line_error(run("plan", scene_file, "--joint-limits", "ignore"), "--joint-limits needs --robot")
 
 
 def _peak_rss_kib(args, out):

@@ -6,6 +6,7 @@ are refused as not bipeds."""
 from __future__ import annotations
 
 import glob
+import json
 import os
 import sys
 from pathlib import Path
@@ -55,12 +56,15 @@ DATA = _data_dir()
 
 
 def _load(name: str) -> footplan.Robot:
+    if name == SIMPLE:
+        # No foot geometry (the sole comes from a sidecar) and limits its own SRDF contradicts.
+        return footplan.Robot.from_urdf(str(DATA / name), sidecar=SIMPLE_SOLE, joint_limits="ignore")
     return footplan.Robot.from_urdf(str(DATA / name))
 needs_data = pytest.mark.skipif(DATA is None, reason="example-robot-data is not installed (pip install '.[test]')")
 
 
 @needs_data
-@pytest.mark.parametrize("name", HUMANOIDS)
+@pytest.mark.parametrize("name", HUMANOIDS + [SIMPLE])
 def test_kinematics_match_pinocchio(name):
     path = str(DATA / name)
     robot = _load(name)
@@ -95,7 +99,7 @@ def test_kinematics_match_pinocchio(name):
 
 
 @needs_data
-@pytest.mark.parametrize("name", HUMANOIDS)
+@pytest.mark.parametrize("name", HUMANOIDS + [SIMPLE])
 def test_walks_three_metres_around_a_box(name):
     robot = _load(name)
     p = robot.walking_params
@@ -110,13 +114,39 @@ def test_walks_three_metres_around_a_box(name):
 
 
 @needs_data
-def test_simple_humanoid_is_refused_with_the_reason():
+def test_simple_humanoid_needs_its_sole_and_its_limits_named():
     # Its feet have no geometry at all: the sole must come from a sidecar ...
     with pytest.raises(footplan.FootplanError, match="give the sole in a sidecar"):
         footplan.Robot.from_urdf(str(DATA / SIMPLE))
-    # ... and with one it still cannot stand: its ankle pitch only bends one way ([0, 2.618]).
-    with pytest.raises(footplan.FootplanError, match="cannot balance.*ANKLE_P"):
+    # ... and with one its limits forbid standing: the ankle pitch only bends one way
+    # ([0, 2.618]), which its own half-sitting pose (-0.419 rad) contradicts.
+    with pytest.raises(footplan.FootplanError, match='cannot balance.*ANKLE_P.*joint_limits "ignore"'):
         footplan.Robot.from_urdf_str((DATA / SIMPLE).read_text(), SIMPLE_SOLE.read_text())
+    robot = _load(SIMPLE)
+    assert robot.joint_limits == "ignore"
+    assert footplan.Robot.from_urdf(str(DATA / HUMANOIDS[0])).joint_limits == "urdf"
+    # Pickling keeps the choice.
+    import pickle
+
+    assert pickle.loads(pickle.dumps(robot)).joint_limits == "ignore"
+    with pytest.raises(footplan.FootplanError, match="joint limits must be 'urdf' or 'ignore', not 'off'"):
+        footplan.Robot.from_urdf(str(DATA / SIMPLE), sidecar=SIMPLE_SOLE, joint_limits="off")
+
+
+@needs_data
+def test_simple_humanoid_plans_from_the_command_line(tmp_path):
+    from test_cli import run
+
+    scene = tmp_path / "box.json"
+    scene.write_text(json.dumps({
+        "start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 3, "y": 0, "theta": 0},
+        "obstacles": [{"corners": [[1.35, -0.15], [1.65, -0.15], [1.65, 0.15], [1.35, 0.15]], "height": 1.5}]}))
+    urdf = str(DATA / SIMPLE)
+    r = run("plan", str(scene), "--robot", urdf, "--sidecar", str(SIMPLE_SOLE), "--json")
+    assert r.returncode == 2 and 'joint_limits "ignore"' in r.stderr, r.stderr
+    r = run("plan", str(scene), "--robot", urdf, "--sidecar", str(SIMPLE_SOLE), "--joint-limits", "ignore", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["found"] is True
 
 
 @needs_data

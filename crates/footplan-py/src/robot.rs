@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use footplan_core::geometry::Foot;
-use footplan_core::robot::{Posture, Robot, SteppingArea, SteppingAreaOptions};
+use footplan_core::robot::{JointLimits, Posture, Robot, SteppingArea, SteppingAreaOptions};
 
 use crate::convert::{Chosen, homogeneous, joint_vector, to_py_value};
 use crate::errors::PyResultExt;
@@ -28,7 +28,7 @@ enum Source {
     Text { urdf: String, sidecar: Option<String> },
     /// A URDF file with explicit package folders or sidecar: reloaded from the same paths
     /// (its meshes are found through them, which the text alone cannot do).
-    File { path: PathBuf, package_dirs: Vec<PathBuf>, sidecar: Option<PathBuf> },
+    File { path: PathBuf, package_dirs: Vec<PathBuf>, sidecar: Option<PathBuf>, joint_limits: Option<JointLimits> },
 }
 
 /// A humanoid robot model loaded from URDF (plus its optional `.footplan.json` sidecar).
@@ -53,16 +53,27 @@ fn sidecar_text(path: &Path) -> PyResult<Option<String>> {
 impl PyRobot {
     /// Loads a URDF file and its sidecar (`sidecar`, or `<stem>.footplan.json` beside the URDF
     /// if there is one). `package://` mesh names are looked up in `package_dirs`, then in the
-    /// folders above the URDF and `ROS_PACKAGE_PATH`.
+    /// folders above the URDF and `ROS_PACKAGE_PATH`. `joint_limits` ("urdf" or "ignore")
+    /// overrides the sidecar's policy for the URDF's joint limits.
     #[staticmethod]
-    #[pyo3(signature = (path, package_dirs = None, sidecar = None))]
-    fn from_urdf(path: PathBuf, package_dirs: Option<Vec<PathBuf>>, sidecar: Option<PathBuf>) -> PyResult<Self> {
+    #[pyo3(signature = (path, package_dirs = None, sidecar = None, joint_limits = None))]
+    fn from_urdf(
+        path: PathBuf,
+        package_dirs: Option<Vec<PathBuf>>,
+        sidecar: Option<PathBuf>,
+        joint_limits: Option<String>,
+    ) -> PyResult<Self> {
         let package_dirs = package_dirs.unwrap_or_default();
-        if !package_dirs.is_empty() || sidecar.is_some() {
-            let opts =
-                footplan_core::robot::LoadOptions { package_dirs: package_dirs.clone(), sidecar: sidecar.clone() };
+        let joint_limits =
+            joint_limits.map(|s| s.parse::<JointLimits>()).transpose().map_err(crate::errors::RobotError::new_err)?;
+        if !package_dirs.is_empty() || sidecar.is_some() || joint_limits.is_some() {
+            let opts = footplan_core::robot::LoadOptions {
+                package_dirs: package_dirs.clone(),
+                sidecar: sidecar.clone(),
+                joint_limits,
+            };
             let inner = Arc::new(Robot::from_urdf_file_with(&path, &opts).py()?);
-            return Ok(Self { inner, source: Source::File { path, package_dirs, sidecar } });
+            return Ok(Self { inner, source: Source::File { path, package_dirs, sidecar, joint_limits } });
         }
         let inner = Arc::new(Robot::from_urdf_file(&path).py()?);
         // The core read these files successfully just now; keep their text for pickling.
@@ -89,6 +100,12 @@ impl PyRobot {
     #[getter]
     fn name(&self) -> String {
         self.inner.name().to_string()
+    }
+
+    /// "urdf" when the URDF's joint limits bound postures and steps, "ignore" when not.
+    #[getter]
+    fn joint_limits(&self) -> &'static str {
+        self.inner.joint_limits().name()
     }
 
     /// Movable joints in URDF order: the order of the joint vector `q`.
@@ -161,7 +178,7 @@ impl PyRobot {
                 cls.getattr("from_urdf_str")?,
                 PyTuple::new(py, [urdf.into_pyobject(py)?.into_any(), sidecar.into_pyobject(py)?])?,
             )),
-            Source::File { path, package_dirs, sidecar } => Ok((
+            Source::File { path, package_dirs, sidecar, joint_limits } => Ok((
                 cls.getattr("from_urdf")?,
                 PyTuple::new(
                     py,
@@ -169,6 +186,7 @@ impl PyRobot {
                         path.into_pyobject(py)?.into_any(),
                         package_dirs.clone().into_pyobject(py)?.into_any(),
                         sidecar.into_pyobject(py)?.into_any(),
+                        joint_limits.map(JointLimits::name).into_pyobject(py)?.into_any(),
                     ],
                 )?,
             )),

@@ -8,8 +8,8 @@ use nalgebra::{Isometry3, Point3, Translation3};
 use super::heading::{self, SoleHint};
 use super::legs::Leg;
 use super::{
-    KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, area, bounds, discover,
-    foot_index, input, max_file_bytes,
+    JointLimits, KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, area, bounds,
+    discover, foot_index, input, max_file_bytes,
 };
 use crate::geometry::{Foot, Pose2};
 
@@ -39,7 +39,7 @@ impl Robot {
     /// ```
     /// use footplan_core::robot::{LoadOptions, Robot};
     /// let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/saika3.urdf");
-    /// let r = Robot::from_urdf_file_with(urdf, &LoadOptions { package_dirs: vec!["/opt/pkgs".into()], sidecar: None }).unwrap();
+    /// let r = Robot::from_urdf_file_with(urdf, &LoadOptions { package_dirs: vec!["/opt/pkgs".into()], ..Default::default() }).unwrap();
     /// assert_eq!(r.name(), "saika3");
     /// ```
     pub fn from_urdf_file_with(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Robot, RobotError> {
@@ -53,13 +53,16 @@ impl Robot {
                 Some(path.with_file_name(format!("{stem}.footplan.json"))).filter(|p| p.is_file())
             }
         };
-        let sidecar = match side {
+        let mut sidecar = match side {
             Some(side) => {
                 let text = input::read_text_limited(&side, limit)?;
                 Some(Sidecar::from_json(&text, &side.display().to_string())?)
             }
             None => None,
         };
+        if let Some(l) = opts.joint_limits {
+            sidecar.get_or_insert_with(Sidecar::default).joint_limits = l;
+        }
         let src = MeshSource {
             urdf_dir: path
                 .parent()
@@ -100,8 +103,9 @@ impl Robot {
         Self::from_urdf_str(SAIKA3_URDF, Some(SAIKA3_SIDECAR))
     }
 
-    fn build(model: KinematicModel, sidecar: Option<Sidecar>, src: MeshSource) -> Result<Robot, RobotError> {
+    fn build(mut model: KinematicModel, sidecar: Option<Sidecar>, src: MeshSource) -> Result<Robot, RobotError> {
         let sidecar = sidecar.unwrap_or_default();
+        model.set_joint_limits(sidecar.joint_limits);
         let named = feet_from_sidecar(&model, &sidecar)?;
         let mut feet = named.map_or_else(|| discover::find_feet(&model), Ok)?;
         let t0 = model.fk_unchecked(&vec![0.0; model.dof()]);
@@ -220,20 +224,39 @@ impl Robot {
             params: Err(RobotError::Analysis("not computed".into())),
         };
         robot.model.check_inertias()?;
-        match robot.sidecar.postures {
+        robot.find_postures().map_err(|e| match e {
+            // A limit that blocks every posture may be the model's error, not the robot's.
+            RobotError::Analysis(m) if robot.model.joint_limits() == JointLimits::Urdf && failed_on_a_limit(&m) => {
+                RobotError::Analysis(format!(
+                    "{m}; if the URDF's joint limits are known to be wrong, load it with joint_limits \"ignore\""
+                ))
+            }
+            other => other,
+        })?;
+        robot.params = area::derive_params(&robot);
+        if let Err(e @ RobotError::Implausible { .. }) = &robot.params {
+            return Err(e.clone());
+        }
+        Ok(robot)
+    }
+
+    /// The sidecar's postures, or the deepest default-like bend the robot balances in (its
+    /// joint limits decide), balanced on both feet.
+    fn find_postures(&mut self) -> Result<(), RobotError> {
+        match self.sidecar.postures {
             Some(p) => {
-                robot.postures = p;
-                robot.balance_postures()?;
+                self.postures = p;
+                self.balance_postures()?;
             }
             None => {
                 // The deepest default-like bend the robot balances in (its joint limits decide).
-                let first = robot.balance_postures();
+                let first = self.balance_postures();
                 if let Err(e) = first {
                     let d = PosturesSpec::default();
                     let found = (0..BENDS).map(|k| d.enhanced.knee - BEND_STEP * f64::from(k)).find(|&ke| {
-                        robot.postures.enhanced.knee = ke;
-                        robot.postures.normal.knee = d.normal.knee.min(ke / 2.0);
-                        robot.balance_postures().is_ok()
+                        self.postures.enhanced.knee = ke;
+                        self.postures.normal.knee = d.normal.knee.min(ke / 2.0);
+                        self.balance_postures().is_ok()
                     });
                     if found.is_none() {
                         return Err(match e {
@@ -248,11 +271,7 @@ impl Robot {
                 }
             }
         }
-        robot.params = area::derive_params(&robot);
-        if let Err(e @ RobotError::Implausible { .. }) = &robot.params {
-            return Err(e.clone());
-        }
-        Ok(robot)
+        Ok(())
     }
 
     /// Balances both postures on both feet into `self.stances`.
@@ -278,6 +297,11 @@ impl Robot {
     }
 }
 
+/// True when a posture failed on a joint limit (the balance's own wording, `mod.rs`).
+fn failed_on_a_limit(m: &str) -> bool {
+    m.contains("outside [") || m.contains("leaves its limits")
+}
+
 /// Foot links named in the sidecar, if it names them.
 fn feet_from_sidecar(model: &KinematicModel, sidecar: &Sidecar) -> Result<Option<[usize; 2]>, RobotError> {
     let Some(l) = &sidecar.legs else { return Ok(None) };
@@ -297,7 +321,7 @@ fn feet_from_sidecar(model: &KinematicModel, sidecar: &Sidecar) -> Result<Option
 ///
 /// ```
 /// let o = footplan_core::robot::LoadOptions::default();
-/// assert!(o.package_dirs.is_empty() && o.sidecar.is_none());
+/// assert!(o.package_dirs.is_empty() && o.sidecar.is_none() && o.joint_limits.is_none());
 /// ```
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct LoadOptions {
@@ -305,4 +329,6 @@ pub struct LoadOptions {
     pub package_dirs: Vec<PathBuf>,
     /// A sidecar file to use instead of `<stem>.footplan.json` beside the URDF.
     pub sidecar: Option<PathBuf>,
+    /// Overrides the sidecar's `joint_limits` (see [`JointLimits`]).
+    pub joint_limits: Option<JointLimits>,
 }

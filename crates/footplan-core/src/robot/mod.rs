@@ -45,7 +45,7 @@ pub use load::LoadOptions;
 pub use model::{JointInfo, JointKind, KinematicModel, LinkInfo};
 pub use params::WalkingParams;
 pub use shapes::{MeshSource, Shape, resolve_mesh};
-pub use sidecar::{LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights};
+pub use sidecar::{JointLimits, LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights};
 pub use stability::{convex_hull, is_statically_stable, support_polygon};
 
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};
@@ -260,6 +260,17 @@ impl Robot {
     /// ```
     pub fn name(&self) -> &str {
         self.model.name()
+    }
+
+    /// Whether the URDF's joint limits bound this robot's postures and steps (the sidecar's
+    /// `joint_limits`, or [`LoadOptions::joint_limits`]).
+    ///
+    /// ```
+    /// let r = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(r.joint_limits(), footplan_core::robot::JointLimits::Urdf);
+    /// ```
+    pub fn joint_limits(&self) -> JointLimits {
+        self.model.joint_limits()
     }
 
     /// The robot's forward direction as a yaw in the URDF root frame (rad): 0 when the root's

@@ -8,6 +8,7 @@ use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, V
 use super::error::{RobotError, one_line};
 use super::input::{MAX_XML_DEPTH, check_xml_structure, patch_for_urdf_rs};
 use super::shapes::Shape;
+use super::sidecar::JointLimits;
 
 /// Kind of a URDF joint the model supports.
 ///
@@ -96,6 +97,10 @@ pub struct JointInfo {
     pub upper: f64,
     /// Index into the joint vector for movable joints.
     pub q_index: Option<usize>,
+    /// False when the robot is loaded with [`JointLimits::Ignore`](super::JointLimits): the
+    /// limits above stay as declared (they still say which way a knee flexes) but no longer
+    /// bound any posture.
+    pub enforced: bool,
 }
 
 impl JointInfo {
@@ -117,7 +122,7 @@ impl JointInfo {
         }
     }
 
-    /// True when `v` is within the limits (with tolerance `tol`).
+    /// True when `v` is within the limits (with tolerance `tol`), or the limits are not enforced.
     ///
     /// ```
     /// # let m = footplan_core::robot::KinematicModel::from_urdf_str(
@@ -127,7 +132,7 @@ impl JointInfo {
     /// assert!(m.joints()[0].within_limits(0.9, 0.0) && !m.joints()[0].within_limits(1.1, 0.0));
     /// ```
     pub fn within_limits(&self, v: f64, tol: f64) -> bool {
-        v >= self.lower - tol && v <= self.upper + tol
+        !self.enforced || (v >= self.lower - tol && v <= self.upper + tol)
     }
 }
 
@@ -161,6 +166,7 @@ pub struct KinematicModel {
     root: usize,
     mass: f64,
     link_index: HashMap<String, usize>,
+    limits: JointLimits,
 }
 
 fn vec3(v: &urdf_rs::Vec3) -> Vector3<f64> {
@@ -282,7 +288,18 @@ impl KinematicModel {
             } else {
                 None
             };
-            joints.push(JointInfo { name: j.name.clone(), kind, parent, child, origin, axis, lower, upper, q_index });
+            joints.push(JointInfo {
+                name: j.name.clone(),
+                kind,
+                parent,
+                child,
+                origin,
+                axis,
+                lower,
+                upper,
+                q_index,
+                enforced: true,
+            });
         }
         let roots: Vec<usize> = (0..robot.links.len()).filter(|&i| parent_of[i].is_none()).collect();
         let root = match roots.as_slice() {
@@ -369,6 +386,7 @@ impl KinematicModel {
             root,
             mass: total,
             link_index,
+            limits: JointLimits::Urdf,
         })
     }
 
@@ -410,6 +428,34 @@ impl KinematicModel {
     /// ```
     pub fn link_names(&self) -> &[String] {
         &self.link_names
+    }
+
+    /// Whether the joint limits bound postures: [`JointLimits::Ignore`](super::JointLimits)
+    /// keeps every joint's declared range (for the cues that read it, such as the side a
+    /// knee flexes to) but lets any value pass [`JointInfo::within_limits`].
+    ///
+    /// ```
+    /// use footplan_core::robot::{JointLimits, Robot};
+    /// let mut m = Robot::saika3().unwrap().model().clone();
+    /// m.set_joint_limits(JointLimits::Ignore);
+    /// assert!(m.joints().iter().all(|j| j.within_limits(100.0, 0.0)));
+    /// assert_eq!(m.joint_limits(), JointLimits::Ignore);
+    /// ```
+    pub fn set_joint_limits(&mut self, limits: JointLimits) {
+        self.limits = limits;
+        for j in &mut self.joints {
+            j.enforced = limits == JointLimits::Urdf;
+        }
+    }
+
+    /// The joint-limit policy in force (see [`Self::set_joint_limits`]).
+    ///
+    /// ```
+    /// let m = footplan_core::robot::Robot::saika3().unwrap();
+    /// assert_eq!(m.model().joint_limits(), footplan_core::robot::JointLimits::Urdf);
+    /// ```
+    pub fn joint_limits(&self) -> JointLimits {
+        self.limits
     }
 
     /// Movable joint names in URDF order: the order of `q`.

@@ -47,6 +47,61 @@ pub struct Sidecar {
     /// Distance between sole centres in the normal stance; by default the distance at q = 0.
     #[serde(default)]
     pub stance_width: Option<f64>,
+    /// Whether the URDF's joint limits bound the postures and steps (`"urdf"`, the default)
+    /// or not (`"ignore"`, for a model whose limits are known to be wrong).
+    #[serde(default)]
+    pub joint_limits: JointLimits,
+}
+
+/// Whether the URDF's joint limits bound what the robot may do.
+///
+/// Some published models carry limits that contradict the robot itself: `simple_humanoid`
+/// of example-robot-data declares a right ankle pitch of [0, 2.618] rad while its own SRDF
+/// half-sitting pose holds −0.419 rad. `Ignore` plans such a model as if its revolute and
+/// prismatic joints were unlimited; the declared ranges still tell which way a knee flexes.
+/// Plans made so are only as good as that assumption, so it must be asked for by name.
+///
+/// ```
+/// use footplan_core::robot::JointLimits;
+/// let l: JointLimits = serde_json::from_str("\"ignore\"").unwrap();
+/// assert_eq!(l, JointLimits::Ignore);
+/// assert_eq!(JointLimits::default(), JointLimits::Urdf);
+/// assert_eq!("urdf".parse::<JointLimits>().unwrap(), JointLimits::Urdf);
+/// assert!("loose".parse::<JointLimits>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointLimits {
+    /// The URDF's limits bound every posture and step (the default).
+    #[default]
+    Urdf,
+    /// No limit bounds a posture or step.
+    Ignore,
+}
+
+impl JointLimits {
+    /// The name used in JSON, Python and on the command line.
+    ///
+    /// ```
+    /// assert_eq!(footplan_core::robot::JointLimits::Ignore.name(), "ignore");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            JointLimits::Urdf => "urdf",
+            JointLimits::Ignore => "ignore",
+        }
+    }
+}
+
+impl std::str::FromStr for JointLimits {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "urdf" => Ok(JointLimits::Urdf),
+            "ignore" => Ok(JointLimits::Ignore),
+            other => Err(format!("joint limits must be 'urdf' or 'ignore', not '{other}'")),
+        }
+    }
 }
 
 /// Both legs.

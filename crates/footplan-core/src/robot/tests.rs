@@ -186,3 +186,49 @@ fn posture_balances_zmp_on_the_support_sole_centre() {
     let he = r.pelvis_pose(Posture::Enhanced, Foot::Left).translation.vector.z;
     assert!(he < hn - 0.03, "enhanced lowers the hip: {he} vs {hn}");
 }
+
+/// A limit that blocks every posture is named, with the way out; `joint_limits: "ignore"`
+/// (in the sidecar or the load options) takes it, and relaxing limits only ever adds
+/// placements to the stepping area.
+#[test]
+fn joint_limits_can_be_ignored_by_name() {
+    use super::JointLimits;
+    let urdf = include_str!("../../assets/saika3.urdf")
+        .replace("<limit lower=\"0\" upper=\"2.4\" effort=\"60\"", "<limit lower=\"0\" upper=\"0.5\" effort=\"60\"");
+    assert_ne!(urdf, include_str!("../../assets/saika3.urdf"));
+    let side = include_str!("../../assets/saika3.footplan.json");
+    match Robot::from_urdf_str(&urdf, Some(side)) {
+        Err(RobotError::Analysis(m)) => {
+            assert!(m.contains("knee") && m.contains("outside [0.0000, 0.5000]"), "{m}");
+            assert!(m.ends_with("load it with joint_limits \"ignore\""), "{m}");
+        }
+        other => panic!("expected the knee limit to refuse the postures, got {other:?}"),
+    }
+    let relaxed = side.replacen('{', "{\n  \"joint_limits\": \"ignore\",", 1);
+    let r = Robot::from_urdf_str(&urdf, Some(&relaxed)).expect("loads without limits");
+    assert_eq!(r.joint_limits(), JointLimits::Ignore);
+    assert!(r.walking_params().is_ok());
+
+    // Same model, limits enforced or not: every placement usable under the limits stays usable.
+    let strict = Robot::saika3().expect("bundled");
+    let loose =
+        Robot::from_urdf_str(include_str!("../../assets/saika3.urdf"), Some(&relaxed)).expect("bundled, relaxed");
+    let w = strict.stance_width();
+    let (mut both, mut only_loose) = (0, 0);
+    for i in 0..=20 {
+        for j in 0..=10 {
+            for t in [-0.4, 0.0, 0.4] {
+                let p = Pose2::new(-0.3 + 0.03 * f64::from(i), -w - 0.15 + 0.03 * f64::from(j), t);
+                for posture in [Posture::Normal, Posture::Enhanced] {
+                    let (a, b) =
+                        (strict.is_usable_step(posture, Foot::Left, p), loose.is_usable_step(posture, Foot::Left, p));
+                    assert!(!a || b, "{p:?} usable only under limits");
+                    both += usize::from(a);
+                    only_loose += usize::from(b && !a);
+                }
+            }
+        }
+    }
+    assert!(both > 50, "the grid must reach into the stepping area ({both})");
+    eprintln!("placements usable with limits {both}, only without {only_loose}");
+}

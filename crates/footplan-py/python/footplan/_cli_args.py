@@ -59,6 +59,11 @@ def _robot_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument("--package-dir", metavar="DIR", action="append", default=[],
                    help="a folder holding ROS packages (or being one) for the URDF's package:// meshes; "
                         "repeatable; searched before the folders above the URDF and ROS_PACKAGE_PATH")
+    p.add_argument("--sidecar", metavar="JSON",
+                   help="the robot's .footplan.json (feet, sole, postures) instead of the one beside the URDF")
+    p.add_argument("--joint-limits", choices=("urdf", "ignore"), default=None,
+                   help="'ignore' plans as if the URDF's joint limits were absent, for a model whose limits are "
+                        "known to be wrong (default: the sidecar's choice, else 'urdf')")
 
 
 def _plot_argument(p: argparse.ArgumentParser, what: str) -> None:
@@ -157,14 +162,16 @@ def _check_plot(path: Optional[str]) -> None:
         raise ImportError('--plot needs matplotlib; install it with: pip install "footplan[plot]"') from None
 
 
-def _robot(path: Optional[str], package_dirs: Optional[List[str]] = None):
+def _robot(path: Optional[str], package_dirs: Optional[List[str]] = None, sidecar: Optional[str] = None,
+           joint_limits: Optional[str] = None):
     from . import Robot
 
     if not path:
-        if package_dirs:
-            raise _UsageError("--package-dir needs --robot")
+        for given, flag in ((package_dirs, "--package-dir"), (sidecar, "--sidecar"), (joint_limits, "--joint-limits")):
+            if given:
+                raise _UsageError(f"{flag} needs --robot")
         return None
-    return Robot.from_urdf(path, package_dirs=package_dirs or None)
+    return Robot.from_urdf(path, package_dirs=package_dirs or None, sidecar=sidecar, joint_limits=joint_limits)
 
 
 def _save(fig, out: str) -> None:

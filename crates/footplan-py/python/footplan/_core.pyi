@@ -1,7 +1,7 @@
 """Type stubs of the compiled core ``footplan._core`` (Rust, PyO3)."""
 
 from os import PathLike
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -39,13 +39,20 @@ class PlanError(FootplanError):
 
 class Robot:
     @staticmethod
-    def from_urdf(path: _Path, package_dirs: Optional[Sequence[_Path]] = None, sidecar: Optional[_Path] = None) -> "Robot": ...
+    def from_urdf(
+        path: _Path,
+        package_dirs: Optional[Sequence[_Path]] = None,
+        sidecar: Optional[_Path] = None,
+        joint_limits: Optional[Literal["urdf", "ignore"]] = None,
+    ) -> "Robot": ...
     @staticmethod
     def from_urdf_str(urdf: str, sidecar: Optional[str] = None) -> "Robot": ...
     @staticmethod
     def saika3() -> "Robot": ...
     @property
     def name(self) -> str: ...
+    @property
+    def joint_limits(self) -> Literal["urdf", "ignore"]: ...
     @property
     def joint_names(self) -> List[str]: ...
     @property

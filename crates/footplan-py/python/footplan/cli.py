@@ -89,7 +89,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
     _check_plot(args.plot)
     scene = footplan.Scene.load(footplan.scenes.resolve(args.scene))
-    robot = _robot(args.robot, args.package_dir)
+    robot = _robot(args.robot, args.package_dir, args.sidecar, args.joint_limits)
     _warn_slow(args)
     result = footplan.plan(scene, robot, **_options(args))
     if args.json:
@@ -207,7 +207,7 @@ def _cmd_batch(args: argparse.Namespace) -> int:
         except ImportError:
             raise ImportError('a .parquet output needs pyarrow: pip install pyarrow') from None
     files = _expand(args.inputs)
-    robot = _robot(args.robot, args.package_dir)
+    robot = _robot(args.robot, args.package_dir, args.sidecar, args.joint_limits)
     _warn_slow(args)
     start = time.perf_counter()
     results = footplan.plan_many(files, robot, workers=args.workers, backend=args.backend,
@@ -263,7 +263,7 @@ def _cmd_area(args: argparse.Namespace) -> int:
     import footplan
 
     _check_plot(args.plot)
-    robot = _robot(args.robot, args.package_dir) or footplan.Robot.saika3()
+    robot = _robot(args.robot, args.package_dir, args.sidecar, args.joint_limits) or footplan.Robot.saika3()
     area = footplan.stepping_area(robot, posture=args.posture, support=args.support)
     print(f"robot: {robot.name}")
     print(f"posture: {area.posture}, support: {area.support}")
