@@ -93,9 +93,17 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         let m = ropts.margins;
         let roomy =
             RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
-        for guide in [Route::plan(scene, params, &roomy).ok(), Some(route)].into_iter().flatten() {
-            let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), ..*opts };
-            match humanlike::plan_guided(scene, &world, model, &left, &guide, started) {
+        let guides = [Route::plan(scene, params, &roomy).ok(), Some(route)];
+        // Both guides first with legs that do not widen (a leg that finds no way gives its turn
+        // to the next target, quicker than searching it out three times), then, if those walks
+        // fail, with legs that do.
+        let runs = [false, true]
+            .into_iter()
+            .filter(|&w| !w || opts.widen)
+            .flat_map(|w| guides.iter().flatten().map(move |g| (g, w)));
+        for (guide, widen) in runs {
+            let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), widen, ..*opts };
+            match humanlike::plan_guided(scene, &world, model, &left, guide, started) {
                 humanlike::Guided::Found(mut p) => {
                     // The plan's node count is the whole chain's: the budget it was held to.
                     p.stats.nodes += used;
