@@ -148,3 +148,23 @@ fn the_chapter_preset_lists_at_least_our_alternatives() {
     assert_eq!(b.paths.iter().filter(|p| p.best).count(), 1);
     check_plan(&b, &scene, robot_model(), 0.02).expect("legal");
 }
+
+/// A walk across a hall: the chain walks it leg by leg along the route, a legal plan within a
+/// tenth of the tree's own cost for a small part of its footsteps; the chapter's tree alone
+/// (`--no-fallback`) still walks straight at the goal.
+#[test]
+fn a_long_trip_is_walked_leg_by_leg_along_the_route() {
+    let r = robot();
+    let p = r.walking_params().expect("params");
+    let scene = random_room(2000, 2007, 0.8, &p).expect("room");
+    let trip = (scene.goal.position() - scene.start.position()).norm();
+    assert!(trip > 60.0, "corner to corner: {trip} m");
+    let legs = plan(&scene, r, &PlanOptions::default()).expect("plan");
+    assert!(legs.found, "{:?}", legs.status);
+    assert_eq!(legs.stats.method, Some(PlanMethod::Guided));
+    check_plan(&legs, &scene, robot_model(), 0.02).expect("legal");
+    let tree = plan(&scene, r, &PlanOptions { fallback: false, ..Default::default() }).expect("tree");
+    assert!(tree.found && tree.stats.method == Some(PlanMethod::Tree));
+    assert!(f64::from(legs.cost) <= 1.10 * f64::from(tree.cost), "legs {} against the tree's {}", legs.cost, tree.cost);
+    assert!(legs.stats.nodes * 10 < tree.stats.nodes, "{} against {}", legs.stats.nodes, tree.stats.nodes);
+}

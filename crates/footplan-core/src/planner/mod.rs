@@ -51,7 +51,9 @@ const FALLBACK_ASTAR_NODES: usize = 300_000;
 /// The human-like chain: the chapter's tree toward the goal; where it holds no way (and
 /// `opts.fallback`), the 2D route — an enclosed goal or start ends the run with status
 /// `enclosed` and the obstacles named — then the tree leg by leg at the route's corners, then
-/// the A* on a modest budget. `stats.method` says which answered.
+/// the A* on a modest budget. With `opts.fallback`, a trip of [`humanlike::LONG_TRIP_M`] or
+/// more is first walked leg by leg along the route (the tree toward the goal follows if that
+/// fails). `stats.method` says which answered.
 fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
     use crate::route::{Margins, Route, RouteError, RouteOptions, WALKABLE_EXTRA};
     let started = std::time::Instant::now();
@@ -61,30 +63,65 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     let Some(world) = CollisionWorld::build_until(scene, params, || budget.check(0, true)) else {
         return Ok(PlanBuilder::stopped_indexing("humanlike", params, &budget, scene.obstacles.len()));
     };
-    let tree = humanlike::plan(scene, &world, model, opts, started);
-    // A search cut short by its budget proves nothing, and leaves no time for the fallbacks.
-    if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
-        return Ok(tree);
-    }
-    // Nodes spent so far: the tree's, then the failed guided walks'.
-    let mut used = tree.stats.nodes;
-    let elapsed = |mut p: Plan| {
+    let elapsed = |mut p: Plan, nodes: usize| {
         p.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
+        // The plan's node count is the whole chain's: the budget it was held to.
+        p.stats.nodes = nodes;
         p
     };
     // The route gets what is left of the time budget.
     let left = || opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));
     let route_opts = || RouteOptions { timeout_ms: left(), ..RouteOptions::for_params(params) };
-    let route = match Route::plan(scene, params, &route_opts()) {
-        Ok(r) => Some(r),
+    // The route, planned once when the chain first needs it: `Err` holds the enclosure's
+    // plan, `Ok(None)` a route that ran out or could not be built (it proves nothing).
+    let plan_route = || match Route::plan(scene, params, &route_opts()) {
+        Ok(r) => Ok(Some(r)),
         Err(e @ RouteError::Enclosed { .. }) => {
             let mut p = Plan::empty("humanlike", params, PlanStatus::Enclosed);
-            p.stats = tree.stats;
             p.reason = Some(e.to_string());
-            return Ok(elapsed(p));
+            Err(Box::new(p))
         }
-        // A route that ran out or could not be built proves nothing: on to the A*.
-        Err(_) => None,
+        Err(_) => Ok(None),
+    };
+    let mut route: Option<Option<Route>> = None;
+    // Nodes spent so far, by every search of the chain.
+    let mut used = 0;
+    let long = (scene.goal.position() - scene.start.position()).norm() >= humanlike::LONG_TRIP_M;
+    if opts.fallback && long {
+        let r = match plan_route() {
+            Ok(r) => r,
+            Err(p) => return Ok(elapsed(*p, 0)),
+        };
+        if let Some(r) = &r {
+            match humanlike::plan_long_walk(scene, &world, model, opts, r, started) {
+                humanlike::Guided::Found(p) => {
+                    let nodes = p.stats.nodes;
+                    return Ok(elapsed(*p, nodes));
+                }
+                humanlike::Guided::Failed { nodes } => used = nodes,
+                humanlike::Guided::Budget { nodes } => {
+                    return Ok(elapsed(Plan::empty("humanlike", params, PlanStatus::BudgetExhausted), nodes));
+                }
+            }
+        }
+        route = Some(r);
+    }
+    let tree_opts = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), ..*opts };
+    let mut tree = humanlike::plan(scene, &world, model, &tree_opts, started);
+    // A search cut short by its budget proves nothing, and leaves no time for the fallbacks.
+    if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
+        return Ok(tree);
+    }
+    used += tree.stats.nodes;
+    let route = match route {
+        Some(r) => r,
+        None => match plan_route() {
+            Ok(r) => r,
+            Err(mut p) => {
+                p.stats = std::mem::take(&mut tree.stats);
+                return Ok(elapsed(*p, used));
+            }
+        },
     };
     // The guide keeps the walkable test's extra berth where the room allows (a route at the bare
     // berth threads gaps the tree cannot walk with its clearance), else the bare one.
@@ -104,15 +141,14 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         for (guide, widen) in runs {
             let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), widen, ..*opts };
             match humanlike::plan_guided(scene, &world, model, &left, guide, started) {
-                humanlike::Guided::Found(mut p) => {
-                    // The plan's node count is the whole chain's: the budget it was held to.
-                    p.stats.nodes += used;
-                    return Ok(elapsed(*p));
+                humanlike::Guided::Found(p) => {
+                    let nodes = used + p.stats.nodes;
+                    return Ok(elapsed(*p, nodes));
                 }
-                humanlike::Guided::Budget => {
+                humanlike::Guided::Budget { nodes } => {
                     let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
                     p.stats = tree.stats;
-                    return Ok(elapsed(p));
+                    return Ok(elapsed(p, used + nodes));
                 }
                 humanlike::Guided::Failed { nodes } => used += nodes,
             }
@@ -128,8 +164,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     let mut p = astar::plan_in(scene, &world, model, &a_opts)?;
     p.planner = "humanlike".into();
     p.stats.method = Some(PlanMethod::AStar);
-    p.stats.nodes += used;
-    Ok(elapsed(p))
+    let nodes = p.stats.nodes + used;
+    Ok(elapsed(p, nodes))
 }
 
 /// Plans footsteps through `scene` for `robot`, whose stepping areas decide every placement.

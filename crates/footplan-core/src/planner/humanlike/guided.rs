@@ -19,8 +19,11 @@ const MAX_LEGS: usize = 64;
 pub(crate) enum Guided {
     /// Every leg reached its target: the whole plan.
     Found(Box<Plan>),
-    /// A leg ran out of the budget.
-    Budget,
+    /// A leg ran out of the budget, the nodes spent by then.
+    Budget {
+        /// Nodes spent.
+        nodes: usize,
+    },
     /// No way along this route; the footsteps the legs generated trying.
     Failed {
         /// Nodes spent.
@@ -74,7 +77,7 @@ fn corners(route: &Route, push: f64) -> Vec<Point2<f64>> {
 /// Moves each target but the goal out of every obstacle's berth plus `room` (a stance must fit
 /// there at any heading), away from the nearest point of the obstacle; drops a target that no
 /// few pushes free (a narrow gap the tree walks through on its way to the next one).
-fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: f64, targets: &mut Vec<Point2<f64>>) {
+pub(super) fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: f64, targets: &mut Vec<Point2<f64>>) {
     let n = targets.len();
     let mut keep = Vec::with_capacity(n);
     for (i, &t) in targets.iter().enumerate() {
@@ -128,7 +131,7 @@ fn in_view(scene: &Scene, p: &WalkingParams, m: &Margins, a: &Point2<f64>, b: &P
 }
 
 /// The stance the plan's last two placements make.
-fn final_stance(steps: &[Footstep]) -> Option<Stance> {
+pub(super) fn final_stance(steps: &[Footstep]) -> Option<Stance> {
     let left = steps.iter().rev().find(|f| f.foot == Foot::Left)?;
     let right = steps.iter().rev().find(|f| f.foot == Foot::Right)?;
     Some(Stance { left: left.pose, right: right.pose })
@@ -219,7 +222,7 @@ pub(crate) fn plan_guided(
         // Every leg draws on what is left of the one node budget.
         let left = opts.max_nodes.map(|m| m.saturating_sub(nodes));
         if left == Some(0) {
-            return Guided::Budget;
+            return Guided::Budget { nodes };
         }
         let base = if is_goal { opts } else { &leg_opts };
         let this_leg = PlanOptions { max_nodes: left, ..*base };
@@ -227,7 +230,7 @@ pub(crate) fn plan_guided(
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
         if plan.status == crate::footstep::PlanStatus::BudgetExhausted {
-            return Guided::Budget;
+            return Guided::Budget { nodes };
         }
         if !plan.found {
             continue;

@@ -12,12 +12,14 @@
 //!
 //! Files, one job each: this one holds the tree, the search state and [`plan`]; `bound`
 //! (search and bound), `branch` (branching at obstacles), `segments` (segments and turn techniques, on
-//! the step generators of `steps`), `step_over`, `shortcut`, `assemble` (the plan).
+//! the step generators of `steps`), `step_over`, `shortcut`, `assemble` (the plan), `start` (from
+//! the feet), `guided` (legs at the route's corners) and `long_walk` (legs along the route).
 
 mod assemble;
 mod bound;
 mod branch;
 mod guided;
+mod long_walk;
 mod segments;
 mod shortcut;
 mod start;
@@ -40,6 +42,7 @@ use crate::robot::WalkingParams;
 use crate::scene::{ObstacleType, Scene};
 use crate::search::{Arena, Budget, Linked, NodeId, PlanBuilder};
 pub(crate) use guided::{Guided, plan_guided};
+pub(crate) use long_walk::{LONG_TRIP_M, plan_long_walk};
 use steps::{Line, SegmentFail};
 
 /// Deepest nesting of branches; the loop rule bounds it by the obstacle count, this bounds
