@@ -207,17 +207,10 @@ pub(crate) fn plan_guided(
         waypoints.truncate(top.waypoints);
         let here = stance.body().position();
         let is_goal = j == last;
-        // At an intermediate target, turn in place to face the farthest target in view from
-        // there: a turn about the body centre needs only the berth the target keeps, where the
-        // pivot turn the next leg would start with sweeps wider.
-        let goal_theta = if is_goal {
-            scene.goal.theta
-        } else {
-            let t = targets[j];
-            let k = (j + 1..=last).rev().find(|&k| in_view(scene, &p, &margins, &t, &targets[k])).unwrap_or(j + 1);
-            let d = targets[k] - t;
-            Some(d.y.atan2(d.x))
-        };
+        // An intermediate target has no heading of its own: the next leg turns from however
+        // the robot arrived. (Turning on the spot there to face the next target first made
+        // guided plans 20-38 % dearer in the batch, and found no room more.)
+        let goal_theta = if is_goal { scene.goal.theta } else { None };
         let leg = Leg { start: stance, start_xy: [here.x, here.y], goal: targets[j], goal_theta };
         // Every leg draws on what is left of the one node budget.
         let left = opts.max_nodes.map(|m| m.saturating_sub(nodes));
