@@ -283,7 +283,8 @@ pub(crate) fn plan_leg(
                 break;
             }
             s.earlier_steps += s.steps.len();
-            s.restart();
+            // A segment's walk depends on its stance, its target and `early_close` alone.
+            s.restart(s.early_close != early);
         }
         s.early_close = early;
         s.roomy_everywhere = roomy;
@@ -300,11 +301,13 @@ pub(crate) fn plan_leg(
 }
 
 impl Search<'_> {
-    /// Clears the tree for another search. The segments change with `early_close`, so the memo
-    /// goes too.
-    fn restart(&mut self) {
-        self.segment_memo.clear();
-        self.memo_steps.clear();
+    /// Clears the tree for another search; the segment memo too when `forget_segments` (the
+    /// segments change with `early_close`).
+    fn restart(&mut self, forget_segments: bool) {
+        if forget_segments {
+            self.segment_memo.clear();
+            self.memo_steps.clear();
+        }
         self.nodes.clear();
         self.steps.clear();
         self.hist.clear();
