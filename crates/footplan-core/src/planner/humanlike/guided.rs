@@ -241,23 +241,36 @@ pub(crate) fn plan_guided(
         frames.push(frame(reached, j + 1, footsteps.len(), waypoints.len(), base_cost + plan.cost));
     }
     let Some(cost) = cost else { return Guided::Failed { nodes } };
-    let mut out = Plan::empty("humanlike", &p, crate::footstep::PlanStatus::Found);
+    joined(scene, model, opts, started, Walked { footsteps, waypoints, cost, nodes, expanded })
+}
+
+/// What a walk of legs produced: the footsteps and waypoints joined, their cost, the search's work.
+pub(super) struct Walked {
+    pub footsteps: Vec<Footstep>,
+    pub waypoints: Vec<[f64; 2]>,
+    pub cost: u32,
+    pub nodes: usize,
+    pub expanded: usize,
+}
+
+/// The plan of legs planned one by one and joined where one ended. It must still pass the one
+/// legality rule as a whole (a junction's first step is checked against the stance the previous
+/// leg left): a plan that does not is no answer, and the chain goes on.
+pub(super) fn joined(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, started: Instant, w: Walked) -> Guided {
+    let mut out = Plan::empty("humanlike", model.params(), crate::footstep::PlanStatus::Found);
     out.found = true;
-    out.cost = cost;
-    out.footsteps = footsteps;
+    out.cost = w.cost;
+    out.footsteps = w.footsteps;
     // Field by field, so that counters other planners add keep their defaults.
-    out.stats.nodes = nodes;
-    out.stats.expanded = expanded;
+    out.stats.nodes = w.nodes;
+    out.stats.expanded = w.expanded;
     out.stats.paths = 1;
     out.stats.mesh_lines = opts.mesh_lines;
     out.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
     out.stats.method = Some(PlanMethod::Guided);
-    out.paths = vec![AlternativePath { cost, best: true, waypoints }];
-    // Legs are planned one by one and joined where one ended: the joined plan must still pass
-    // the one legality rule as a whole (a junction's first step is checked against the stance
-    // the previous leg left). A plan that does not is no answer; the chain goes on to the A*.
+    out.paths = vec![AlternativePath { cost: w.cost, best: true, waypoints: w.waypoints }];
     if crate::footstep::check_plan_with(&out, scene, model, opts.goal_tolerance, opts.heading_tolerance).is_err() {
-        return Guided::Failed { nodes };
+        return Guided::Failed { nodes: w.nodes };
     }
     Guided::Found(Box::new(out))
 }

@@ -14,7 +14,7 @@
 //! none answers, the long walk gives up and the chain's tree toward the goal runs as for any
 //! trip.
 
-use super::guided::{Guided, final_stance, free_targets};
+use super::guided::{Guided, Walked, final_stance, free_targets, joined};
 use super::*;
 use crate::route::{Margins, Route};
 
@@ -115,7 +115,7 @@ pub(crate) fn plan_long_walk(
         cost += plan.cost;
         stance = end;
         if index == last {
-            return finish(scene, model, opts, &p, started, (footsteps, waypoints, cost, nodes, expanded));
+            return joined(scene, model, opts, started, Walked { footsteps, waypoints, cost, nodes, expanded });
         }
         // A halfway point leaves the next target as it was.
         if index != usize::MAX {
@@ -123,34 +123,6 @@ pub(crate) fn plan_long_walk(
         }
     }
     Guided::Failed { nodes }
-}
-
-/// The joined legs as one plan, if it passes the one legality rule as a whole (legs are
-/// joined where one ended).
-fn finish(
-    scene: &Scene,
-    model: &dyn StepModel,
-    opts: &PlanOptions,
-    p: &WalkingParams,
-    started: Instant,
-    (footsteps, waypoints, cost, nodes, expanded): (Vec<Footstep>, Vec<[f64; 2]>, u32, usize, usize),
-) -> Guided {
-    let mut out = Plan::empty("humanlike", p, crate::footstep::PlanStatus::Found);
-    out.found = true;
-    out.cost = cost;
-    out.footsteps = footsteps;
-    // Field by field, so that counters other planners add keep their defaults.
-    out.stats.nodes = nodes;
-    out.stats.expanded = expanded;
-    out.stats.paths = 1;
-    out.stats.mesh_lines = opts.mesh_lines;
-    out.stats.planning_time_ms = started.elapsed().as_secs_f64() * 1e3;
-    out.stats.method = Some(PlanMethod::Guided);
-    out.paths = vec![AlternativePath { cost, best: true, waypoints }];
-    if crate::footstep::check_plan_with(&out, scene, model, opts.goal_tolerance, opts.heading_tolerance).is_err() {
-        return Guided::Failed { nodes };
-    }
-    Guided::Found(Box::new(out))
 }
 
 #[cfg(test)]
