@@ -81,6 +81,18 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
+
+    /// Halls whose diagonal is a long trip (30 m and more): walked leg by leg, or by the chain
+    /// behind it where a leg finds no way.
+    #[test]
+    fn walkable_implies_found_in_halls(seed in 0u64..1_000_000, n in 500usize..1200, density in 0.5f64..0.9) {
+        let p = robot().walking_params().expect("params");
+        walkable_is_found(&random_room(n, seed, density, &p).expect("room"))?;
+    }
+}
+
 #[test]
 fn where_the_tree_finds_nothing_the_guided_legs_do() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided_room.json");
