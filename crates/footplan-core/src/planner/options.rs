@@ -127,7 +127,8 @@ pub struct PlanOptions {
     pub widen: bool,
     /// When the tree finds no plan: check the 2D route (an enclosed goal ends the run with
     /// status `enclosed`), walk the tree leg by leg at the route's corners (`guided`), and
-    /// last the A* (`astar`), so a walkable room gets a plan. Off, the tree's answer stands.
+    /// last the A* (`astar`), so a walkable room gets a plan. A trip of 30 m or more is first
+    /// walked leg by leg along the route (`guided` too). Off, the tree's answer stands.
     pub fallback: bool,
 }
 

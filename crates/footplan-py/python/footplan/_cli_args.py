@@ -113,7 +113,8 @@ def _plan_options(p: argparse.ArgumentParser) -> None:
                         f"then with roomy berths (default: {'on' if D['widen'] else 'off'})")
     g.add_argument("--fallback", action=argparse.BooleanOptionalAction, default=None,
                    help=f"when the tree finds no plan: the 2D route (an enclosed goal ends the run), "
-                        f"the tree leg by leg along it, then the A* (default: {'on' if D['fallback'] else 'off'})")
+                        f"the tree leg by leg along it, then the A*; trips of 30 m or more are walked leg by leg "
+                        f"along the route first (default: {'on' if D['fallback'] else 'off'})")
     g.add_argument("--chapter", action="store_true",
                    help="the chapter's own tree and nothing more: --no-shortcut --no-merge-pivots "
                         "--no-widen --no-fallback (an explicit flag still wins); with --search exhaustive "
