@@ -1,11 +1,14 @@
 //! The A*'s cost-to-go estimate in steps: the 2D route's distance around the inflated
 //! obstacles (or the straight distance), divided by the farthest the body moves per unit of
-//! step cost, and a bound from the goal heading.
+//! step cost, a bound from the goal heading, and — for a goal without a heading — the
+//! free-floor table (`freespace`), which charges turning towards the goal, short side steps
+//! and the close. The largest of these admissible bounds is used.
 
 use nalgebra::Point2;
 
 use crate::footstep::{Stance, StepKind};
-use crate::geometry::wrap_angle;
+use crate::geometry::{Foot, wrap_angle};
+use crate::planner::astar::freespace::FreeTable;
 use crate::planner::astar::{AStarHeuristic, AStarMode, AStarOptions};
 use crate::robot::WalkingParams;
 use crate::route::{Margins, Route, RouteOptions};
@@ -28,6 +31,8 @@ pub(super) struct Heuristic {
     greedy: bool,
     /// Largest body-heading change of one step, radians.
     max_turn: f64,
+    /// The free-floor table (`freespace`), for a goal without a heading.
+    free: Option<FreeTable>,
 }
 
 /// Passing margins of the body centre that no legal stance undercuts (as far as the route's
@@ -66,7 +71,23 @@ impl Heuristic {
             c_root: rate.1,
             greedy: opts.mode == AStarMode::Greedy,
             max_turn,
+            free: None,
         }
+    }
+
+    /// Adds the free-floor table to the estimate (the larger of the bounds is used).
+    pub(super) fn set_free(&mut self, table: FreeTable) {
+        self.free = Some(table);
+    }
+
+    /// True when the free-floor table is in use.
+    pub(super) fn has_free(&self) -> bool {
+        self.free.is_some()
+    }
+
+    /// The amortised rate and the start's last-step charge (`state::amortised_rate`).
+    pub(super) fn rate(&self) -> (f64, f64) {
+        (self.rate, self.c_root)
     }
 
     /// True when the route field is in use.
@@ -117,7 +138,10 @@ impl Heuristic {
     ///
     /// The route form is admissible but need not be consistent on the lattice, so the search
     /// reopens a closed state reached more cheaply.
-    pub(super) fn eval(&self, st: &Stance, last: Option<StepKind>) -> f64 {
+    ///
+    /// Free floor (goal without a heading): the table of `freespace` at the goal's position
+    /// in the frame of the support foot `support`, a lower bound on any floor.
+    pub(super) fn eval(&self, st: &Stance, support: Foot, last: Option<StepKind>) -> f64 {
         let body = st.body();
         let here = body.position();
         let straight = (here - self.goal).norm();
@@ -126,6 +150,7 @@ impl Heuristic {
         let by_heading = self.goal_theta.map_or(0.0, |t| {
             2.0 * (wrap_angle(t - body.theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
         });
-        by_distance.max(by_heading)
+        let by_free = self.free.as_ref().map_or(0.0, |t| t.eval(&st.foot(support), support, &self.goal));
+        by_distance.max(by_heading).max(by_free)
     }
 }

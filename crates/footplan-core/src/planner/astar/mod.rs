@@ -12,8 +12,10 @@
 //! was proven when the budget ended.
 //!
 //! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `heuristic` (the
-//! cost-to-go estimate), `search` (passes, open list, state table, expansion, plan). Every step is judged by the footstep kernel's
-//! [`crate::footstep::check_footstep`].
+//! cost-to-go estimate), `freespace` (its free-floor table: the exact cost of turning, side
+//! steps and the close, as a function of where the goal lies from the support foot), `search`
+//! (passes, open list, state table, expansion, plan). Every step is judged by the footstep
+//! kernel's [`crate::footstep::check_footstep`].
 //!
 //! Search layout: nodes live in an arena with parent ids; the open list is a
 //! `BinaryHeap` of `(f, g, index)` entries; a hashed table maps each discretised state
@@ -33,6 +35,7 @@
 //! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
 //! ```
 
+mod freespace;
 mod heuristic;
 mod options;
 mod search;

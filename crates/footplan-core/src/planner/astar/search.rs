@@ -24,6 +24,7 @@ use crate::footstep::{
     step_kind,
 };
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
+use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
 use crate::planner::astar::set::mirror;
 use crate::planner::astar::state::{Cell, Node, Open, State, Table, amortised_rate, max_displacement};
@@ -34,6 +35,9 @@ use crate::search::{Arena, Budget, NodeId, PlanBuilder};
 
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
+
+/// Successors whose table cells are looked up together (see `Search::expand`).
+const BATCH: usize = 16;
 
 /// Runs the search with `set` and returns the plan (`opts` validated).
 pub(super) fn run(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions, set: &FootstepSet) -> Plan {
@@ -59,6 +63,18 @@ pub(super) fn run_in(
     search.run();
     search.finish(scene)
 }
+/// `here.compose(rel)` with `here.theta.sin_cos()` given (computed once per expansion, not
+/// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
+fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
+    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap_angle(here.theta + rel.theta))
+}
+
+/// The farthest the close's first step may land from the stance foot (its necessary test,
+/// before the model is asked; the free-floor table relies on it).
+fn close_reach(p: &WalkingParams) -> f64 {
+    p.max_step_length.max(p.enhanced_reach) + p.stance_width + p.lateral_range
+}
+
 struct Search<'a> {
     world: &'a CollisionWorld,
     model: &'a dyn StepModel,
@@ -101,6 +117,10 @@ struct Search<'a> {
     open: BinaryHeap<Open>,
     table: Table,
     expanded: usize,
+    /// States improved after they were closed (reopened at ε = 1, deferred above).
+    reopened: usize,
+    /// Number of the current pass (nodes record the pass that closed them).
+    pass: u16,
     budget: Budget,
     solution: Option<NodeId>,
 }
@@ -177,14 +197,16 @@ impl<'a> Search<'a> {
             open: BinaryHeap::with_capacity(4096),
             table: Table::with_capacity_and_hasher(4096, Default::default()),
             expanded: 0,
+            reopened: 0,
+            pass: 0,
             budget,
             solution: None,
         }
     }
 
     /// The heuristic (see [`Heuristic::eval`]), scaled by `h_scale`.
-    fn heuristic(&self, st: &Stance, last: StepKind) -> f64 {
-        self.h_scale * self.heur.eval(st, Some(last))
+    fn heuristic(&self, st: &Stance, support: Foot, last: StepKind) -> f64 {
+        self.h_scale * self.heur.eval(st, support, Some(last))
     }
 
     fn key(&self, pose: &Pose2, foot: Foot) -> Option<u64> {
@@ -222,18 +244,27 @@ impl<'a> Search<'a> {
                 state: State::Terminal,
                 kind: StepKind::Initial,
                 extra: None,
+                closed_in: 0,
             });
             self.solution = Some(root);
             self.eps_done = Some(1.0);
             self.proven = !self.greedy;
             return;
         }
+        // The free-floor table takes longer than a first weighted pass: a search that starts
+        // above ε = 1 builds it when that pass has its plan (`next_pass`).
+        if self.eps <= 1.0 {
+            self.build_free_table();
+            if self.budget_hit() {
+                return;
+            }
+        }
         // Either foot may swing first (one root per stance foot), unless the scene names it.
-        let h = self.heuristic(&start, StepKind::Initial);
         for support in [Foot::Left, Foot::Right] {
             if self.first_swing.is_some_and(|f| f == support) {
                 continue;
             }
+            let h = self.heuristic(&start, support, StepKind::Initial);
             let idx = self.nodes.push(Node {
                 stance: start,
                 support,
@@ -243,9 +274,10 @@ impl<'a> Search<'a> {
                 state: State::Open,
                 kind: StepKind::Initial,
                 extra: None,
+                closed_in: 0,
             });
             if let Some(k) = self.key(&start.foot(support), support) {
-                self.table.insert(k, Cell { idx, g: 0, closed: false });
+                self.table.insert(k, Cell { idx, g: 0 });
             }
             let f = self.f_of(0, h);
             self.open.push(Open { f, g: 0, idx });
@@ -301,12 +333,7 @@ impl<'a> Search<'a> {
                 continue;
             }
             self.nodes[idx].state = State::Closed;
-            if let Some(k) = self.key(&n.stance.foot(n.support), n.support)
-                && let Some(c) = self.table.get_mut(&k)
-                && c.idx == idx
-            {
-                c.closed = true;
-            }
+            self.nodes[idx].closed_in = self.pass;
             self.expanded += 1;
             if self.out_of_budget(true) {
                 return false;
@@ -343,22 +370,86 @@ impl<'a> Search<'a> {
 
     /// Starts a pass at `eps` (at least 1): the open and inconsistent states re-keyed, every
     /// state table cell open again (ARA* empties CLOSED per pass).
+    ///
+    /// The first time, the free-floor table is built and the heuristic of every state to
+    /// re-key raised to it (both bounds are admissible; the larger is kept).
     fn next_pass(&mut self, eps: f64) {
         self.eps = eps.max(1.0);
+        let refresh = !self.heur.has_free() && !self.greedy && self.goal_theta.is_none();
+        if refresh {
+            self.build_free_table();
+        }
         let mut entries: Vec<NodeId> = std::mem::take(&mut self.open).into_iter().map(|o| o.idx).collect();
         entries.append(&mut self.incons);
-        let open: Vec<Open> = entries
-            .into_iter()
-            .filter(|i| self.nodes[*i].state == State::Open)
-            .map(|idx| {
-                let n = &self.nodes[idx];
-                Open { f: self.f_of(n.g, n.h), g: n.g, idx }
-            })
-            .collect();
-        self.open = BinaryHeap::from(open);
-        for c in self.table.values_mut() {
-            c.closed = false;
+        let mut open: Vec<Open> = Vec::with_capacity(entries.len());
+        for idx in entries {
+            let n = self.nodes[idx];
+            if n.state != State::Open {
+                continue;
+            }
+            let h = if refresh { self.heuristic(&n.stance, n.support, n.kind).max(n.h) } else { n.h };
+            self.nodes[idx].h = h;
+            open.push(Open { f: self.f_of(n.g, h), g: n.g, idx });
         }
+        self.open = BinaryHeap::from(open);
+        // Nodes closed so far were closed in an earlier pass: open again for this one.
+        self.pass = self.pass.wrapping_add(1);
+    }
+
+    /// True when node `i` was closed in the current pass.
+    fn closed_now(&self, i: NodeId) -> bool {
+        let n = &self.nodes[i];
+        n.state == State::Closed && n.closed_in == self.pass
+    }
+
+    /// The free-floor table of the heuristic (`freespace`), for an A* to a goal without a
+    /// heading, built within the budget.
+    fn build_free_table(&mut self) {
+        if self.greedy || self.goal_theta.is_some() {
+            return;
+        }
+        let table = FreeTable::build(&self.free_spec(), &mut self.budget, self.nodes.len());
+        self.heur.set_free(table);
+    }
+
+    /// What the free-floor table is built from: the canonical set (the left stance's
+    /// placements and the right stance's mirrored: the model may accept different ones for
+    /// each foot), the swing foot at the roots, the close's reach, a table as wide as the
+    /// lattice region seen from the goal on the lattice's own cell, and the distance bound
+    /// for a support foot beyond it.
+    fn free_spec(&self) -> FreeTableSpec {
+        let w = self.p.stance_width;
+        let mut moves: Vec<(Pose2, bool)> = self.moves[0].clone();
+        for (q, high) in &self.moves[1] {
+            let q = mirror(q, Foot::Right);
+            if !moves.iter().any(|(o, h)| o == &q && h == high) {
+                moves.push((q, *high));
+            }
+        }
+        let start = self.start_stance;
+        let swing_at_start = [Foot::Left, Foot::Right]
+            .map(|f| {
+                let q = start.foot(f).relative(&start.foot(f.other()));
+                Pose2::new(q.x, q.y * f.side(), q.theta * f.side())
+            })
+            .to_vec();
+        // Farthest the body centre can be from the support foot: half the farthest the swing
+        // foot can stand from it (after a set step, or at a root).
+        let rho = moves
+            .iter()
+            .map(|(a, _)| a.x.hypot(a.y))
+            .chain(swing_at_start.iter().map(|q| q.x.hypot(q.y)))
+            .fold(w, f64::max)
+            / 2.0;
+        let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
+        let cell = self.opts.position_resolution;
+        let half = corners.iter().map(|c| (c - self.goal).norm()).fold(0.0, f64::max) + 2.0 * cell;
+        // The distance bound (`Heuristic::eval`) with the dearest last step.
+        let (rate, c_root) = self.heur.rate();
+        let last = f64::from(StepKind::Enhanced.cost()).max(c_root);
+        let outside = (half - rho - self.opts.goal_tolerance) / rate - last / 2.0;
+        let p = self.p;
+        FreeTableSpec { moves, stance_width: w, swing_at_start, close_reach: close_reach(&p), half, cell, outside }
     }
 
     /// The end condition of `check_plan`, slightly tightened: right foot exactly beside the
@@ -417,56 +508,106 @@ impl<'a> Search<'a> {
         let here = n.stance.foot(support);
         let side = support as usize;
         let consistent = self.eps <= 1.0 && !self.heur.has_route();
-        for i in 0..self.moves[side].len() {
-            let (rel, crossing_only) = self.moves[side][i];
-            let new = here.compose(&rel);
-            let Some(key) = self.key(&new, swing) else { continue };
-            // The state table first: a cell at least as cheap as the cheapest possible step
-            // needs no collision query, nor a closed one when closed means optimal (A* on a
-            // consistent heuristic).
-            let existing = self.table.get(&key).copied();
-            if let Some(c) = existing
-                && ((c.closed && consistent) || c.g <= n.g + 1)
-            {
-                continue;
+        // The successors' table cells are looked up in batches before any is used: the lookups
+        // are independent cache misses (the table is large and hashed), so issued together
+        // they overlap instead of waiting for one another. A cell written earlier in the same
+        // expansion (two placements landing in one cell) is looked up again.
+        let (s, c) = here.theta.sin_cos();
+        let count = self.moves[side].len();
+        let mut written = [0u64; BATCH];
+        let mut n_written = 0;
+        for chunk in (0..count).step_by(BATCH) {
+            let end = (chunk + BATCH).min(count);
+            let mut news = [(Pose2::default(), None::<u64>); BATCH];
+            for (slot, i) in news.iter_mut().zip(chunk..end) {
+                let rel = self.moves[side][i].0;
+                let new = compose_rotated(&here, (s, c), &rel);
+                *slot = (new, self.key(&new, swing));
             }
-            let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { continue };
-            if crossing_only && kind != StepKind::Enhanced {
-                continue;
+            let mut cells = [None::<Cell>; BATCH];
+            for (cell, (_, key)) in cells.iter_mut().zip(&news[..end - chunk]) {
+                *cell = key.and_then(|k| self.table.get(&k).copied());
             }
-            let g = n.g + kind.cost();
-            if let Some(c) = existing {
-                if c.g <= g {
-                    continue;
+            n_written = 0;
+            for (j, i) in (chunk..end).enumerate() {
+                let (new, Some(key)) = news[j] else { continue };
+                let existing =
+                    if written[..n_written].contains(&key) { self.table.get(&key).copied() } else { cells[j] };
+                if self.successor(idx, n, i, new, key, existing, consistent) {
+                    written[n_written] = key;
+                    n_written += 1;
                 }
-                self.nodes[c.idx].state = State::Stale;
-            }
-            let mut st = n.stance;
-            st.set(swing, new);
-            let h = self.heuristic(&st, kind);
-            let child = self.nodes.push(Node {
-                stance: st,
-                support: swing,
-                g,
-                h,
-                parent: Some(idx),
-                state: State::Open,
-                kind,
-                extra: None,
-            });
-            self.table.insert(key, Cell { idx: child, g, closed: false });
-            // Improved after it was closed in this pass: ARA* defers it to the next pass; at
-            // ε = 1 (A*) it is reopened.
-            if existing.is_some_and(|c| c.closed) && self.eps > 1.0 && !self.greedy {
-                self.incons.push(child);
-            } else {
-                let f = self.f_of(g, h);
-                self.open.push(Open { f, g, idx: child });
-            }
-            if self.out_of_budget(false) {
-                return;
+                if self.budget_hit() {
+                    return;
+                }
             }
         }
+        let _ = n_written;
+    }
+
+    /// Successor `i` of node `idx` (stance `n`) at `new`, lattice key `key`, whose cell held
+    /// `existing`: checked and pushed unless its cell already has it as cheap. True when the
+    /// cell was written.
+    #[allow(clippy::too_many_arguments)]
+    fn successor(
+        &mut self,
+        idx: NodeId,
+        n: &Node,
+        i: usize,
+        new: Pose2,
+        key: u64,
+        existing: Option<Cell>,
+        consistent: bool,
+    ) -> bool {
+        let swing = n.support.other();
+        let (rel, crossing_only) = self.moves[n.support as usize][i];
+        // The state table first: a cell at least as cheap as the cheapest possible step needs
+        // no collision query, nor a closed one when closed means optimal (A* on a consistent
+        // heuristic).
+        if let Some(c) = existing
+            && (c.g <= n.g + 1 || (consistent && self.closed_now(c.idx)))
+        {
+            return false;
+        }
+        let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
+        if crossing_only && kind != StepKind::Enhanced {
+            return false;
+        }
+        let g = n.g + kind.cost();
+        // Improved after it was closed in this pass: ARA* defers it to the next pass; at
+        // ε = 1 (A*) it is reopened.
+        let mut reopens = false;
+        if let Some(c) = existing {
+            if c.g <= g {
+                return false;
+            }
+            reopens = self.closed_now(c.idx);
+            self.nodes[c.idx].state = State::Stale;
+        }
+        let mut st = n.stance;
+        st.set(swing, new);
+        let h = self.heuristic(&st, swing, kind);
+        let child = self.nodes.push(Node {
+            stance: st,
+            support: swing,
+            g,
+            h,
+            parent: Some(idx),
+            state: State::Open,
+            kind,
+            extra: None,
+            closed_in: 0,
+        });
+        self.table.insert(key, Cell { idx: child, g });
+        self.reopened += usize::from(reopens);
+        if reopens && self.eps > 1.0 && !self.greedy {
+            self.incons.push(child);
+        } else {
+            let f = self.f_of(g, h);
+            self.open.push(Open { f, g, idx: child });
+        }
+        self.out_of_budget(false);
+        true
     }
 
     /// From the stance of node `n`, the exact two-step end: the swing foot to its place in
@@ -488,7 +629,7 @@ impl<'a> Search<'a> {
         let a = target.foot(swing);
         let rel_a = here.relative(&a);
         // Necessary conditions of any usable placement, before the model is asked.
-        let reach = p.max_step_length.max(p.enhanced_reach) + p.stance_width + p.lateral_range;
+        let reach = close_reach(&p);
         if rel_a.x < -1e-6
             || -support.side() * rel_a.y < p.stance_width - 1e-6
             || rel_a.theta.abs() > p.max_twist + 1e-6
@@ -541,6 +682,7 @@ impl<'a> Search<'a> {
             state: State::Terminal,
             kind: StepKind::Initial,
             extra: Some(extra),
+            closed_in: 0,
         });
         self.solution = Some(child);
     }

@@ -59,6 +59,9 @@ pub(super) struct Node {
     pub(super) kind: StepKind,
     /// Terminal nodes: index of their closing steps in `Search::closings`.
     pub(super) extra: Option<u32>,
+    /// The pass in which the node was closed (meaningful when `state` is `Closed`): ARA*
+    /// empties CLOSED per pass, so a node closed in an earlier pass counts as not closed.
+    pub(super) closed_in: u16,
 }
 
 impl Linked for Node {
@@ -67,13 +70,14 @@ impl Linked for Node {
     }
 }
 
-/// A state-table entry: the best node of a lattice cell, its cost and whether it is closed,
-/// so duplicate successors are rejected without touching the node arena.
+/// A state-table entry: the best node of a lattice cell and its cost, so duplicate successors
+/// are rejected without touching the node arena. Eight bytes (whether the node is closed is
+/// the node's own state): the table is the search's largest random-access structure, and
+/// its lookups, not the collision queries, dominate the time per successor.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Cell {
     pub(super) idx: NodeId,
     pub(super) g: u32,
-    pub(super) closed: bool,
 }
 
 /// Hasher for the packed lattice keys: one multiply-xorshift round (the splitmix64

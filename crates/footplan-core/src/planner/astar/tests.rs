@@ -141,3 +141,111 @@ fn amortised_rate_is_below_the_per_step_bound() {
     assert!(k >= p.max_step_length - 1e-12 && k <= d + 1e-12, "{k} vs {d}");
     assert!(c_root >= 0.0);
 }
+
+#[test]
+fn compose_rotated_is_compose() {
+    let mut x = 0.123_f64;
+    for _ in 0..200 {
+        x = (x * 7.31 + 0.377).fract();
+        let here = Pose2::new(10.0 * x - 5.0, 3.0 * x, 13.0 * x - 6.0);
+        let rel = Pose2::new(0.2 - x / 3.0, -0.16 - x / 10.0, 0.5 - x);
+        let a = here.compose(&rel);
+        let b = compose_rotated(&here, here.theta.sin_cos(), &rel);
+        assert_eq!(
+            (a.x.to_bits(), a.y.to_bits(), a.theta.to_bits()),
+            (b.x.to_bits(), b.y.to_bits(), b.theta.to_bits())
+        );
+    }
+}
+
+/// A coarse lattice keeps the Dijkstra searches of the admissibility tests quick.
+fn coarse() -> AStarOptions {
+    AStarOptions { epsilon: 1.0, position_resolution: 0.02, heading_bins: 32, ..Default::default() }
+}
+
+/// The search of `s` run to the end, with the heuristic scaled by `h_scale` (0: Dijkstra).
+fn searched<'a>(
+    s: &Scene,
+    p: &'a WalkingParams,
+    o: &'a AStarOptions,
+    set: &FootstepSet,
+    world: &'a CollisionWorld,
+    h_scale: f64,
+) -> Search<'a> {
+    let mut search = Search::new(s, p, o, false, set, world, Budget::new(None, None));
+    search.h_scale = h_scale;
+    search.run();
+    search
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(10))]
+    /// The whole heuristic (distance, route and free-floor table) never exceeds the true
+    /// cost-to-go: at every state of a Dijkstra-optimal plan (cost-to-go exactly C* − g there),
+    /// for random goals and start headings, on an empty floor and beside a box.
+    #[test]
+    fn heuristic_never_exceeds_the_cost_to_go(
+        gx in -0.5f64..0.8, gy in -0.5f64..0.5, theta in -3.1f64..3.1, boxed in proptest::bool::ANY,
+    ) {
+        let p = params();
+        let obstacles = if boxed {
+            vec![Obstacle::new(1, [[0.25, -0.05], [0.35, -0.05], [0.35, 0.25], [0.25, 0.25]], 0.3).expect("box")]
+        } else {
+            vec![]
+        };
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, None), obstacles);
+        let Ok(s) = s else { return Ok(()) };
+        let o = coarse();
+        let set = default_set(&p);
+        let world = CollisionWorld::new(&s, &p);
+        let d = searched(&s, &p, &o, &set, &world, 0.0);
+        let Some(sol) = d.solution else { return Ok(()) };
+        proptest::prop_assert!(d.heur.has_free());
+        let c = d.nodes[sol].g;
+        for id in d.nodes.path_from_root(sol) {
+            let n = d.nodes[id];
+            if n.state == State::Terminal {
+                continue;
+            }
+            let last = n.parent.is_some().then_some(n.kind);
+            let h = d.heur.eval(&n.stance, n.support, last);
+            proptest::prop_assert!(h <= f64::from(c - n.g) + 1e-9, "h {} > cost-to-go {} at g {}", h, c - n.g, n.g);
+        }
+        // A* with the heuristic finds the same optimum.
+        let a = searched(&s, &p, &o, &set, &world, 1.0);
+        proptest::prop_assert_eq!(a.solution.map(|i| a.nodes[i].g), Some(c));
+    }
+}
+
+/// The free-floor table, cut short by its budget, stays below the complete one (a partial
+/// table is still a lower bound), and the complete one sees what the distance cannot: facing
+/// away from a goal costs turning steps.
+#[test]
+fn free_table_partial_is_below_complete_and_sees_turning() {
+    let p = params();
+    let s = scene(Goal::new(1.0, 0.0, None), vec![]);
+    let o = AStarOptions { epsilon: 1.0, ..Default::default() };
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let spec = search.free_spec();
+    let full = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
+    let mut spent = Budget::new(Some(0), None);
+    let partial = FreeTable::build(&spec, &mut spent, 0);
+    assert!(spent.exhausted().is_some());
+    let goal = Point2::new(1.0, 0.0);
+    let mut x = 0.31_f64;
+    for _ in 0..500 {
+        x = (x * 9.17 + 0.53).fract();
+        let pose = Pose2::new(4.0 * x - 1.5, 2.0 * (1.0 - x) - 1.0, std::f64::consts::TAU * x);
+        for f in [Foot::Left, Foot::Right] {
+            assert!(partial.eval(&pose, f, &goal) <= full.eval(&pose, f, &goal));
+        }
+    }
+    // One metre ahead, then the same metre behind: the distance bound is equal, the table
+    // charges the turn.
+    let ahead = full.eval(&Pose2::new(0.0, 0.08, 0.0), Foot::Left, &goal);
+    let behind = full.eval(&Pose2::new(0.0, -0.08, std::f64::consts::PI), Foot::Left, &goal);
+    assert!(ahead >= 1.0 / p.max_step_length - 1.0, "{ahead}");
+    assert!(behind >= ahead + 4.0, "{behind} vs {ahead}");
+}
