@@ -37,11 +37,21 @@
 //! budget, and a value not reached by then is bounded by the bucket being processed (every
 //! cell still unsettled costs at least that much), so a partial table is still a lower bound.
 
+use std::sync::{Arc, Mutex};
+
 use nalgebra::Point2;
 
 use crate::footstep::{EPS, StepKind, step_kind};
 use crate::geometry::{Foot, Pose2};
 use crate::search::Budget;
+
+/// Complete tables kept for reuse (each a few MB at most).
+const CACHED: usize = 4;
+/// Tables by spec, most recent last: the table depends on the robot, the set and the table's
+/// size, not on the scene, so a process planning many rooms builds each one once. A hit
+/// returns exactly the table a build would (the key is the whole spec), so planning stays
+/// deterministic.
+static CACHE: Mutex<Vec<(FreeTableSpec, Arc<FreeTable>)>> = Mutex::new(Vec::new());
 
 /// Cells processed between two looks at the clock.
 const CLOCK_EVERY: usize = 4096;
@@ -55,6 +65,8 @@ struct Move {
     sin: f64,
     tx: f64,
     ty: f64,
+    /// Half-extent of the box around the preimage of a cell.
+    r: f64,
     cost: u8,
 }
 
@@ -66,15 +78,21 @@ pub(super) struct FreeTable {
     /// Cells per side.
     n: usize,
     values: Vec<u8>,
+    /// Per row, the columns of the cells that meet the disc of radius `half` (the rest can
+    /// hold no stance: they stay unset and read as `outside`).
+    rows: Vec<(usize, usize)>,
+    /// `1 / cell`.
+    inv_cell: f64,
     /// Every unset cell costs at least this (the bucket the search stopped in, or `outside`).
     floor: f64,
     /// The bound charged to a stance outside the table.
     outside: f64,
 }
 
-/// What the table is built from: the set (canonical, left-support placements and whether
+/// What the table is built from (and the cache's key): the set (canonical, left-support placements and whether
 /// each is usable only as a high step), stance width, the close's reach, and the bound used
 /// outside the table.
+#[derive(Debug, Clone, PartialEq)]
 pub(super) struct FreeTableSpec {
     pub(super) moves: Vec<(Pose2, bool)>,
     pub(super) stance_width: f64,
@@ -92,15 +110,48 @@ pub(super) struct FreeTableSpec {
 }
 
 impl FreeTable {
+    /// The table of `spec`: from the cache, else built within `budget` (and cached if the
+    /// budget let it complete).
+    pub(super) fn get(spec: &FreeTableSpec, budget: &mut Budget, nodes: usize) -> Arc<FreeTable> {
+        // A poisoned lock only means another thread panicked while holding it: the tables
+        // in it are complete or absent, never half-written, so the cache is still usable.
+        let lock = || CACHE.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, t)) = lock().iter().find(|(k, _)| k == spec) {
+            return Arc::clone(t);
+        }
+        let t = Arc::new(FreeTable::build(spec, budget, nodes));
+        if t.floor.is_infinite() {
+            let mut cache = lock();
+            if cache.len() >= CACHED {
+                cache.remove(0);
+            }
+            cache.push((spec.clone(), Arc::clone(&t)));
+        }
+        t
+    }
+
     /// Builds the table within `budget` (a spent budget leaves a partial, still admissible
     /// table).
     pub(super) fn build(spec: &FreeTableSpec, budget: &mut Budget, nodes: usize) -> FreeTable {
         let n = ((2.0 * spec.half / spec.cell).ceil() as usize).max(1);
+        let rows = (0..n)
+            .map(|j| {
+                // Nearest |y| of the row, then the half-width of the disc there.
+                let (y0, y1) = (-spec.half + j as f64 * spec.cell, -spec.half + (j + 1) as f64 * spec.cell);
+                let y = if y0 <= 0.0 && y1 >= 0.0 { 0.0 } else { y0.abs().min(y1.abs()) };
+                let x = (spec.half * spec.half - y * y).max(0.0).sqrt();
+                let i0 = ((spec.half - x) / spec.cell).floor().max(0.0) as usize;
+                let i1 = (((spec.half + x) / spec.cell).floor() as usize).min(n - 1);
+                (i0.min(i1), i1)
+            })
+            .collect();
         let mut t = FreeTable {
             half: spec.half,
             cell: spec.cell,
             n,
             values: vec![UNSET; n * n],
+            rows,
+            inv_cell: 1.0 / spec.cell,
             floor: 0.0,
             outside: spec.outside.max(0.0),
         };
@@ -109,7 +160,9 @@ impl FreeTable {
             .iter()
             .map(|(a, high)| {
                 let cost = if *high { StepKind::Enhanced.cost() } else { step_kind(a, 0.0).cost() };
-                Move { cos: a.theta.cos(), sin: a.theta.sin(), tx: a.x, ty: a.y, cost: cost as u8 }
+                let (sin, cos) = a.theta.sin_cos();
+                let r = spec.cell / 2.0 * (cos.abs() + sin.abs()) + 1e-9;
+                Move { cos, sin, tx: a.x, ty: a.y, r, cost: cost as u8 }
             })
             .collect();
         let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); usize::from(UNSET)];
@@ -138,8 +191,7 @@ impl FreeTable {
                     // Preimage of the cell: centre t + R(θ)·M·c, a square turned by θ.
                     let px = m.tx + m.cos * cx + m.sin * cy;
                     let py = m.ty + m.sin * cx - m.cos * cy;
-                    let r = t.cell / 2.0 * (m.cos.abs() + m.sin.abs()) + 1e-9;
-                    t.relax_box(px - r, px + r, py - r, py + r, nv, &mut buckets);
+                    t.relax_box(px - m.r, px + m.r, py - m.r, py + m.r, nv, &mut buckets);
                 }
             }
         }
@@ -194,13 +246,16 @@ impl FreeTable {
 
     /// Lowers every cell meeting the box to `v`.
     fn relax_box(&mut self, x0: f64, x1: f64, y0: f64, y1: f64, v: usize, buckets: &mut [Vec<u32>]) {
-        let n = self.n as isize;
-        let idx = |c: f64| ((c + self.half) / self.cell).floor() as isize;
-        let (i0, i1) = (idx(x0).max(0), idx(x1).min(n - 1));
-        let (j0, j1) = (idx(y0).max(0), idx(y1).min(n - 1));
+        // Cell range of [a, b] clipped to the table (`None`: outside it).
+        let range = |a: f64, b: f64| {
+            let (ua, ub) = ((a + self.half) * self.inv_cell, (b + self.half) * self.inv_cell);
+            (ub >= 0.0 && ua < self.n as f64).then(|| (ua.max(0.0) as usize, (ub as usize).min(self.n - 1)))
+        };
+        let (Some((i0, i1)), Some((j0, j1))) = (range(x0, x1), range(y0, y1)) else { return };
         for j in j0..=j1 {
-            for i in i0..=i1 {
-                self.lower((i + j * n) as usize, v, buckets);
+            let (r0, r1) = self.rows[j];
+            for i in i0.max(r0)..=i1.min(r1) {
+                self.lower(i + j * self.n, v, buckets);
             }
         }
     }
@@ -219,14 +274,18 @@ impl FreeTable {
         let (dx, dy) = (goal.x - support.x, goal.y - support.y);
         let gx = c * dx + s * dy;
         let gy = (-s * dx + c * dy) * foot.side();
-        let i = ((gx + self.half) / self.cell).floor();
-        let j = ((gy + self.half) / self.cell).floor();
-        let n = self.n as f64;
-        if !(i >= 0.0 && j >= 0.0 && i < n && j < n) {
-            return self.outside;
+        match (self.index(gx), self.index(gy)) {
+            // A tentative value above the bucket a cut-short search stopped in may still fall,
+            // but not below that bucket (`floor`, infinite once the search is complete).
+            (Some(i), Some(j)) => f64::from(self.values[i + j * self.n]).min(self.floor).min(self.outside),
+            _ => self.outside,
         }
-        // A tentative value above the bucket a cut-short search stopped in may still fall, but
-        // not below that bucket (`floor`, infinite once the search is complete).
-        f64::from(self.values[i as usize + j as usize * self.n]).min(self.floor).min(self.outside)
+    }
+
+    /// The cell index of coordinate `v` along either axis, if inside the table (`floor`
+    /// without the libm call: the offset is non-negative where it matters).
+    fn index(&self, v: f64) -> Option<usize> {
+        let u = (v + self.half) * self.inv_cell;
+        (u >= 0.0 && u < self.n as f64).then_some(u as usize)
     }
 }

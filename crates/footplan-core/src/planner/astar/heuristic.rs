@@ -32,7 +32,7 @@ pub(super) struct Heuristic {
     /// Largest body-heading change of one step, radians.
     max_turn: f64,
     /// The free-floor table (`freespace`), for a goal without a heading.
-    free: Option<FreeTable>,
+    free: Option<std::sync::Arc<FreeTable>>,
 }
 
 /// Passing margins of the body centre that no legal stance undercuts (as far as the route's
@@ -76,7 +76,7 @@ impl Heuristic {
     }
 
     /// Adds the free-floor table to the estimate (the larger of the bounds is used).
-    pub(super) fn set_free(&mut self, table: FreeTable) {
+    pub(super) fn set_free(&mut self, table: std::sync::Arc<FreeTable>) {
         self.free = Some(table);
     }
 

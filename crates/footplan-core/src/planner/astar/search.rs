@@ -28,10 +28,10 @@ use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
 use crate::planner::astar::set::mirror;
 use crate::planner::astar::state::{Cell, Node, Open, State, Table, amortised_rate, max_displacement};
-use crate::planner::astar::{AStarOptions, FootstepSet};
+use crate::planner::astar::{AStarHeuristic, AStarOptions, FootstepSet};
 use crate::robot::WalkingParams;
 use crate::scene::Scene;
-use crate::search::{Arena, Budget, NodeId, PlanBuilder};
+use crate::search::{Arena, Budget, Exhausted, NodeId, PlanBuilder};
 
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
@@ -375,7 +375,7 @@ impl<'a> Search<'a> {
     /// re-key raised to it (both bounds are admissible; the larger is kept).
     fn next_pass(&mut self, eps: f64) {
         self.eps = eps.max(1.0);
-        let refresh = !self.heur.has_free() && !self.greedy && self.goal_theta.is_none();
+        let refresh = !self.heur.has_free() && self.wants_free_table();
         if refresh {
             self.build_free_table();
         }
@@ -403,13 +403,29 @@ impl<'a> Search<'a> {
     }
 
     /// The free-floor table of the heuristic (`freespace`), for an A* to a goal without a
-    /// heading, built within the budget.
+    /// heading, built within half the time left (the whole budget is checked first).
     fn build_free_table(&mut self) {
-        if self.greedy || self.goal_theta.is_some() {
+        if !self.wants_free_table() {
             return;
         }
-        let table = FreeTable::build(&self.free_spec(), &mut self.budget, self.nodes.len());
+        if self.budget.check(self.nodes.len(), true) {
+            return;
+        }
+        // At most half the time left: a table cut short is still a lower bound (`freespace`),
+        // and the search keeps the other half.
+        let left = self.budget.deadline().map(|d| d.saturating_duration_since(std::time::Instant::now()));
+        let mut own = Budget::new(None, left.map(|d| d.as_secs_f64() * 1e3 / 2.0));
+        let table = FreeTable::get(&self.free_spec(), &mut own, 0);
+        if own.exhausted() == Some(Exhausted::Cancelled) {
+            self.budget.mark(Exhausted::Cancelled);
+        }
         self.heur.set_free(table);
+    }
+
+    /// The strong A* (route heuristic, not greedy) to a goal without a heading uses the
+    /// free-floor table; the Euclidean baseline stays the section-2 heuristic it was.
+    fn wants_free_table(&self) -> bool {
+        !self.greedy && self.goal_theta.is_none() && self.opts.heuristic == AStarHeuristic::Route
     }
 
     /// What the free-floor table is built from: the canonical set (the left stance's
@@ -443,7 +459,9 @@ impl<'a> Search<'a> {
             / 2.0;
         let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
         let cell = self.opts.position_resolution;
-        let half = corners.iter().map(|c| (c - self.goal).norm()).fold(0.0, f64::max) + 2.0 * cell;
+        // Rounded up to half metres, so that rooms of about one size share a cached table.
+        let half =
+            ((corners.iter().map(|c| (c - self.goal).norm()).fold(0.0, f64::max) + 2.0 * cell) * 2.0).ceil() / 2.0;
         // The distance bound (`Heuristic::eval`) with the dearest last step.
         let (rate, c_root) = self.heur.rate();
         let last = f64::from(StepKind::Enhanced.cost()).max(c_root);

@@ -249,3 +249,29 @@ fn free_table_partial_is_below_complete_and_sees_turning() {
     assert!(ahead >= 1.0 / p.max_step_length - 1.0, "{ahead}");
     assert!(behind >= ahead + 4.0, "{behind} vs {ahead}");
 }
+
+/// The cache hands back the very table a build makes (so planning stays deterministic), and
+/// keeps none that a budget cut short.
+#[test]
+fn free_table_cache_returns_what_a_build_makes() {
+    let p = params();
+    let s = scene(Goal::new(0.7, -0.2, None), vec![]);
+    let o = AStarOptions { epsilon: 1.0, position_resolution: 0.03, ..Default::default() };
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let spec = search.free_spec();
+    let cut = FreeTable::get(&spec, &mut Budget::new(Some(0), None), 0);
+    let a = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
+    let b = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
+    assert!(!std::sync::Arc::ptr_eq(&cut, &a), "a partial table is not cached");
+    assert!(std::sync::Arc::ptr_eq(&a, &b));
+    let fresh = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
+    let goal = Point2::new(0.7, -0.2);
+    let mut x = 0.77_f64;
+    for _ in 0..300 {
+        x = (x * 5.13 + 0.29).fract();
+        let pose = Pose2::new(3.0 * x - 1.0, 1.0 - 2.0 * x, std::f64::consts::TAU * x);
+        assert_eq!(a.eval(&pose, Foot::Left, &goal), fresh.eval(&pose, Foot::Left, &goal));
+    }
+}
