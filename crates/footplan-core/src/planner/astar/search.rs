@@ -36,6 +36,9 @@ use crate::search::{Arena, Budget, Exhausted, NodeId, PlanBuilder};
 /// Check the clock every this many expansions.
 const CLOCK_EVERY: usize = 64;
 
+/// Slack of the integer-cost tests (`Search::beats`) against rounding in the heuristic.
+const INTEGER_SLACK: f64 = 1e-6;
+
 /// Successors whose table cells are looked up together (see `Search::expand`).
 const BATCH: usize = 16;
 
@@ -307,7 +310,7 @@ impl<'a> Search<'a> {
             // ARA*'s bound: the incumbent against the smallest unweighted key left.
             let bound = lowest.map_or(1.0, |l| if l > 0.0 { (best / l).max(1.0) } else { f64::INFINITY });
             self.eps_done = Some(self.eps.min(bound));
-            if self.eps <= 1.0 || bound <= 1.0 {
+            if self.eps <= 1.0 || bound <= 1.0 || lowest.is_some_and(|l| !self.beats(l)) {
                 self.proven = true;
                 self.eps_done = Some(1.0);
                 return;
@@ -321,8 +324,10 @@ impl<'a> Search<'a> {
     /// out.
     fn improve(&mut self) -> bool {
         while let Some(&top) = self.open.peek() {
+            // At ε = 1 the keys are admissible lower bounds and plan costs integers: once the
+            // smallest key exceeds the incumbent's cost less one, no cheaper plan is left.
             if let Some(sol) = self.solution
-                && (self.greedy || f64::from(self.nodes[sol].g) <= top.f)
+                && (self.greedy || f64::from(self.nodes[sol].g) <= top.f || (self.eps <= 1.0 && !self.beats(top.f)))
             {
                 return true;
             }
@@ -345,6 +350,13 @@ impl<'a> Search<'a> {
             }
         }
         true
+    }
+
+    /// True when a plan through a state whose unweighted key (an admissible lower bound on
+    /// the cost of any plan through it) is `f` could still cost less than the incumbent:
+    /// costs are integers, so it must cost at most the incumbent's less one.
+    fn beats(&self, f: f64) -> bool {
+        self.solution.is_none_or(|s| f <= f64::from(self.nodes[s].g) - 1.0 + INTEGER_SLACK)
     }
 
     /// The bound of the plan returned: the last completed pass's, or — when a budget cut a
@@ -587,6 +599,18 @@ impl<'a> Search<'a> {
         {
             return false;
         }
+        // The heuristic before the collision query: a successor that cannot lead to a plan
+        // cheaper than the incumbent (even at its cheapest kind; a dearer kind only raises
+        // g + h, see `Heuristic::eval`) is not worth checking.
+        let old = n.stance.foot(swing);
+        let cheapest =
+            if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap_angle(new.theta - old.theta)) };
+        let mut st = n.stance;
+        st.set(swing, new);
+        let h0 = self.heuristic(&st, swing, cheapest);
+        if !self.greedy && !self.beats(f64::from(n.g + cheapest.cost()) + h0) {
+            return false;
+        }
         let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
         if crossing_only && kind != StepKind::Enhanced {
             return false;
@@ -602,9 +626,7 @@ impl<'a> Search<'a> {
             reopens = self.closed_now(c.idx);
             self.nodes[c.idx].state = State::Stale;
         }
-        let mut st = n.stance;
-        st.set(swing, new);
-        let h = self.heuristic(&st, swing, kind);
+        let h = if kind == cheapest { h0 } else { self.heuristic(&st, swing, kind) };
         let child = self.nodes.push(Node {
             stance: st,
             support: swing,
