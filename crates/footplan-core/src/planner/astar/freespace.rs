@@ -67,6 +67,9 @@ struct Move {
     ty: f64,
     /// Half-extent of the box around the preimage of a cell.
     r: f64,
+    /// A placement without a turn: the column and row offsets (`i + lo..=i + hi`,
+    /// `n − j + lo..=n − j + hi`) of the cells its preimage box meets.
+    straight: Option<(isize, isize, isize, isize)>,
     cost: u8,
 }
 
@@ -133,20 +136,23 @@ impl FreeTable {
     /// Builds the table within `budget` (a spent budget leaves a partial, still admissible
     /// table).
     pub(super) fn build(spec: &FreeTableSpec, budget: &mut Budget, nodes: usize) -> FreeTable {
-        let n = ((2.0 * spec.half / spec.cell).ceil() as usize).max(1);
+        let n = ((2.0 * spec.half / spec.cell - 1e-9).ceil() as usize).max(1);
+        // The table's own half-width: exactly n cells across, so that the mirror y → −y maps
+        // row j onto row n − 1 − j (what `Move::straight` relies on). At least `spec.half`.
+        let half = n as f64 * spec.cell / 2.0;
         let rows = (0..n)
             .map(|j| {
                 // Nearest |y| of the row, then the half-width of the disc there.
-                let (y0, y1) = (-spec.half + j as f64 * spec.cell, -spec.half + (j + 1) as f64 * spec.cell);
+                let (y0, y1) = (-half + j as f64 * spec.cell, -half + (j + 1) as f64 * spec.cell);
                 let y = if y0 <= 0.0 && y1 >= 0.0 { 0.0 } else { y0.abs().min(y1.abs()) };
-                let x = (spec.half * spec.half - y * y).max(0.0).sqrt();
-                let i0 = ((spec.half - x) / spec.cell).floor().max(0.0) as usize;
-                let i1 = (((spec.half + x) / spec.cell).floor() as usize).min(n - 1);
+                let x = (half * half - y * y).max(0.0).sqrt();
+                let i0 = ((half - x) / spec.cell).floor().max(0.0) as usize;
+                let i1 = (((half + x) / spec.cell).floor() as usize).min(n - 1);
                 (i0.min(i1), i1)
             })
             .collect();
         let mut t = FreeTable {
-            half: spec.half,
+            half,
             cell: spec.cell,
             n,
             values: vec![UNSET; n * n],
@@ -162,7 +168,19 @@ impl FreeTable {
                 let cost = if *high { StepKind::Enhanced.cost() } else { step_kind(a, 0.0).cost() };
                 let (sin, cos) = a.theta.sin_cos();
                 let r = spec.cell / 2.0 * (cos.abs() + sin.abs()) + 1e-9;
-                Move { cos, sin, tx: a.x, ty: a.y, r, cost: cost as u8 }
+                // No turn: the preimage of cell (i, j) is the cell-sized square centred at
+                // (a.x + cx, a.y − cy), which meets the cells i + [lo, hi] and
+                // n − j + [lo, hi], the same offsets for every cell (`Move::straight`).
+                let straight = (a.theta == 0.0).then(|| {
+                    let inv = 1.0 / spec.cell;
+                    (
+                        (0.5 + (a.x - r) * inv).floor() as isize,
+                        (0.5 + (a.x + r) * inv).floor() as isize,
+                        ((a.y - r) * inv - 0.5).floor() as isize,
+                        ((a.y + r) * inv - 0.5).floor() as isize,
+                    )
+                });
+                Move { cos, sin, tx: a.x, ty: a.y, r, straight, cost: cost as u8 }
             })
             .collect();
         let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); usize::from(UNSET)];
@@ -186,6 +204,11 @@ impl FreeTable {
                 for m in &moves {
                     let nv = v + usize::from(m.cost);
                     if nv >= usize::from(UNSET) {
+                        continue;
+                    }
+                    if let Some((i0, i1, j0, j1)) = m.straight {
+                        let (i, mj) = (i as isize, (n - j) as isize);
+                        t.lower_cells((i + i0, i + i1), (mj + j0, mj + j1), nv, &mut buckets);
                         continue;
                     }
                     // Preimage of the cell: centre t + R(θ)·M·c, a square turned by θ.
@@ -246,16 +269,23 @@ impl FreeTable {
 
     /// Lowers every cell meeting the box to `v`.
     fn relax_box(&mut self, x0: f64, x1: f64, y0: f64, y1: f64, v: usize, buckets: &mut [Vec<u32>]) {
-        // Cell range of [a, b] clipped to the table (`None`: outside it).
+        // Cell range of [a, b] (floor without the libm call; clipped in `lower_cells`).
         let range = |a: f64, b: f64| {
             let (ua, ub) = ((a + self.half) * self.inv_cell, (b + self.half) * self.inv_cell);
-            (ub >= 0.0 && ua < self.n as f64).then(|| (ua.max(0.0) as usize, (ub as usize).min(self.n - 1)))
+            if ub < 0.0 || ua >= self.n as f64 { (1, 0) } else { ((ua.max(-1.0) as isize).max(0), ub as isize) }
         };
-        let (Some((i0, i1)), Some((j0, j1))) = (range(x0, x1), range(y0, y1)) else { return };
-        for j in j0..=j1 {
-            let (r0, r1) = self.rows[j];
-            for i in i0.max(r0)..=i1.min(r1) {
-                self.lower(i + j * self.n, v, buckets);
+        self.lower_cells(range(x0, x1), range(y0, y1), v, buckets);
+    }
+
+    /// Lowers to `v` every cell of columns `i0..=i1` and rows `j0..=j1` that lies in the
+    /// table and meets its disc.
+    fn lower_cells(&mut self, (i0, i1): (isize, isize), (j0, j1): (isize, isize), v: usize, buckets: &mut [Vec<u32>]) {
+        let last = self.n as isize - 1;
+        for j in j0.max(0)..=j1.min(last) {
+            let (r0, r1) = self.rows[j as usize];
+            let (a, b) = (i0.max(r0 as isize), i1.min(r1 as isize));
+            for i in a..=b {
+                self.lower(i as usize + j as usize * self.n, v, buckets);
             }
         }
     }

@@ -66,6 +66,21 @@ pub(super) fn run_in(
     search.run();
     search.finish(scene)
 }
+/// `v.round()` (halves away from zero) for |v| < 2⁶², as an integer, without the libm call
+/// (`round` was 2 % of a search): `v − trunc(v)` is exact, so the result is bitwise
+/// `v.round() as i64` (`tests::round_half_away_is_round`).
+fn round_half_away(v: f64) -> i64 {
+    let t = v as i64;
+    let frac = v - t as f64;
+    if frac >= 0.5 {
+        t + 1
+    } else if frac <= -0.5 {
+        t - 1
+    } else {
+        t
+    }
+}
+
 /// `here.compose(rel)` with `here.theta.sin_cos()` given (computed once per expansion, not
 /// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
 fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
@@ -217,10 +232,10 @@ impl<'a> Search<'a> {
             return None;
         }
         // Inside the region (< 1e6 m + margin from the origin) the indices fit in 28 bits.
-        let ix = ((pose.x - self.lo.x) / self.opts.position_resolution).round() as u64 & 0x0fff_ffff;
-        let iy = ((pose.y - self.lo.y) / self.opts.position_resolution).round() as u64 & 0x0fff_ffff;
-        let bins = f64::from(self.opts.heading_bins);
-        let ih = ((wrap_angle(pose.theta) / std::f64::consts::TAU * bins).round().rem_euclid(bins)) as u64;
+        let ix = round_half_away(((pose.x - self.lo.x) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
+        let iy = round_half_away(((pose.y - self.lo.y) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
+        let bins = i64::from(self.opts.heading_bins);
+        let ih = round_half_away(wrap_angle(pose.theta) / std::f64::consts::TAU * bins as f64).rem_euclid(bins) as u64;
         Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
     }
 

@@ -158,6 +158,20 @@ fn compose_rotated_is_compose() {
     }
 }
 
+#[test]
+fn round_half_away_is_round() {
+    let mut x = 0.377_f64;
+    let mut cases = vec![0.5, -0.5, 1.5, -1.5, 2.5, 0.49999999999999994, -0.49999999999999994, 0.0, -0.0, 1e9 + 0.5];
+    for _ in 0..2000 {
+        x = (x * 8.13 + 0.071).fract();
+        cases.push((x - 0.5) * 600.0);
+        cases.push(((x - 0.5) * 64.0).round() + 0.5);
+    }
+    for v in cases {
+        assert_eq!(round_half_away(v), v.round() as i64, "{v}");
+    }
+}
+
 /// A coarse lattice keeps the Dijkstra searches of the admissibility tests quick.
 fn coarse() -> AStarOptions {
     AStarOptions { epsilon: 1.0, position_resolution: 0.02, heading_bins: 32, ..Default::default() }
