@@ -113,7 +113,7 @@ impl Heuristic {
         self.rate * (cost + last / 2.0)
     }
 
-    /// Admissible and consistent cost-to-go in steps from `st`, whose support foot was put
+    /// Admissible cost-to-go in steps from `st`, whose support foot was put
     /// down by a step of kind `last` (`None` or `Initial` at the start): the larger of a
     /// distance and a heading bound.
     ///

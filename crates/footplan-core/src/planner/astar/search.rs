@@ -2,9 +2,20 @@
 //! states: the passes of falling ε, the open list, the state table, expansion by the footstep
 //! set, the exact two-step end, the plan.
 //!
-//! Over 400 lines because the passes, the expansion that feeds them and the exact end that
-//! keeps the heuristic admissible (`try_closing`) read best together; the heuristic is in
-//! `heuristic`, the state types and the movement bounds in `state`.
+//! Over 400 lines because the passes, the expansion that feeds them, the exact end that
+//! keeps the heuristic admissible (`try_closing`) and what the free-floor table is built
+//! from (`free_spec`, which must mirror `try_closing` and the set exactly) read best
+//! together; the heuristic is in `heuristic` and `freespace`, the state types and the
+//! movement bounds in `state`.
+//!
+//! Integer costs: every plan costs a whole number of units and every key g + h is an
+//! admissible lower bound, so once the smallest key exceeds the incumbent's cost less one
+//! the incumbent is optimal (`beats`); the ε = 1 pass ends there, and a successor that cannot
+//! beat the incumbent is dropped before its collision query.
+//!
+//! The free-floor table (`freespace`) is built before a plain ε = 1 search, or after the
+//! first weighted pass of an anytime one (which then raises the h of every state it
+//! re-keys), within half the time left.
 //!
 //! Anytime (Likhachev, Gordon & Thrun, "ARA*", 2003): a pass orders the open list by
 //! g + ε·h and ends once the best complete plan costs no more than the smallest key, so its
