@@ -56,10 +56,15 @@ fn route_optimum_matches_the_euclidean_optimum() {
 #[test]
 fn reported_epsilon_is_honest_under_budgets() {
     let m = WalkingParams::example();
-    let s = &small_scenes()[1];
-    let best = run(s, &m, &AStarOptions { heuristic: AStarHeuristic::Euclidean, epsilon: 1.0, ..Default::default() });
+    // Large enough that the first weighted plan is not the optimum.
+    let s = &scene(
+        Goal::new(2.5, 0.6, None),
+        vec![rect(1, 1.0, 0.2, 0.3, 0.6, 0.0, 0.3), rect(2, 1.8, 0.5, 0.3, 0.3, 0.4, 1.0)],
+    );
+    let best = run(s, &m, &AStarOptions { epsilon: 1.0, ..Default::default() });
+    assert_eq!(best.stats.optimal, Some(true));
     let mut cut = 0;
-    for n in [300, 600, 1_200, 2_500, 5_000, 10_000, 20_000, 40_000] {
+    for n in (0..40).map(|k| (100.0 * 1.17f64.powi(k)) as usize) {
         let p = run(s, &m, &AStarOptions { max_nodes: Some(n), ..Default::default() });
         if !p.found {
             assert_eq!(p.status, PlanStatus::BudgetExhausted);

@@ -36,14 +36,18 @@ pub(super) struct Heuristic {
 }
 
 /// Passing margins of the body centre that no legal stance undercuts (as far as the route's
-/// lower bound needs them): a sole must clear a low obstacle, so the body centre, half a
-/// stance away from each sole centre, passes it at `(stance_width + foot_width) / 2` when
-/// walking by; the arms span `arm_span` across the body, so a tall obstacle is passed at
-/// `arm_span / 2`. Wider margins (the route's default berths add the turning radius) would
-/// overestimate where the robot squeezes by.
+/// lower bound needs them). A stance's soles span `foot_length` along its heading and
+/// `stance_width + foot_width` across it, and its arm band `foot_length` by `arm_span`; a
+/// robot may pass an obstacle with either side of that footprint toward it — side-stepping
+/// through a gap presents its depth, not its width — so the body centre comes within half the
+/// footprint's smaller extent of a low obstacle, and of a tall one within half the smaller
+/// extent of soles and arms together. Wider margins (walking by, or the route's default berths
+/// with the turning radius) would overestimate where the robot squeezes by sideways.
 pub(super) fn passing_margins(p: &WalkingParams) -> Margins {
-    let low = (p.stance_width + p.foot_width) / 2.0;
-    Margins { low, tall: (p.arm_span / 2.0).max(low) }
+    let across = p.stance_width + p.foot_width;
+    let low = p.foot_length.min(across) / 2.0;
+    let tall = p.foot_length.min(across.max(p.arm_span)) / 2.0;
+    Margins { low, tall: tall.max(low) }
 }
 
 impl Heuristic {

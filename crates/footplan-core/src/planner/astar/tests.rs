@@ -289,3 +289,35 @@ fn free_table_cache_returns_what_a_build_makes() {
         assert_eq!(a.eval(&pose, Foot::Left, &goal), fresh.eval(&pose, Foot::Left, &goal));
     }
 }
+
+/// The route bound's margins are ones no stance undercuts at any heading: a wall's distance
+/// from the body centre of a stance touching it (the footprint's extent along the wall's
+/// normal) never falls below the margin, and some heading comes within a millimetre of it.
+#[test]
+fn passing_margins_hold_at_every_heading() {
+    use crate::footstep::Stance;
+    use crate::geometry::sole_corners;
+    let mut p = params();
+    for (fl, aspan) in [(p.foot_length, p.arm_span), (0.4, 0.3), (0.12, 0.9)] {
+        p.foot_length = fl;
+        p.arm_span = aspan;
+        let m = crate::planner::astar::heuristic::passing_margins(&p);
+        let (mut low_min, mut tall_min) = (f64::INFINITY, f64::INFINITY);
+        for k in 0..720 {
+            let theta = f64::from(k) * std::f64::consts::TAU / 720.0;
+            let st = Stance::from_body(&Pose2::new(0.0, 0.0, theta), p.stance_width);
+            // The extent along +x of the soles, and of the soles with the arm band.
+            let soles = [st.left, st.right]
+                .iter()
+                .flat_map(|f| sole_corners(f, p.foot_length, p.foot_width))
+                .fold(f64::MIN, |a, c| a.max(c.x));
+            let arms = sole_corners(&Pose2::new(0.0, 0.0, theta), p.foot_length, p.arm_span)
+                .iter()
+                .fold(f64::MIN, |a, c| a.max(c.x));
+            low_min = low_min.min(soles);
+            tall_min = tall_min.min(soles.max(arms));
+        }
+        assert!(m.low <= low_min + 1e-9 && low_min - m.low < 1e-3, "low {} against {low_min}", m.low);
+        assert!(m.tall <= tall_min + 1e-9 && tall_min - m.tall < 1e-3, "tall {} against {tall_min}", m.tall);
+    }
+}
