@@ -56,15 +56,14 @@ fn route_optimum_matches_the_euclidean_optimum() {
 #[test]
 fn reported_epsilon_is_honest_under_budgets() {
     let m = WalkingParams::example();
-    // Large enough that the first weighted plan is not the optimum.
-    let s = &scene(
-        Goal::new(2.5, 0.6, None),
-        vec![rect(1, 1.0, 0.2, 0.3, 0.6, 0.0, 0.3), rect(2, 1.8, 0.5, 0.3, 0.3, 0.4, 1.0)],
-    );
+    // A room large enough that the first weighted plans are not the optimum.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("crates/footplan-py/python/footplan/scenes/fig13_room.json");
+    let s = &Scene::load(path.to_str().expect("utf-8 path")).expect("fig13");
     let best = run(s, &m, &AStarOptions { epsilon: 1.0, ..Default::default() });
     assert_eq!(best.stats.optimal, Some(true));
     let mut cut = 0;
-    for n in (0..40).map(|k| (100.0 * 1.17f64.powi(k)) as usize) {
+    for n in (0..24).map(|k| (2_000.0 * 1.2f64.powi(k)) as usize) {
         let p = run(s, &m, &AStarOptions { max_nodes: Some(n), ..Default::default() });
         if !p.found {
             assert_eq!(p.status, PlanStatus::BudgetExhausted);

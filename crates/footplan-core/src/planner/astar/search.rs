@@ -13,9 +13,9 @@
 //! the incumbent is optimal (`beats`); the ε = 1 pass ends there, and a successor that cannot
 //! beat the incumbent is dropped before its collision query.
 //!
-//! The free-floor table (`freespace`) is built before a plain ε = 1 search, or after the
-//! first weighted pass of an anytime one (which then raises the h of every state it
-//! re-keys), within half the time left.
+//! The free-floor table (`freespace`) is built before the first pass, within half the time
+//! left; one cut short by the clock is tried again at the next pass (which then raises the h
+//! of every state it re-keys).
 //!
 //! Anytime (Likhachev, Gordon & Thrun, "ARA*", 2003): a pass orders the open list by
 //! g + ε·h and ends once the best complete plan costs no more than the smallest key, so its
@@ -280,13 +280,12 @@ impl<'a> Search<'a> {
             self.proven = !self.greedy;
             return;
         }
-        // The free-floor table takes longer than a first weighted pass: a search that starts
-        // above ε = 1 builds it when that pass has its plan (`next_pass`).
-        if self.eps <= 1.0 {
-            self.build_free_table();
-            if self.budget_hit() {
-                return;
-            }
+        // The free-floor table first, whatever ε: with the route's admissible margins (half the
+        // footprint's depth) the first weighted pass wanders without it (room20: no plan in
+        // 100 ms, against 71 at ε ≤ 2.34 with it; the optimum 4.5 s against 4.3 s).
+        self.build_free_table();
+        if self.budget_hit() {
+            return;
         }
         // Either foot may swing first (one root per stance foot), unless the scene names it.
         for support in [Foot::Left, Foot::Right] {
