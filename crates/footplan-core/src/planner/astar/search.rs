@@ -52,6 +52,10 @@ const INTEGER_SLACK: f64 = 1e-6;
 
 /// Successors whose table cells are looked up together (see `Search::expand`).
 const BATCH: usize = 16;
+/// Largest radius of the free-floor table, metres: 2,000 cells across at the default 1 cm
+/// lattice (4 MB), built in well under a second; a scene's extent alone (a 1,000 km outline,
+/// once) must not size it.
+const MAX_TABLE_HALF: f64 = 10.0;
 
 /// Runs the search with `set` and returns the plan (`opts` validated).
 pub(super) fn run(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions, set: &FootstepSet) -> Plan {
@@ -496,9 +500,11 @@ impl<'a> Search<'a> {
             / 2.0;
         let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
         let cell = self.opts.position_resolution;
-        // Rounded up to half metres, so that rooms of about one size share a cached table.
-        let half =
-            ((corners.iter().map(|c| (c - self.goal).norm()).fold(0.0, f64::max) + 2.0 * cell) * 2.0).ceil() / 2.0;
+        // Rounded up to half metres, so that rooms of about one size share a cached table; at
+        // most `MAX_TABLE_HALF` whatever the scene's extent (beyond the disc the distance bound
+        // `outside` stands in, computed from this radius, so a smaller disc stays admissible).
+        let reach = corners.iter().map(|c| (c - self.goal).norm()).fold(0.0, f64::max) + 2.0 * cell;
+        let half = ((reach * 2.0).ceil() / 2.0).min(MAX_TABLE_HALF);
         // The distance bound (`Heuristic::eval`) with the dearest last step.
         let (rate, c_root) = self.heur.rate();
         let last = f64::from(StepKind::Enhanced.cost()).max(c_root);
