@@ -229,11 +229,7 @@ pub(crate) fn plan_guided(
             continue;
         }
         let Some(reached) = final_stance(&plan.footsteps) else { continue };
-        let skip = if footsteps.is_empty() { 0 } else { 2 };
-        footsteps.extend_from_slice(&plan.footsteps[skip.min(plan.footsteps.len())..]);
-        if let Some(best) = plan.paths.iter().find(|a| a.best) {
-            waypoints.extend(best.waypoints.iter().skip(1));
-        }
+        append_leg(&mut footsteps, &mut waypoints, &plan);
         if is_goal {
             cost = Some(base_cost + plan.cost);
             break;
@@ -242,6 +238,16 @@ pub(crate) fn plan_guided(
     }
     let Some(cost) = cost else { return Guided::Failed { nodes } };
     joined(scene, model, opts, started, Walked { footsteps, waypoints, cost, nodes, expanded })
+}
+
+/// Joins a leg's plan to the walk so far: every leg after the first repeats the two feet it
+/// starts from, and its waypoints after its first.
+pub(super) fn append_leg(footsteps: &mut Vec<Footstep>, waypoints: &mut Vec<[f64; 2]>, leg: &Plan) {
+    let skip = if footsteps.is_empty() { 0 } else { 2 };
+    footsteps.extend_from_slice(leg.footsteps.get(skip..).unwrap_or(&[]));
+    if let Some(best) = leg.paths.iter().find(|a| a.best) {
+        waypoints.extend(best.waypoints.iter().skip(1));
+    }
 }
 
 /// What a walk of legs produced: the footsteps and waypoints joined, their cost, the search's work.

@@ -14,7 +14,7 @@
 //! none answers, the long walk gives up and the chain's tree toward the goal runs as for any
 //! trip.
 
-use super::guided::{Guided, Walked, final_stance, free_targets, joined};
+use super::guided::{Guided, Walked, append_leg, final_stance, free_targets, joined};
 use super::*;
 use crate::route::{Margins, Route};
 
@@ -75,13 +75,14 @@ pub(crate) fn plan_long_walk(
         let here = stance.body().position();
         // The next point, the one after it, and the point halfway to the next.
         let mid = here + (targets[next] - here) / 2.0;
-        let tries = [(targets[next], next), (targets[(next + 1).min(last)], (next + 1).min(last)), (mid, usize::MAX)];
+        let after = (next + 1).min(last);
+        let tries = [(targets[next], Some(next)), (targets[after], Some(after)), (mid, None)];
         let mut reached = None;
         for (k, &(goal, index)) in tries.iter().enumerate() {
-            if k == 1 && index == next {
+            if k == 1 && index == Some(next) {
                 continue;
             }
-            let is_goal = index == last;
+            let is_goal = index == Some(last);
             let left = opts.max_nodes.map(|m| m.saturating_sub(nodes));
             if left == Some(0) {
                 return Guided::Budget { nodes };
@@ -106,20 +107,15 @@ pub(crate) fn plan_long_walk(
         }
         let Some((plan, index)) = reached else { return Guided::Failed { nodes } };
         let Some(end) = final_stance(&plan.footsteps) else { return Guided::Failed { nodes } };
-        // Every leg after the first repeats the two feet it starts from.
-        let skip = if footsteps.is_empty() { 0 } else { 2 };
-        footsteps.extend_from_slice(plan.footsteps.get(skip..).unwrap_or(&[]));
-        if let Some(best) = plan.paths.iter().find(|a| a.best) {
-            waypoints.extend(best.waypoints.iter().skip(1));
-        }
+        append_leg(&mut footsteps, &mut waypoints, &plan);
         cost += plan.cost;
         stance = end;
-        if index == last {
+        if index == Some(last) {
             return joined(scene, model, opts, started, Walked { footsteps, waypoints, cost, nodes, expanded });
         }
         // A halfway point leaves the next target as it was.
-        if index != usize::MAX {
-            next = index + 1;
+        if let Some(i) = index {
+            next = i + 1;
         }
     }
     Guided::Failed { nodes }
