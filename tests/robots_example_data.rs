@@ -83,6 +83,30 @@ fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
     }
 }
 
+/// In an empty room every humanoid reaches the goal facing any of eight headings with the
+/// chapter's own tree, not a fallback: a robot whose hips twist far (G1's do two radians) turns
+/// in place in more, smaller chunks so that its body stays on the goal.
+#[test]
+fn every_humanoid_turns_onto_any_goal_heading_in_an_empty_room() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    for f in HUMANOIDS {
+        let r = Robot::from_urdf_file(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let model = RobotStepModel::new(&r).expect("model");
+        for k in 0..8 {
+            let theta = -3.0 + 0.75 * k as f64;
+            let goal = Goal { x: -1.6, y: -1.2, theta: Some(theta) };
+            let scene = Scene::new(None, Pose2::new(0.7, 0.6, 3.05), goal, vec![]).expect("scene");
+            let result = plan(&scene, &r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{f}: {e}"));
+            assert!(result.found, "{f}: heading {theta}: {:?}", result.status);
+            assert_eq!(result.stats.method, Some(footplan::planner::PlanMethod::Tree), "{f}: heading {theta}");
+            check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{f}: {e}"));
+        }
+    }
+}
+
 /// iCub's root frame has x pointing backward and y to the robot's right: the knees (they flex
 /// to negative angles) and the feet (the toes reach further than the heels) say so, and the
 /// analysis runs in the robot's own frame: l_ankle_2 is its left foot and it can step over a

@@ -3,7 +3,8 @@
 //! time percentiles, and how many of its plans `check_plan` rejects. Prints a markdown table.
 //!
 //! Usage: `cargo run --release -p footplan-core --example batch -- [--rooms N] [--seed S]
-//! [--astar-nodes N]` (0 skips the A* column; `FOOTPLAN_BATCH_DUMP=DIR` writes the walkable rooms
+//! [--astar-nodes N]` (0 skips the A* column; `FOOTPLAN_ROBOT=URDF` plans for another robot, its rooms
+//! drawn to its own walking parameters; `FOOTPLAN_BATCH_DUMP=DIR` writes the walkable rooms
 //! the human-like planner misses there as scene JSON, and with `FOOTPLAN_BATCH_SLOW_MS=T` also those
 //! it takes longer than T ms over). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
 //! obstacles (half from `random_room`, which keeps 0.3 m between obstacles, half placed
@@ -218,7 +219,10 @@ fn main() {
 }
 
 fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()> {
-    let robot = Robot::saika3()?;
+    let robot = match std::env::var_os("FOOTPLAN_ROBOT") {
+        Some(path) => Robot::from_urdf_file(path)?,
+        None => Robot::saika3()?,
+    };
     let params = robot.walking_params()?;
     let model = RobotStepModel::new(&robot)?;
     let opts = PlanOptions::default();

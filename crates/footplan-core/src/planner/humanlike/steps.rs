@@ -233,10 +233,48 @@ fn turn_chunks(delta: f64, p: &WalkingParams) -> usize {
     if delta.abs() < 1e-9 { 0 } else { (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize }
 }
 
+/// Farthest the body centre may drift in a turn in place. A robot whose hips twist far (two
+/// radians in one step) would otherwise turn in two big chunks and drift centimetres, off the
+/// goal it turns on; the drift shrinks with the square of the chunk, so a few more chunks
+/// bring it under this.
+const IN_PLACE_DRIFT_M: f64 = 0.005;
+/// Most chunks tried for a turn in place (a half turn at a tenth of a degree per chunk).
+const MAX_IN_PLACE_CHUNKS: usize = 1800;
+
+/// Where the body centre ends after [`turn_in_place`] in `chunks` chunks (no steps pushed).
+fn in_place_end(st: &Stance, delta: f64, chunks: usize, p: &WalkingParams) -> Stance {
+    let mut st = *st;
+    let inner = if delta > 0.0 { Foot::Left } else { Foot::Right };
+    let half = delta / chunks as f64 / 2.0;
+    for k in 0..chunks {
+        let order = if k % 2 == 0 { [inner, inner.other()] } else { [inner.other(), inner] };
+        for pivot in order {
+            let f = st.foot(pivot);
+            let turned = Pose2::new(f.x, f.y, wrap_angle(f.theta + half));
+            st.set(pivot, turned);
+            st.set(pivot.other(), turned.compose(&Pose2::new(0.0, pivot.other().side() * p.stance_width, 0.0)));
+        }
+    }
+    st
+}
+
+/// Chunks of a turn in place by `delta` from `st`: the fewest that keep each foot's twist
+/// within the limit and the body's drift within [`IN_PLACE_DRIFT_M`].
+fn in_place_chunks(st: &Stance, delta: f64, p: &WalkingParams) -> usize {
+    let fewest = turn_chunks(delta, p);
+    if fewest == 0 {
+        return 0;
+    }
+    let centre = st.body().position();
+    let drift = |n: usize| (in_place_end(st, delta, n, p).body().position() - centre).norm();
+    (fewest..fewest.max(MAX_IN_PLACE_CHUNKS)).find(|&n| drift(n) <= IN_PLACE_DRIFT_M).unwrap_or(fewest)
+}
+
 /// How many footsteps [`turn_in_place`] takes from `st` to `heading`: what a caller reserves
 /// from the node budget before turning.
 pub(crate) fn turn_in_place_steps(st: &Stance, heading: f64, p: &WalkingParams) -> usize {
-    2 * turn_chunks(wrap_angle(heading - st.body().theta), p)
+    // Each chunk turns about both feet, two footsteps each (see `pivot_turn`).
+    4 * in_place_chunks(st, wrap_angle(heading - st.body().theta), p)
 }
 
 /// Turns in place to `heading` keeping the body centre put: each chunk is two half-turns,
@@ -248,7 +286,7 @@ pub(crate) fn turn_in_place(steps: &mut Vec<Footstep>, st: &mut Stance, heading:
     if delta.abs() < 1e-9 {
         return;
     }
-    let chunks = turn_chunks(delta, p);
+    let chunks = in_place_chunks(st, delta, p);
     let inner = if delta > 0.0 { Foot::Left } else { Foot::Right };
     let half = delta / chunks as f64 / 2.0;
     for k in 0..chunks {
@@ -389,6 +427,34 @@ mod tests {
             assert!(b.position().coords.norm() < 0.01, "drift {} for {delta}", b.position().coords.norm());
             assert!(wrap_angle(b.theta - delta).abs() < 1e-9);
         }
+    }
+
+    /// A robot whose hips twist two radians in one step and stand 0.24 m apart (G1): the
+    /// fewest chunks would drift the body centimetres; the turn stays within its drift bound,
+    /// and every footstep within the twist.
+    #[test]
+    fn turn_in_place_bounds_the_drift_of_a_far_twisting_robot() {
+        let wide = WalkingParams { max_twist: 2.05, stance_width: 0.237, ..p() };
+        let mut worst_fewest = 0.0f64;
+        for k in 1..=36 {
+            let delta = -std::f64::consts::PI + k as f64 * std::f64::consts::TAU / 37.0;
+            let start = Stance::from_body(&Pose2::new(1.0, 2.0, 0.4), wide.stance_width);
+            let end = in_place_end(&start, delta, turn_chunks(delta, &wide), &wide);
+            worst_fewest = worst_fewest.max((end.body().position() - start.body().position()).norm());
+            let (mut st, mut steps) = (start, vec![]);
+            turn_in_place(&mut steps, &mut st, 0.4 + delta, &wide);
+            let drift = (st.body().position() - start.body().position()).norm();
+            assert!(drift <= IN_PLACE_DRIFT_M + 1e-12, "drift {drift} for {delta}");
+            assert!(wrap_angle(st.body().theta - 0.4 - delta).abs() < 1e-9);
+            assert_eq!(steps.len(), turn_in_place_steps(&start, 0.4 + delta, &wide));
+            let mut feet = start;
+            for s in &steps {
+                assert!(wrap_angle(s.pose.theta - feet.foot(s.foot).theta).abs() <= wide.max_twist + 1e-9);
+                feet.set(s.foot, s.pose);
+            }
+        }
+        // Without the bound the same turns drift several times farther.
+        assert!(worst_fewest > 2.0 * IN_PLACE_DRIFT_M, "fewest chunks drift only {worst_fewest}");
     }
 
     /// Every step of `steps` from `start` lies in the model's normal usable area.
