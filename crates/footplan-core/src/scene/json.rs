@@ -79,9 +79,10 @@ fn pose_fields(v: &Value, path: &str) -> Result<(f64, f64, Option<f64>), SceneEr
     let m = object(v, path, POSE_FIELDS)?;
     let x = coordinate(required(m, path, "x")?, &join(path, "x"))?;
     let y = coordinate(required(m, path, "y")?, &join(path, "y"))?;
+    // `null` (Python's None through json.dumps) says "no heading", as leaving it out does.
     let theta = match m.get("theta") {
+        Some(Value::Null) | None => None,
         Some(t) => Some(coordinate(t, &join(path, "theta"))?),
-        None => None,
     };
     Ok((x, y, theta))
 }
@@ -360,6 +361,18 @@ mod tests {
         let s = parse(OK).unwrap();
         assert_eq!(s.start, Pose2::new(0.0, 0.0, 0.0));
         assert!(s.obstacles.is_empty() && s.name.is_none() && s.goal.theta.is_none());
+    }
+
+    #[test]
+    fn a_null_heading_is_no_heading() {
+        let s = parse(
+            r#"{"start": {"x": 0, "y": 0, "theta": null}, "goal": {"x": 3, "y": 0, "theta": null}, "obstacles": []}"#,
+        )
+        .unwrap();
+        assert_eq!((s.start.theta, s.goal.theta), (0.0, None));
+        let e = parse(r#"{"start": {"x": 0, "y": 0}, "goal": {"x": 3, "y": 0, "theta": "n"}, "obstacles": []}"#)
+            .unwrap_err();
+        assert_eq!(e.to_string(), "invalid scene: goal.theta: expected a number, got a string");
     }
 
     #[test]
