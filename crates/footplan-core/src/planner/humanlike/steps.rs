@@ -117,7 +117,7 @@ pub(crate) fn choose_turn(
     Err(SegmentFail::TargetTooClose)
 }
 
-/// Pivot turn about `pivot` to `heading`, split into chunks no larger than the leg's twist:
+/// Pivot turn about `pivot` to `heading`, split into chunks no larger than [`in_place_twist`]:
 /// each chunk turns the pivot foot in place, then brings the other foot parallel beside it.
 pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot, heading: f64, p: &WalkingParams) {
     let start = st.foot(pivot).theta;
@@ -125,7 +125,7 @@ pub(crate) fn pivot_turn(steps: &mut Vec<Footstep>, st: &mut Stance, pivot: Foot
     if delta.abs() < 1e-12 {
         return;
     }
-    let chunks = (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize;
+    let chunks = (delta.abs() / in_place_twist(p) - 1e-9).ceil().max(1.0) as usize;
     let other = pivot.other();
     for k in 1..=chunks {
         let th = wrap_angle(start + delta * k as f64 / chunks as f64);
@@ -230,7 +230,30 @@ pub(crate) fn walk_until(
 
 /// How many two-step chunks [`turn_in_place`] takes to turn by `delta` (0 for no turn).
 fn turn_chunks(delta: f64, p: &WalkingParams) -> usize {
-    if delta.abs() < 1e-9 { 0 } else { (delta.abs() / p.max_twist - 1e-9).ceil().max(1.0) as usize }
+    // Each chunk twists each foot by half of it.
+    let chunk = p.max_twist.min(2.0 * in_place_twist(p));
+    if delta.abs() < 1e-9 { 0 } else { (delta.abs() / chunk - 1e-9).ceil().max(1.0) as usize }
+}
+
+/// Gap kept between the soles when a foot twists on the spot beside the other.
+const TWIST_GAP_M: f64 = 1e-4;
+
+/// The largest twist of a foot turning on the spot beside the other, parallel one: at most
+/// `max_twist`, and small enough that its corners stay clear of the other sole. A robot whose
+/// soles stand close together for their size (a 0.15 m sole, 2.4 cm apart) would otherwise
+/// twist a sole onto the other, and every turn on the spot would be illegal. The soles are kept
+/// apart along the other sole's lateral axis, which is enough for them not to overlap.
+pub(crate) fn in_place_twist(p: &WalkingParams) -> f64 {
+    // A sole twisted by α reaches (L/2)·sin α + (W/2)·cos α = R·sin(α + φ) across.
+    let room = p.stance_width - p.foot_width / 2.0 - TWIST_GAP_M;
+    let r = p.foot_length.hypot(p.foot_width) / 2.0;
+    let phi = p.foot_width.atan2(p.foot_length);
+    if room <= 0.0 || room >= r {
+        return p.max_twist;
+    }
+    let alpha = (room / r).asin() - phi;
+    // Soles too close to twist at all: no smaller chunk helps, and the turns stay as they were.
+    if alpha < 1e-3 { p.max_twist } else { alpha.min(p.max_twist) }
 }
 
 /// Farthest the body centre may drift in a turn in place. A robot whose hips twist far (two
@@ -455,6 +478,47 @@ mod tests {
         }
         // Without the bound the same turns drift several times farther.
         assert!(worst_fewest > 2.0 * IN_PLACE_DRIFT_M, "fewest chunks drift only {worst_fewest}");
+    }
+
+    /// Soles 0.154 × 0.086 m standing 0.110 m apart, hips that twist 2 rad: a foot twisted on
+    /// the spot by more than 0.35 rad would reach the other sole. Every footstep of a turn in
+    /// place and of a pivot turn keeps the soles apart, and the chunk the twist alone allows
+    /// would not.
+    #[test]
+    fn turns_on_the_spot_keep_close_soles_apart() {
+        use crate::geometry::{convex_overlap, sole_corners};
+        let narrow =
+            WalkingParams { foot_length: 0.154, foot_width: 0.086, stance_width: 0.110, max_twist: 1.99, ..p() };
+        let alpha = in_place_twist(&narrow);
+        assert!((0.3..0.4).contains(&alpha), "twist on the spot {alpha}");
+        let apart = |a: &Pose2, b: &Pose2| {
+            !convex_overlap(
+                &sole_corners(a, narrow.foot_length, narrow.foot_width),
+                &sole_corners(b, narrow.foot_length, narrow.foot_width),
+                0.0,
+            )
+        };
+        let beside = Pose2::new(0.0, -narrow.stance_width, 0.0);
+        assert!(!apart(&Pose2::new(0.0, 0.0, narrow.max_twist / 2.0), &beside), "the old chunk would not touch");
+        for delta in [0.4, -1.2, 2.5, -3.1] {
+            for turn in 0..3 {
+                let start = Stance::from_body(&Pose2::new(0.0, 0.0, 0.3), narrow.stance_width);
+                let (mut st, mut steps) = (start, vec![]);
+                match turn {
+                    0 => turn_in_place(&mut steps, &mut st, 0.3 + delta, &narrow),
+                    1 => pivot_turn(&mut steps, &mut st, Foot::Left, 0.3 + delta, &narrow),
+                    _ => pivot_turn(&mut steps, &mut st, Foot::Right, 0.3 + delta, &narrow),
+                }
+                let mut feet = start;
+                for s in &steps {
+                    assert!(apart(&s.pose, &feet.foot(s.foot.other())), "turn {turn} by {delta}: soles overlap");
+                    feet.set(s.foot, s.pose);
+                }
+                assert!(wrap_angle(feet.body().theta - 0.3 - delta).abs() < 1e-9);
+            }
+        }
+        // Soles far enough apart twist as far as the hips allow.
+        assert_eq!(in_place_twist(&p()), p().max_twist);
     }
 
     /// Every step of `steps` from `start` lies in the model's normal usable area.
