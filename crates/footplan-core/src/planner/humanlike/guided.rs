@@ -77,7 +77,20 @@ fn corners(route: &Route, push: f64) -> Vec<Point2<f64>> {
 /// Moves each target but the goal out of every obstacle's berth plus `room` (a stance must fit
 /// there at any heading), away from the nearest point of the obstacle; drops a target that no
 /// few pushes free (a narrow gap the tree walks through on its way to the next one).
-pub(super) fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: f64, targets: &mut Vec<Point2<f64>>) {
+///
+/// Only obstacles the index finds near a target are looked at: one farther than the widest
+/// berth plus [`PUSH_SLACK`] would be passed over anyway, so the result is that of a scan
+/// of every obstacle (which a round falls back to if its pushes carry the target farther).
+pub(super) fn free_targets(
+    world: &CollisionWorld,
+    p: &WalkingParams,
+    m: &Margins,
+    room: f64,
+    targets: &mut Vec<Point2<f64>>,
+) {
+    let obstacles = world.obstacles();
+    let reach = m.low.max(m.tall) + room;
+    let mut near: Vec<usize> = Vec::new();
     let n = targets.len();
     let mut keep = Vec::with_capacity(n);
     for (i, &t) in targets.iter().enumerate() {
@@ -89,8 +102,18 @@ pub(super) fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: 
         let mut ok = false;
         // A few rounds settle a target between two obstacles, or show there is no room.
         for _ in 0..4 {
+            let q0 = q;
+            let r = reach + PUSH_SLACK;
+            near.clear();
+            world.for_each_in_box(&Point2::new(q.x - r, q.y - r), &Point2::new(q.x + r, q.y + r), |k| near.push(k));
+            // In the scene's order, as a scan of them all would push.
+            near.sort_unstable();
             let mut moved = false;
-            for o in &scene.obstacles {
+            let mut k = 0;
+            let mut all = false;
+            while k < if all { obstacles.len() } else { near.len() } {
+                let o = &obstacles[if all { k } else { near[k] }];
+                k += 1;
                 let need = m.of(o.classify(p)).max(m.low) + room;
                 let d = distance_to_obstacle(o, &q);
                 if d >= need {
@@ -107,6 +130,10 @@ pub(super) fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: 
                 if away.norm() > EPS {
                     q += away.normalize() * (need - d + 1e-3);
                     moved = true;
+                    if !all && (q - q0).norm() > PUSH_SLACK {
+                        // Pushed beyond what the index was asked about: redo the round in full.
+                        (q, moved, k, all) = (q0, false, 0, true);
+                    }
                 }
             }
             if !moved {
@@ -121,13 +148,26 @@ pub(super) fn free_targets(scene: &Scene, p: &WalkingParams, m: &Margins, room: 
     *targets = keep;
 }
 
+/// How far a target's pushes in one round may carry it before [`free_targets`] looks at every
+/// obstacle instead of those near where the round began.
+const PUSH_SLACK: f64 = 0.5;
+
 /// True when the body centre can slide from `a` to `b` outside every blocking obstacle's berth
-/// (a little inside it, since the corners themselves sit on the berth).
-fn in_view(scene: &Scene, p: &WalkingParams, m: &Margins, a: &Point2<f64>, b: &Point2<f64>) -> bool {
-    scene
-        .obstacles
-        .iter()
-        .all(|o| is_steppable(o, p) || segment_outline_distance(a, b, &o.corners) >= 0.9 * m.of(o.classify(p)))
+/// (a little inside it, since the corners themselves sit on the berth). The index hands over
+/// the obstacles near the segment; the others are farther than any berth.
+fn in_view(world: &CollisionWorld, p: &WalkingParams, m: &Margins, a: &Point2<f64>, b: &Point2<f64>) -> bool {
+    let r = 0.9 * m.low.max(m.tall) + 1e-6;
+    let lo = Point2::new(a.x.min(b.x) - r, a.y.min(b.y) - r);
+    let hi = Point2::new(a.x.max(b.x) + r, a.y.max(b.y) + r);
+    let obstacles = world.obstacles();
+    let mut clear = true;
+    world.for_each_in_box(&lo, &hi, |k| {
+        let o = &obstacles[k];
+        if clear && !is_steppable(o, p) && segment_outline_distance(a, b, &o.corners) < 0.9 * m.of(o.classify(p)) {
+            clear = false;
+        }
+    });
+    clear
 }
 
 /// The stance the plan's last two placements make.
@@ -167,7 +207,7 @@ pub(crate) fn plan_guided(
     let p = *model.params();
     let margins = Margins::berths(&p);
     let mut targets = targets(route, opts.clearance + p.foot_width, 2.0 * p.max_step_length);
-    free_targets(scene, &p, &margins, opts.clearance + 0.02, &mut targets);
+    free_targets(world, &p, &margins, opts.clearance + 0.02, &mut targets);
     let Some(last) = targets.len().checked_sub(1) else { return Guided::Failed { nodes: 0 } };
     let tolerance = opts.goal_tolerance.max(0.5 * p.max_step_length).min(1.0);
     let leg_opts = PlanOptions { goal_tolerance: tolerance, ..*opts };
@@ -177,7 +217,7 @@ pub(crate) fn plan_guided(
         while next < last && (targets[next] - here).norm() <= tolerance {
             next += 1;
         }
-        let far = (next..=last).rev().find(|&j| in_view(scene, &p, &margins, &here, &targets[j])).unwrap_or(next);
+        let far = (next..=last).rev().find(|&j| in_view(world, &p, &margins, &here, &targets[j])).unwrap_or(next);
         let cand = [far, (far + next) / 2, next, far + 1, far + 2, last];
         let mut tries = [0; 6];
         let mut n_tries = 0;
@@ -301,6 +341,74 @@ mod tests {
         for (a, b) in raw.iter().zip(&pushed).take(raw.len() - 1) {
             assert!((b - centre).norm() > (a - centre).norm(), "{a} -> {b} not away from the box");
         }
+    }
+
+    /// The index-backed target pushes and view test agree with scans of every obstacle, over
+    /// dense random rooms and targets anywhere in them (on berths, inside obstacles).
+    #[test]
+    fn index_backed_pushes_and_views_match_full_scans() {
+        let p = WalkingParams::example();
+        let m = Margins::berths(&p);
+        let room = 0.05;
+        let scan_view = |scene: &Scene, a: &Point2<f64>, b: &Point2<f64>| {
+            scene.obstacles.iter().all(|o| {
+                is_steppable(o, &p) || segment_outline_distance(a, b, &o.corners) >= 0.9 * m.of(o.classify(&p))
+            })
+        };
+        let scan_push = |scene: &Scene, t: Point2<f64>| -> Option<Point2<f64>> {
+            let mut q = t;
+            for _ in 0..4 {
+                let mut moved = false;
+                for o in &scene.obstacles {
+                    let need = m.of(o.classify(&p)).max(m.low) + room;
+                    let d = distance_to_obstacle(o, &q);
+                    if d >= need {
+                        continue;
+                    }
+                    let away = if d > EPS {
+                        let h = 1e-4;
+                        Vector2::new(
+                            distance_to_obstacle(o, &Point2::new(q.x + h, q.y)) - d,
+                            distance_to_obstacle(o, &Point2::new(q.x, q.y + h)) - d,
+                        )
+                    } else {
+                        q - o.centroid()
+                    };
+                    if away.norm() > EPS {
+                        q += away.normalize() * (need - d + 1e-3);
+                        moved = true;
+                    }
+                }
+                if !moved {
+                    return Some(q);
+                }
+            }
+            None
+        };
+        let mut checked = (0, 0);
+        for seed in 0..12u64 {
+            let scene = crate::scene::generate::random_room(40, seed, 40.0 / 36.0, &p).unwrap();
+            let world = CollisionWorld::new(&scene, &p);
+            let pts: Vec<Point2<f64>> = (0..60)
+                .map(|k| {
+                    let u = crate::footstep::mix64(seed * 1000 + k) as f64 / u64::MAX as f64;
+                    let v = crate::footstep::mix64(seed * 1000 + k + 500) as f64 / u64::MAX as f64;
+                    Point2::new(6.0 * u, 6.0 * v)
+                })
+                .collect();
+            for w in pts.windows(2) {
+                assert_eq!(in_view(&world, &p, &m, &w[0], &w[1]), scan_view(&scene, &w[0], &w[1]));
+                checked.0 += 1;
+            }
+            let mut targets = pts.clone();
+            targets.push(scene.goal.position());
+            free_targets(&world, &p, &m, room, &mut targets);
+            let mut expect: Vec<Point2<f64>> = pts.iter().filter_map(|&t| scan_push(&scene, t)).collect();
+            expect.push(scene.goal.position());
+            assert_eq!(targets, expect, "room {seed}");
+            checked.1 += expect.len();
+        }
+        assert!(checked.1 > 300, "{checked:?}");
     }
 
     #[test]

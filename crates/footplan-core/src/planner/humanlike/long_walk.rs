@@ -60,7 +60,7 @@ pub(crate) fn plan_long_walk(
 ) -> Guided {
     let p = *model.params();
     let mut targets = along(route, LEG_M);
-    free_targets(scene, &p, &Margins::berths(&p), opts.clearance + 0.02, &mut targets);
+    free_targets(world, &p, &Margins::berths(&p), opts.clearance + 0.02, &mut targets);
     let Some(last) = targets.len().checked_sub(1) else { return Guided::Failed { nodes: 0 } };
     let tolerance = opts.goal_tolerance.max(0.5 * p.max_step_length).min(1.0);
     let mut stance = Stance::start_of(scene, p.stance_width);
