@@ -240,7 +240,47 @@ impl Leg {
         Some(v)
     }
 
-    /// Damped least squares on the 6-D pose error with a finite-difference Jacobian.
+    /// Foot-link pose for the leg's joint values `v` (others at `q`), and its geometric
+    /// Jacobian: column k is the foot's linear and angular velocity in the root frame per unit
+    /// rate of leg joint k (`a × (p − o)` and `a` for a revolute joint on axis `a` through `o`,
+    /// `a` and 0 for a prismatic one). One pass down the chain, where a finite-difference
+    /// Jacobian would take seven.
+    pub(crate) fn foot_pose_and_jacobian(
+        &self,
+        model: &KinematicModel,
+        q: &[f64],
+        v: &[f64; 6],
+    ) -> (Isometry3<f64>, Matrix6<f64>) {
+        let mut t = Isometry3::identity();
+        let mut axes = [(Vector3::zeros(), Vector3::zeros(), JointKind::Fixed); 6];
+        for &ji in &self.chain {
+            let j = &model.joints()[ji];
+            match self.joint_idx.iter().position(|&x| x == ji) {
+                Some(k) => {
+                    let frame = t * j.origin;
+                    axes[k] = (frame.rotation * j.axis.into_inner(), frame.translation.vector, j.kind);
+                    t *= j.transform(v[k]);
+                }
+                None => t *= j.transform(j.q_index.map_or(0.0, |i| q[i])),
+            }
+        }
+        let p = t.translation.vector;
+        let mut jac = Matrix6::zeros();
+        for (k, (a, o, kind)) in axes.iter().enumerate() {
+            let col = match kind {
+                JointKind::Revolute | JointKind::Continuous => {
+                    let lin = a.cross(&(p - o));
+                    Vector6::new(lin.x, lin.y, lin.z, a.x, a.y, a.z)
+                }
+                JointKind::Prismatic => Vector6::new(a.x, a.y, a.z, 0.0, 0.0, 0.0),
+                JointKind::Fixed => Vector6::zeros(),
+            };
+            jac.set_column(k, &col);
+        }
+        (t, jac)
+    }
+
+    /// Damped least squares on the 6-D pose error with the geometric Jacobian.
     pub(crate) fn dls(
         &self,
         model: &KinematicModel,
@@ -251,18 +291,10 @@ impl Leg {
         let mut v = *seed;
         let lambda2 = 1e-6;
         for _ in 0..200 {
-            let cur = self.foot_pose(model, q, &v);
+            let (cur, jac) = self.foot_pose_and_jacobian(model, q, &v);
             let e = pose_error(&cur, target);
             if e.norm() < IK_TOL * 0.1 {
                 return Some(v);
-            }
-            let mut jac = Matrix6::zeros();
-            let h = 1e-7;
-            for k in 0..6 {
-                let mut vp = v;
-                vp[k] += h;
-                let de = (pose_error(&cur, target) - pose_error(&self.foot_pose(model, q, &vp), target)) / h;
-                jac.set_column(k, &de);
             }
             let jjt = jac * jac.transpose() + Matrix6::identity() * lambda2;
             let step = jac.transpose() * jjt.try_inverse()? * e;

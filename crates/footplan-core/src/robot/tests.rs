@@ -100,6 +100,33 @@ fn calibration_sweep() {
     }
 }
 
+/// The geometric Jacobian the numeric IK steps with is the derivative of the foot pose: its
+/// columns match central differences of forward kinematics (position and rotation vector).
+#[test]
+fn leg_jacobian_matches_finite_differences() {
+    let r = robot();
+    let st = &r.stances[0][0];
+    for (li, leg) in r.legs.iter().enumerate() {
+        for v in [[0.0; 6], [0.1, -0.05, -0.4, 0.8, -0.4, 0.05], [-0.2, 0.1, -0.9, 1.3, -0.5, -0.1]] {
+            let (pose, jac) = leg.foot_pose_and_jacobian(&r.model, &st.q, &v);
+            assert!((pose.translation.vector - leg.foot_pose(&r.model, &st.q, &v).translation.vector).norm() < 1e-12);
+            let h = 1e-6;
+            for k in 0..6 {
+                let (mut a, mut b) = (v, v);
+                a[k] += h;
+                b[k] -= h;
+                let (pa, pb) = (leg.foot_pose(&r.model, &st.q, &a), leg.foot_pose(&r.model, &st.q, &b));
+                let lin = (pa.translation.vector - pb.translation.vector) / (2.0 * h);
+                let ang = (pa.rotation * pb.rotation.inverse()).scaled_axis() / (2.0 * h);
+                for i in 0..3 {
+                    assert!((jac[(i, k)] - lin[i]).abs() < 1e-6, "leg {li} joint {k} row {i}");
+                    assert!((jac[(i + 3, k)] - ang[i]).abs() < 1e-6, "leg {li} joint {k} row {}", i + 3);
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn dls_agrees_with_the_closed_form() {
     let r = robot();
