@@ -14,11 +14,11 @@
 //! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `heuristic` (the
 //! cost-to-go estimate), `freespace` (its free-floor table: the exact cost of turning, side
 //! steps and the close, as a function of where the goal lies from the support foot), `search`
-//! (passes, open list, state table, expansion, plan). Every step is judged by the footstep
+//! (passes, state table, expansion, plan), `queue` (the open list). Every step is judged by the footstep
 //! kernel's [`crate::footstep::check_footstep`].
 //!
-//! Search layout: nodes live in an arena with parent ids; the open list is a
-//! `BinaryHeap` of `(f, g, index)` entries; a hashed table maps each discretised state
+//! Search layout: nodes live in an arena with parent ids; the open list (`queue`) holds
+//! `(f, g, index)` entries in binary heaps bucketed by f, popped in one heap's order; a hashed table maps each discretised state
 //! (stance-foot x, y at [`AStarOptions::position_resolution`], heading in [`AStarOptions::heading_bins`] bins, which
 //! foot) to its best node. Poses are kept exact (never snapped), so every returned footstep
 //! is the pose that was checked. Expanding a node allocates nothing beyond the growth of the
@@ -38,6 +38,7 @@
 mod freespace;
 mod heuristic;
 mod options;
+mod queue;
 mod search;
 mod set;
 mod state;

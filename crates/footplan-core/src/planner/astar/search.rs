@@ -25,8 +25,6 @@
 //! ε = 1 a state improved after closing is reopened at once (the route heuristic need not be
 //! consistent), so the pass is A* and its end proves the optimum.
 
-use std::collections::BinaryHeap;
-
 use nalgebra::Point2;
 
 use crate::collision::CollisionWorld;
@@ -37,6 +35,7 @@ use crate::footstep::{
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
 use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
+use crate::planner::astar::queue::OpenList;
 use crate::planner::astar::set::mirror;
 use crate::planner::astar::state::{Cell, Node, Open, State, Table, amortised_rate, max_displacement};
 use crate::planner::astar::{AStarHeuristic, AStarOptions, FootstepSet};
@@ -147,7 +146,7 @@ struct Search<'a> {
     nodes: Arena<Node>,
     /// Closing steps of terminal nodes (at most two each).
     closings: Vec<([Footstep; 2], u8)>,
-    open: BinaryHeap<Open>,
+    open: OpenList,
     table: Table,
     expanded: usize,
     /// States improved after they were closed (reopened at ε = 1, deferred above).
@@ -227,7 +226,7 @@ impl<'a> Search<'a> {
             hi,
             nodes: Arena::with_capacity(4096),
             closings: Vec::new(),
-            open: BinaryHeap::with_capacity(4096),
+            open: OpenList::default(),
             table: Table::with_capacity_and_hasher(4096, Default::default()),
             expanded: 0,
             reopened: 0,
@@ -420,9 +419,8 @@ impl<'a> Search<'a> {
         if refresh {
             self.build_free_table();
         }
-        let mut entries: Vec<NodeId> = std::mem::take(&mut self.open).into_iter().map(|o| o.idx).collect();
+        let mut entries: Vec<NodeId> = self.open.drain().into_iter().map(|o| o.idx).collect();
         entries.append(&mut self.incons);
-        let mut open: Vec<Open> = Vec::with_capacity(entries.len());
         for idx in entries {
             let n = self.nodes[idx];
             if n.state != State::Open {
@@ -430,9 +428,9 @@ impl<'a> Search<'a> {
             }
             let h = if refresh { self.heuristic(&n.stance, n.support, n.kind).max(n.h) } else { n.h };
             self.nodes[idx].h = h;
-            open.push(Open { f: self.f_of(n.g, h), g: n.g, idx });
+            let f = self.f_of(n.g, h);
+            self.open.push(Open { f, g: n.g, idx });
         }
-        self.open = BinaryHeap::from(open);
         // Nodes closed so far were closed in an earlier pass: open again for this one.
         self.pass = self.pass.wrapping_add(1);
     }

@@ -2,6 +2,7 @@ use super::*;
 use crate::footstep::{PlanStatus, check_plan};
 use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
 use crate::scene::{Goal, Obstacle};
+use std::collections::BinaryHeap;
 
 fn params() -> WalkingParams {
     WalkingParams::example()
