@@ -14,7 +14,8 @@
 //! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `heuristic` (the
 //! cost-to-go estimate), `freespace` (its free-floor table: the exact cost of turning, side
 //! steps and the close, as a function of where the goal lies from the support foot), `search`
-//! (passes, state table, expansion, plan), `queue` (the open list). Every step is judged by the footstep
+//! (passes, state table, expansion, plan), `queue` (the open list), `clear` (the floor no
+//! obstacle box meets, where a set step needs no collision query). Every step is judged by the footstep
 //! kernel's [`crate::footstep::check_footstep`].
 //!
 //! Search layout: nodes live in an arena with parent ids; the open list (`queue`) holds
@@ -35,6 +36,7 @@
 //! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
 //! ```
 
+mod clear;
 mod freespace;
 mod heuristic;
 mod options;

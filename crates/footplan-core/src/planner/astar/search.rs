@@ -33,6 +33,7 @@ use crate::footstep::{
     step_kind,
 };
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
+use crate::planner::astar::clear::ClearGrid;
 use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
 use crate::planner::astar::queue::OpenList;
@@ -123,6 +124,14 @@ struct Search<'a> {
     /// Per stance foot: the set's placements and whether each may only be used to step over a
     /// type-1 obstacle (a high step outside the normal area).
     moves: [Vec<(Pose2, bool)>; 2],
+    /// Per placement of `moves`: its sole stays clear of the stance sole by more than any
+    /// rounding, so on clear floor the step needs no query at all (`clear_step`).
+    apart: [Vec<bool>; 2],
+    /// Which boxes of the region meet no obstacle (`clear`).
+    clear: ClearGrid,
+    /// Radii about the landing foot, the lifted foot and the body that hold the padded sole,
+    /// the bare sole and the arms whatever their headings.
+    radii: (f64, f64, f64),
     /// Largest body-centre displacement of one step (see `heuristic`).
     max_disp: f64,
     /// Largest body-heading change of one step, radians (see `heuristic`).
@@ -186,6 +195,19 @@ impl<'a> Search<'a> {
                 .collect()
         };
         let moves = [prep(Foot::Left), prep(Foot::Right)];
+        let apart = moves.clone().map(|m| {
+            m.iter()
+                .map(|(q, _)| !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, -1e-6))
+                .collect()
+        });
+        // A hair more than the half-diagonals, against rounding in the corners.
+        let pad = |r: f64| r * (1.0 + 1e-9) + 1e-9;
+        let c = opts.clearance;
+        let radii = (
+            pad((p.foot_length / 2.0 + c).hypot(p.foot_width / 2.0 + c)),
+            pad((p.foot_length / 2.0).hypot(p.foot_width / 2.0)),
+            pad((p.foot_length / 2.0).hypot(p.arm_span / 2.0)),
+        );
         let (max_disp, max_turn) = max_displacement(&moves, p.stance_width);
         let heur = Heuristic::new(scene, &p, opts, amortised_rate(&moves, p.stance_width), max_turn);
         // Region: everything of interest plus a margin wide enough to walk round any obstacle
@@ -202,6 +224,7 @@ impl<'a> Search<'a> {
         }
         lo -= nalgebra::Vector2::new(margin, margin);
         hi += nalgebra::Vector2::new(margin, margin);
+        let clear = ClearGrid::new(world, lo, hi);
         Self {
             world,
             model,
@@ -213,6 +236,9 @@ impl<'a> Search<'a> {
             start_stance: Stance::start_of(scene, p.stance_width),
             first_swing: scene.feet.and_then(|f| f.first_swing),
             moves,
+            apart,
+            clear,
+            radii,
             max_disp,
             max_turn,
             h_scale: 1.0,
@@ -557,6 +583,32 @@ impl<'a> Search<'a> {
         }
     }
 
+    /// True when set placement `i` of `swing` from `stance` to `new` lies on clear floor:
+    /// no obstacle box meets the box around the padded landing sole and the lifted sole (which
+    /// holds the sweep, their hull), nor — with tall obstacles about — a tall one's the box
+    /// around the arms at the new stance; and the two soles are well apart. Then
+    /// `check_footstep` passes every test (each obstacle test starts by rejecting obstacles
+    /// whose box misses the polygon's) and finds nothing crossed: a normal step (`clear`).
+    fn clear_step(&self, stance: &Stance, swing: Foot, new: &Pose2, i: usize) -> bool {
+        let support = swing.other();
+        if !self.apart[support as usize][i] {
+            return false;
+        }
+        let (rp, rs, ra) = self.radii;
+        let old = stance.foot(swing);
+        let lo = ((new.x - rp).min(old.x - rs), (new.y - rp).min(old.y - rs));
+        let hi = ((new.x + rp).max(old.x + rs), (new.y + rp).max(old.y + rs));
+        if !self.clear.clear(lo, hi, false) {
+            return false;
+        }
+        if !self.world.has_tall() {
+            return true;
+        }
+        let s = stance.foot(support);
+        let (mx, my) = ((new.x + s.x) / 2.0, (new.y + s.y) / 2.0);
+        self.clear.clear((mx - ra, my - ra), (mx + ra, my + ra), true)
+    }
+
     fn f_of(&self, g: u32, h: f64) -> f64 {
         if self.greedy { h } else { f64::from(g) + self.eps * h }
     }
@@ -640,10 +692,19 @@ impl<'a> Search<'a> {
         if !self.greedy && !self.beats(f64::from(n.g + cheapest.cost()) + h0) {
             return false;
         }
-        let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
-        if crossing_only && kind != StepKind::Enhanced {
-            return false;
-        }
+        let kind = if self.clear_step(&n.stance, swing, &new, i) {
+            // Clear floor: `check_step` would find nothing to cross and nothing in the way.
+            if crossing_only {
+                return false;
+            }
+            cheapest
+        } else {
+            let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
+            if crossing_only && kind != StepKind::Enhanced {
+                return false;
+            }
+            kind
+        };
         let g = n.g + kind.cost();
         // Improved after it was closed in this pass: ARA* defers it to the next pass; at
         // ε = 1 (A*) it is reopened.

@@ -327,3 +327,54 @@ fn passing_margins_hold_at_every_heading() {
         assert!(m.tall <= tall_min + 1e-9 && tall_min - m.tall < 1e-3, "tall {} against {tall_min}", m.tall);
     }
 }
+
+/// The clear-floor shortcut (`Search::clear_step`) answers exactly as the full check would:
+/// wherever it skips the query, `check_step` accepts the step as the normal step of its
+/// cheapest kind; and it is not vacuous (it skips many, and the rooms block many others).
+#[test]
+fn clear_steps_are_what_check_step_accepts() {
+    let p = params();
+    let boxes = [([0.5, 0.3], 0.08, 0.05), ([1.2, -0.4], 0.3, 0.3), ([0.9, 0.6], 1.5, 0.1), ([1.6, 0.2], 0.3, 0.2)];
+    let obstacles = boxes
+        .iter()
+        .enumerate()
+        .map(|(k, ([x, y], h, r))| {
+            Obstacle::new(k as u32 + 1, [[x - r, y - r], [x + r, y - r], [x + r, y + r], [x - r, y + r]], *h)
+                .expect("box")
+        })
+        .collect();
+    let s = scene(Goal::new(2.5, 0.0, None), obstacles);
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let o = AStarOptions::default();
+    let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let (mut skipped, mut refused) = (0, 0);
+    for k in 0..4_000 {
+        let t = k as f64;
+        let body = Pose2::new(-0.3 + (t * 0.618_034).fract() * 2.4, -1.0 + (t * 0.414_214).fract() * 2.0, t * 0.37);
+        let mut st = Stance::from_body(&body, p.stance_width);
+        // Some stances not side by side: the right foot one set step from the left.
+        if k % 2 == 1 {
+            let q = search.moves[Foot::Left as usize][k % search.moves[0].len()].0;
+            st.set(Foot::Right, st.left.compose(&q));
+        }
+        for support in [Foot::Left, Foot::Right] {
+            let swing = support.other();
+            let here = st.foot(support);
+            for (i, (rel, crossing_only)) in search.moves[support as usize].iter().enumerate() {
+                let new = here.compose(rel);
+                let full = search.check_step(&st, swing, new, *rel, false);
+                if search.clear_step(&st, swing, &new, i) {
+                    skipped += 1;
+                    let old = st.foot(swing);
+                    let kind = step_kind(rel, wrap_angle(new.theta - old.theta));
+                    assert_eq!(full, Some((kind, p.normal_swing_height)), "stance {k}, placement {i}");
+                    assert!(!crossing_only || kind != StepKind::Enhanced);
+                } else if full.is_none() {
+                    refused += 1;
+                }
+            }
+        }
+    }
+    assert!(skipped > 20_000 && refused > 2_000, "{skipped} skipped, {refused} refused");
+}
