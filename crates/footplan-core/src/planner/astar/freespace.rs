@@ -297,6 +297,17 @@ impl FreeTable {
         }
     }
 
+    /// Edge of a cell, metres.
+    #[cfg(test)]
+    pub(super) fn cell(&self) -> f64 {
+        self.cell
+    }
+
+    /// True when the table was built to the end (not cut short by a budget).
+    pub(super) fn complete(&self) -> bool {
+        self.floor.is_infinite()
+    }
+
     /// The lower bound for a stance whose support foot is `support` (`foot`) with the goal at
     /// `goal`.
     pub(super) fn eval(&self, support: &Pose2, foot: Foot, goal: &Point2<f64>) -> f64 {

@@ -84,6 +84,12 @@ impl Heuristic {
         self.free = Some(table);
     }
 
+    /// The free-floor table in use.
+    #[cfg(test)]
+    pub(super) fn free_table(&self) -> Option<&FreeTable> {
+        self.free.as_deref()
+    }
+
     /// True when the free-floor table is in use.
     pub(super) fn has_free(&self) -> bool {
         self.free.is_some()

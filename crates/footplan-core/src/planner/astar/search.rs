@@ -52,6 +52,13 @@ const INTEGER_SLACK: f64 = 1e-6;
 
 /// Successors whose table cells are looked up together (see `Search::expand`).
 const BATCH: usize = 16;
+/// A time limit up to this (milliseconds) has the search start on a coarse free-floor table
+/// (`COARSE_CELLS` lattice cells a side: 1/49 of the cells, room20's 450 ms build done in
+/// 10 ms) and build the fine one at the end of the first pass: a fine table cut short at half
+/// of 50 ms is weak wherever the search has not yet been (room20: no first plan in 50 ms).
+const COARSE_FIRST_MS: f64 = 1_000.0;
+/// Cell of the coarse free-floor table, in lattice cells.
+const COARSE_CELLS: f64 = 7.0;
 /// Largest radius of the free-floor table, metres: 2,000 cells across at the default 1 cm
 /// lattice (4 MB), built in well under a second; a scene's extent alone (a 1,000 km outline,
 /// once) must not size it.
@@ -143,6 +150,9 @@ struct Search<'a> {
     eps: f64,
     /// The bound proven by the last completed pass.
     eps_done: Option<f64>,
+    /// The free-floor table in use is the coarse one (`COARSE_FIRST_MS`); the fine one is
+    /// still to be tried.
+    fine_pending: bool,
     /// The answer is proven (the optimum, or no plan in the lattice).
     proven: bool,
     /// States improved after they were closed in the current pass (ARA*'s INCONS).
@@ -245,6 +255,7 @@ impl<'a> Search<'a> {
             heur,
             eps: if greedy { 1.0 } else { opts.epsilon },
             eps_done: None,
+            fine_pending: false,
             proven: false,
             incons: Vec::new(),
             passes: Vec::new(),
@@ -312,7 +323,8 @@ impl<'a> Search<'a> {
         // The free-floor table first, whatever ε: with the route's admissible margins (half the
         // footprint's depth) the first weighted pass wanders without it (room20: no plan in
         // 100 ms, against 71 at ε ≤ 2.34 with it; the optimum 4.5 s against 4.3 s).
-        self.build_free_table();
+        let coarse = self.opts.timeout_ms.is_some_and(|t| t <= COARSE_FIRST_MS);
+        self.build_free_table(coarse);
         if self.budget_hit() {
             return;
         }
@@ -437,14 +449,13 @@ impl<'a> Search<'a> {
     /// Starts a pass at `eps` (at least 1): the open and inconsistent states re-keyed, every
     /// state table cell open again (ARA* empties CLOSED per pass).
     ///
-    /// The first time, the free-floor table is built and the heuristic of every state to
-    /// re-key raised to it (both bounds are admissible; the larger is kept).
+    /// The first time, the fine free-floor table is built if the search has none or the coarse
+    /// one, and the heuristic of every state to re-key raised to it (both bounds are
+    /// admissible; the larger is kept).
     fn next_pass(&mut self, eps: f64) {
         self.eps = eps.max(1.0);
-        let refresh = !self.heur.has_free() && self.wants_free_table();
-        if refresh {
-            self.build_free_table();
-        }
+        let refresh =
+            (!self.heur.has_free() || self.fine_pending) && self.wants_free_table() && self.build_free_table(false);
         let mut entries: Vec<NodeId> = self.open.drain().into_iter().map(|o| o.idx).collect();
         entries.append(&mut self.incons);
         for idx in entries {
@@ -468,23 +479,32 @@ impl<'a> Search<'a> {
     }
 
     /// The free-floor table of the heuristic (`freespace`), for an A* to a goal without a
-    /// heading, built within half the time left (the whole budget is checked first).
-    fn build_free_table(&mut self) {
+    /// heading, built within half the time left (the whole budget is checked first): the fine
+    /// one, or with `coarse` the coarse one (`COARSE_FIRST_MS`). A fine table cut short does
+    /// not replace a complete coarse one. True when the heuristic changed.
+    fn build_free_table(&mut self, coarse: bool) -> bool {
         if !self.wants_free_table() {
-            return;
+            return false;
         }
+        self.fine_pending = false;
         if self.budget.check(self.nodes.len(), true) {
-            return;
+            return false;
         }
         // At most half the time left: a table cut short is still a lower bound (`freespace`),
         // and the search keeps the other half.
         let left = self.budget.deadline().map(|d| d.saturating_duration_since(std::time::Instant::now()));
         let mut own = Budget::new(None, left.map(|d| d.as_secs_f64() * 1e3 / 2.0));
-        let table = FreeTable::get(&self.free_spec(), &mut own, 0);
+        let cell = self.opts.position_resolution * if coarse { COARSE_CELLS } else { 1.0 };
+        let table = FreeTable::get(&self.free_spec(cell), &mut own, 0);
         if own.exhausted() == Some(Exhausted::Cancelled) {
             self.budget.mark(Exhausted::Cancelled);
         }
+        if self.heur.has_free() && !table.complete() {
+            return false;
+        }
+        self.fine_pending = coarse;
         self.heur.set_free(table);
+        true
     }
 
     /// The strong A* (route heuristic, not greedy) to a goal without a heading uses the
@@ -496,9 +516,9 @@ impl<'a> Search<'a> {
     /// What the free-floor table is built from: the canonical set (the left stance's
     /// placements and the right stance's mirrored: the model may accept different ones for
     /// each foot), the swing foot at the roots, the close's reach, a table as wide as the
-    /// lattice region seen from the goal on the lattice's own cell, and the distance bound
-    /// for a support foot beyond it.
-    fn free_spec(&self) -> FreeTableSpec {
+    /// lattice region seen from the goal on cells of side `cell` (the lattice's own, or the
+    /// coarse table's), and the distance bound for a support foot beyond it.
+    fn free_spec(&self, cell: f64) -> FreeTableSpec {
         let w = self.p.stance_width;
         let mut moves: Vec<(Pose2, bool)> = self.moves[0].clone();
         for (q, high) in &self.moves[1] {
@@ -523,7 +543,6 @@ impl<'a> Search<'a> {
             .fold(w, f64::max)
             / 2.0;
         let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
-        let cell = self.opts.position_resolution;
         // Rounded up to half metres, so that rooms of about one size share a cached table; at
         // most `MAX_TABLE_HALF` whatever the scene's extent (beyond the disc the distance bound
         // `outside` stands in, computed from this radius, so a smaller disc stays admissible).

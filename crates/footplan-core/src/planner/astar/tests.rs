@@ -217,6 +217,9 @@ proptest::proptest! {
         let Some(sol) = d.solution else { return Ok(()) };
         proptest::prop_assert!(d.heur.has_free());
         let c = d.nodes[sol].g;
+        // The coarse table of short time limits (`COARSE_FIRST_MS`) is held to the same bound.
+        let spec = d.free_spec(o.position_resolution * COARSE_CELLS);
+        let coarse_table = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
         for id in d.nodes.path_from_root(sol) {
             let n = d.nodes[id];
             if n.state == State::Terminal {
@@ -225,6 +228,8 @@ proptest::proptest! {
             let last = n.parent.is_some().then_some(n.kind);
             let h = d.heur.eval(&n.stance, n.support, last);
             proptest::prop_assert!(h <= f64::from(c - n.g) + 1e-9, "h {} > cost-to-go {} at g {}", h, c - n.g, n.g);
+            let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position());
+            proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
         }
         // A* with the heuristic finds the optimum too, up to the lattice's duplicate detection:
         // a cell keeps the first stance of least cost to reach it, and two searches that reach
@@ -248,7 +253,7 @@ fn free_table_partial_is_below_complete_and_sees_turning() {
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
-    let spec = search.free_spec();
+    let spec = search.free_spec(o.position_resolution);
     let full = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
     let mut spent = Budget::new(Some(0), None);
     let partial = FreeTable::build(&spec, &mut spent, 0);
@@ -280,7 +285,7 @@ fn free_table_cache_returns_what_a_build_makes() {
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
-    let spec = search.free_spec();
+    let spec = search.free_spec(o.position_resolution);
     let cut = FreeTable::get(&spec, &mut Budget::new(Some(0), None), 0);
     let a = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
     let b = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
@@ -377,4 +382,34 @@ fn clear_steps_are_what_check_step_accepts() {
         }
     }
     assert!(skipped > 20_000 && refused > 2_000, "{skipped} skipped, {refused} refused");
+}
+
+/// A short time limit starts on the coarse free-floor table and moves to the fine one after
+/// the first pass, ending on the same proven optimum as a run without a limit.
+#[test]
+fn short_limits_start_coarse_and_end_fine() {
+    let p = params();
+    let s = scene(
+        Goal::new(1.1, 0.3, None),
+        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
+    );
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let timed = AStarOptions { timeout_ms: Some(COARSE_FIRST_MS), ..Default::default() };
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, Budget::new(None, Some(COARSE_FIRST_MS)));
+    search.build_free_table(true);
+    let cell = |s: &Search| s.heur.free_table().map(|t| t.cell());
+    assert_eq!(cell(&search), Some(COARSE_CELLS * timed.position_resolution));
+    assert!(search.fine_pending);
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, Budget::new(None, Some(COARSE_FIRST_MS)));
+    search.run();
+    assert!(search.passes.len() >= 2, "{:?}", search.passes);
+    assert_eq!(cell(&search), Some(timed.position_resolution));
+    let plan = search.finish(&s);
+    let free = plan_in_full(&s, &p);
+    assert_eq!((plan.cost, plan.stats.optimal), (free.cost, Some(true)));
+}
+
+fn plan_in_full(s: &Scene, p: &WalkingParams) -> Plan {
+    plan(s, p, &AStarOptions::default()).expect("valid options")
 }
