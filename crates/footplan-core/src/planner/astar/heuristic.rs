@@ -152,13 +152,14 @@ impl Heuristic {
     /// Free floor (goal without a heading): the table of `freespace` at the goal's position
     /// in the frame of the support foot `support`, a lower bound on any floor.
     pub(super) fn eval(&self, st: &Stance, support: Foot, last: Option<StepKind>) -> f64 {
-        let body = st.body();
-        let here = body.position();
+        // The body's position (as `Stance::body` computes it); its heading only for a goal
+        // heading (two `fmod` calls).
+        let here = Point2::new((st.left.x + st.right.x) / 2.0, (st.left.y + st.right.y) / 2.0);
         let straight = (here - self.goal).norm();
         let d = self.route.as_ref().and_then(|r| r.cost_to_go(&here)).map_or(straight, |c| c.max(straight));
         let by_distance = ((d - self.tolerance) / self.rate - self.last_cost(last) / 2.0).max(0.0);
         let by_heading = self.goal_theta.map_or(0.0, |t| {
-            2.0 * (wrap_angle(t - body.theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
+            2.0 * (wrap_angle(t - st.body().theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
         });
         let by_free = self.free.as_ref().map_or(0.0, |t| t.eval(&st.foot(support), support, &self.goal));
         by_distance.max(by_heading).max(by_free)
