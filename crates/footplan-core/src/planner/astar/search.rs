@@ -707,19 +707,21 @@ impl<'a> Search<'a> {
     ) -> bool {
         let swing = n.support.other();
         let (rel, crossing_only) = self.moves[n.support as usize][i];
-        // The state table first: a cell at least as cheap as the cheapest possible step needs
-        // no collision query, nor a closed one when closed means optimal (A* on a consistent
-        // heuristic).
+        // The step's cheapest kind: the one it has unless the check finds it crossing something
+        // (enhanced, the dearest).
+        let old = n.stance.foot(swing);
+        let cheapest = if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap(new.theta - old.theta)) };
+        // The state table first: a cell at least as cheap as this step at its cheapest needs
+        // no heuristic nor collision query (it would be refused below), nor a closed one when
+        // closed means optimal (A* on a consistent heuristic).
         if let Some(c) = existing
-            && (c.g <= n.g + 1 || (consistent && self.closed_now(c.idx)))
+            && (c.g <= n.g + cheapest.cost() || (consistent && self.closed_now(c.idx)))
         {
             return false;
         }
         // The heuristic before the collision query: a successor that cannot lead to a plan
         // cheaper than the incumbent (even at its cheapest kind; a dearer kind only raises
         // g + h, see `Heuristic::eval`) is not worth checking.
-        let old = n.stance.foot(swing);
-        let cheapest = if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap(new.theta - old.theta)) };
         let mut st = n.stance;
         st.set(swing, new);
         let h0 = self.heuristic(&st, swing, cheapest);
