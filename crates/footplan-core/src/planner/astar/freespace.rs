@@ -53,6 +53,12 @@ const CACHED: usize = 4;
 /// deterministic.
 static CACHE: Mutex<Vec<(FreeTableSpec, Arc<FreeTable>)>> = Mutex::new(Vec::new());
 
+/// The cache, locked. A poisoned lock only means another thread panicked while holding it:
+/// the tables in it are complete or absent, never half-written, so the cache is still usable.
+fn lock_cache() -> std::sync::MutexGuard<'static, Vec<(FreeTableSpec, Arc<FreeTable>)>> {
+    CACHE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// Cells processed between two looks at the clock.
 const CLOCK_EVERY: usize = 4096;
 /// Unset cell.
@@ -116,21 +122,23 @@ impl FreeTable {
     /// The table of `spec`: from the cache, else built within `budget` (and cached if the
     /// budget let it complete).
     pub(super) fn get(spec: &FreeTableSpec, budget: &mut Budget, nodes: usize) -> Arc<FreeTable> {
-        // A poisoned lock only means another thread panicked while holding it: the tables
-        // in it are complete or absent, never half-written, so the cache is still usable.
-        let lock = || CACHE.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((_, t)) = lock().iter().find(|(k, _)| k == spec) {
-            return Arc::clone(t);
+        if let Some(t) = FreeTable::cached(spec) {
+            return t;
         }
         let t = Arc::new(FreeTable::build(spec, budget, nodes));
         if t.floor.is_infinite() {
-            let mut cache = lock();
+            let mut cache = lock_cache();
             if cache.len() >= CACHED {
                 cache.remove(0);
             }
             cache.push((spec.clone(), Arc::clone(&t)));
         }
         t
+    }
+
+    /// The table of `spec` if a complete one is cached.
+    pub(super) fn cached(spec: &FreeTableSpec) -> Option<Arc<FreeTable>> {
+        lock_cache().iter().find(|(k, _)| k == spec).map(|(_, t)| Arc::clone(t))
     }
 
     /// Builds the table within `budget` (a spent budget leaves a partial, still admissible

@@ -15,15 +15,16 @@
 //! cost-to-go estimate), `freespace` (its free-floor table: the exact cost of turning, side
 //! steps and the close, as a function of where the goal lies from the support foot), `search`
 //! (passes, state table, expansion, plan), `queue` (the open list), `clear` (the floor no
-//! obstacle box meets, where a set step needs no collision query). Every step is judged by the footstep
-//! kernel's [`crate::footstep::check_footstep`].
+//! obstacle box meets, where a set step needs no collision query). Every step is judged by
+//! the footstep kernel's [`crate::footstep::check_footstep`].
 //!
 //! Search layout: nodes live in an arena with parent ids; the open list (`queue`) holds
-//! `(f, g, index)` entries in binary heaps bucketed by f, popped in one heap's order; a hashed table maps each discretised state
-//! (stance-foot x, y at [`AStarOptions::position_resolution`], heading in [`AStarOptions::heading_bins`] bins, which
-//! foot) to its best node. Poses are kept exact (never snapped), so every returned footstep
-//! is the pose that was checked. Expanding a node allocates nothing beyond the growth of the
-//! arena, the open list and the table.
+//! `(f, g, index)` entries in binary heaps bucketed by f, popped in one heap's order; a
+//! hashed table maps each discretised state (stance-foot x, y at
+//! [`AStarOptions::position_resolution`], heading in [`AStarOptions::heading_bins`] bins,
+//! which foot) to its best node. Poses are kept exact (never snapped), so every returned
+//! footstep is the pose that was checked. Expanding a node allocates nothing beyond the growth
+//! of the arena, the open list and the table.
 //!
 //! ```
 //! use footplan_core::planner::astar::{self, AStarOptions};

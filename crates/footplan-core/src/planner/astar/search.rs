@@ -14,8 +14,11 @@
 //! beat the incumbent is dropped before its collision query.
 //!
 //! The free-floor table (`freespace`) is built before the first pass, within half the time
-//! left; one cut short by the clock is tried again at the next pass (which then raises the h
-//! of every state it re-keys).
+//! left. Under a short time limit (`COARSE_FIRST_MS`), unless an earlier search left the
+//! fine table in the cache, the first pass runs on a coarse table instead, and the fine one
+//! is built at the end of that pass, replacing it if complete (the re-keyed states keep the
+//! larger h; both are lower bounds). A set step on clear floor
+//! (`clear`) skips its collision query, whose answer is known.
 //!
 //! Anytime (Likhachev, Gordon & Thrun, "ARA*", 2003): a pass orders the open list by
 //! g + ε·h and ends once the best complete plan costs no more than the smallest key, so its
@@ -339,7 +342,10 @@ impl<'a> Search<'a> {
         // The free-floor table first, whatever ε: with the route's admissible margins (half the
         // footprint's depth) the first weighted pass wanders without it (room20: no plan in
         // 100 ms, against 71 at ε ≤ 2.34 with it; the optimum 4.5 s against 4.3 s).
-        let coarse = self.opts.timeout_ms.is_some_and(|t| t <= COARSE_FIRST_MS);
+        // The fine table already at hand (cached by an earlier search) costs nothing.
+        let coarse = self.opts.timeout_ms.is_some_and(|t| t <= COARSE_FIRST_MS)
+            && self.wants_free_table()
+            && FreeTable::cached(&self.free_spec(self.opts.position_resolution)).is_none();
         self.build_free_table(coarse);
         if self.budget_hit() {
             return;
