@@ -152,16 +152,30 @@ impl Heuristic {
     /// Free floor (goal without a heading): the table of `freespace` at the goal's position
     /// in the frame of the support foot `support`, a lower bound on any floor.
     pub(super) fn eval(&self, st: &Stance, support: Foot, last: Option<StepKind>) -> f64 {
+        self.eval_above(st, support, last, 0.0, f64::INFINITY)
+    }
+
+    /// [`Heuristic::eval`], except that when `g` plus the bounds other than the route's
+    /// already exceeds `limit`, those bounds are returned without asking the route: the caller
+    /// only needs to know that `g + h` exceeds `limit` (it does; the route only raises `h`).
+    pub(super) fn eval_above(&self, st: &Stance, support: Foot, last: Option<StepKind>, g: f64, limit: f64) -> f64 {
         // The body's position (as `Stance::body` computes it); its heading only for a goal
         // heading (two `fmod` calls).
         let here = Point2::new((st.left.x + st.right.x) / 2.0, (st.left.y + st.right.y) / 2.0);
         let straight = (here - self.goal).norm();
-        let d = self.route.as_ref().and_then(|r| r.cost_to_go(&here)).map_or(straight, |c| c.max(straight));
-        let by_distance = ((d - self.tolerance) / self.rate - self.last_cost(last) / 2.0).max(0.0);
+        let last = self.last_cost(last);
+        let by_distance = |d: f64| ((d - self.tolerance) / self.rate - last / 2.0).max(0.0);
         let by_heading = self.goal_theta.map_or(0.0, |t| {
             2.0 * (wrap_angle(t - st.body().theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
         });
         let by_free = self.free.as_ref().map_or(0.0, |t| t.eval(&st.foot(support), support, &self.goal));
-        by_distance.max(by_heading).max(by_free)
+        let others = by_heading.max(by_free);
+        let Some(route) = &self.route else { return by_distance(straight).max(others) };
+        let without_route = by_distance(straight).max(others);
+        if g + without_route > limit {
+            return without_route;
+        }
+        let d = route.cost_to_go(&here).map_or(straight, |c| c.max(straight));
+        by_distance(d).max(others)
     }
 }

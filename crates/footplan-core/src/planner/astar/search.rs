@@ -730,8 +730,17 @@ impl<'a> Search<'a> {
         // g + h, see `Heuristic::eval`) is not worth checking.
         let mut st = n.stance;
         st.set(swing, new);
-        let h0 = self.heuristic(&st, swing, cheapest);
-        if !self.greedy && !self.beats(f64::from(n.g + cheapest.cost()) + h0) {
+        // Past the incumbent's bound the route need not be asked (`Heuristic::eval_above`).
+        let g0 = f64::from(n.g + cheapest.cost());
+        let h0 = match self.solution {
+            // The same bound as `beats`, so a successor cut short here is one it refuses.
+            Some(s) if !self.greedy && self.h_scale == 1.0 => {
+                let limit = f64::from(self.nodes[s].g) - 1.0 + INTEGER_SLACK;
+                self.heur.eval_above(&st, swing, Some(cheapest), g0, limit)
+            }
+            _ => self.heuristic(&st, swing, cheapest),
+        };
+        if !self.greedy && !self.beats(g0 + h0) {
             return false;
         }
         let kind = if self.clear_step(&n.stance, swing, &new, i) {
