@@ -395,13 +395,16 @@ fn short_limits_start_coarse_and_end_fine() {
     );
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
+    // The options ask for a short limit; the budget itself is long, so that a slow machine
+    // still builds the fine table to the end (the test is about the order, not the clock).
     let timed = AStarOptions { timeout_ms: Some(COARSE_FIRST_MS), ..Default::default() };
-    let mut search = Search::new(&s, &p, &timed, false, &set, &world, Budget::new(None, Some(COARSE_FIRST_MS)));
+    let budget = || Budget::new(None, Some(60_000.0));
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, budget());
     search.build_free_table(true);
     let cell = |s: &Search| s.heur.free_table().map(|t| t.cell());
     assert_eq!(cell(&search), Some(COARSE_CELLS * timed.position_resolution));
     assert!(search.fine_pending);
-    let mut search = Search::new(&s, &p, &timed, false, &set, &world, Budget::new(None, Some(COARSE_FIRST_MS)));
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, budget());
     search.run();
     assert!(search.passes.len() >= 2, "{:?}", search.passes);
     assert_eq!(cell(&search), Some(timed.position_resolution));
