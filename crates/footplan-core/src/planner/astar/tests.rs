@@ -1,3 +1,7 @@
+//! Unit and property tests of the search (`search`): over 400 lines because they need its
+//! private state (the passes, the heuristic, the clear-floor shortcut, the free-floor tables)
+//! and share its fixtures; the open list and the clear grid test themselves in their files.
+
 use super::*;
 use crate::footstep::{PlanStatus, check_plan};
 use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
