@@ -14,8 +14,11 @@
 //! beat the incumbent is dropped before its collision query.
 //!
 //! The free-floor table (`freespace`) is built before the first pass, within half the time
-//! left; one cut short by the clock is tried again at the next pass (which then raises the h
-//! of every state it re-keys).
+//! left. Under a short time limit (`COARSE_FIRST_MS`), unless an earlier search left the
+//! fine table in the cache, the first pass runs on a coarse table instead, and the fine one
+//! is built at the end of that pass, replacing it if complete (the re-keyed states keep the
+//! larger h; both are lower bounds). A set step on clear floor
+//! (`clear`) skips its collision query, whose answer is known.
 //!
 //! Anytime (Likhachev, Gordon & Thrun, "ARA*", 2003): a pass orders the open list by
 //! g + ε·h and ends once the best complete plan costs no more than the smallest key, so its
@@ -25,8 +28,6 @@
 //! ε = 1 a state improved after closing is reopened at once (the route heuristic need not be
 //! consistent), so the pass is A* and its end proves the optimum.
 
-use std::collections::BinaryHeap;
-
 use nalgebra::Point2;
 
 use crate::collision::CollisionWorld;
@@ -35,8 +36,10 @@ use crate::footstep::{
     step_kind,
 };
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
+use crate::planner::astar::clear::ClearGrid;
 use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
+use crate::planner::astar::queue::OpenList;
 use crate::planner::astar::set::mirror;
 use crate::planner::astar::state::{Cell, Node, Open, State, Table, amortised_rate, max_displacement};
 use crate::planner::astar::{AStarHeuristic, AStarOptions, FootstepSet};
@@ -52,6 +55,13 @@ const INTEGER_SLACK: f64 = 1e-6;
 
 /// Successors whose table cells are looked up together (see `Search::expand`).
 const BATCH: usize = 16;
+/// A time limit up to this (milliseconds) has the search start on a coarse free-floor table
+/// (`COARSE_CELLS` lattice cells a side: 1/49 of the cells, room20's 450 ms build done in
+/// 10 ms) and build the fine one at the end of the first pass: a fine table cut short at half
+/// of 50 ms is weak wherever the search has not yet been (room20: no first plan in 50 ms).
+const COARSE_FIRST_MS: f64 = 1_000.0;
+/// Cell of the coarse free-floor table, in lattice cells.
+const COARSE_CELLS: f64 = 7.0;
 /// Largest radius of the free-floor table, metres: 2,000 cells across at the default 1 cm
 /// lattice (4 MB), built in well under a second; a scene's extent alone (a 1,000 km outline,
 /// once) must not size it.
@@ -96,10 +106,26 @@ fn round_half_away(v: f64) -> i64 {
     }
 }
 
+/// [`wrap_angle`] without the `fmod` call for |a| < 2π (every heading the search composes):
+/// there `a % 2π` is `a` exactly, so the same two corrections give bitwise the same result
+/// (`tests::wrap_is_wrap_angle`); anything else goes to [`wrap_angle`].
+fn wrap(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    // NaN too goes to `wrap_angle`.
+    if a.is_nan() || a.abs() >= TAU {
+        return wrap_angle(a);
+    }
+    let mut r = if a < 0.0 { a + TAU } else { a };
+    if r > PI {
+        r -= TAU;
+    }
+    r
+}
+
 /// `here.compose(rel)` with `here.theta.sin_cos()` given (computed once per expansion, not
 /// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
 fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
-    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap_angle(here.theta + rel.theta))
+    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap(here.theta + rel.theta))
 }
 
 /// The farthest the close's first step may land from the stance foot (its necessary test,
@@ -124,6 +150,14 @@ struct Search<'a> {
     /// Per stance foot: the set's placements and whether each may only be used to step over a
     /// type-1 obstacle (a high step outside the normal area).
     moves: [Vec<(Pose2, bool)>; 2],
+    /// Per placement of `moves`: its sole stays clear of the stance sole by more than any
+    /// rounding, so on clear floor the step needs no query at all (`clear_step`).
+    apart: [Vec<bool>; 2],
+    /// Which boxes of the region meet no obstacle (`clear`).
+    clear: ClearGrid,
+    /// Radii about the landing foot, the lifted foot and the body that hold the padded sole,
+    /// the bare sole and the arms whatever their headings.
+    radii: (f64, f64, f64),
     /// Largest body-centre displacement of one step (see `heuristic`).
     max_disp: f64,
     /// Largest body-heading change of one step, radians (see `heuristic`).
@@ -135,6 +169,9 @@ struct Search<'a> {
     eps: f64,
     /// The bound proven by the last completed pass.
     eps_done: Option<f64>,
+    /// The free-floor table in use is the coarse one (`COARSE_FIRST_MS`); the fine one is
+    /// still to be tried.
+    fine_pending: bool,
     /// The answer is proven (the optimum, or no plan in the lattice).
     proven: bool,
     /// States improved after they were closed in the current pass (ARA*'s INCONS).
@@ -147,7 +184,7 @@ struct Search<'a> {
     nodes: Arena<Node>,
     /// Closing steps of terminal nodes (at most two each).
     closings: Vec<([Footstep; 2], u8)>,
-    open: BinaryHeap<Open>,
+    open: OpenList,
     table: Table,
     expanded: usize,
     /// States improved after they were closed (reopened at ε = 1, deferred above).
@@ -187,6 +224,19 @@ impl<'a> Search<'a> {
                 .collect()
         };
         let moves = [prep(Foot::Left), prep(Foot::Right)];
+        let apart = moves.clone().map(|m| {
+            m.iter()
+                .map(|(q, _)| !convex_overlap(&sole_corners(q, p.foot_length, p.foot_width), &origin, -1e-6))
+                .collect()
+        });
+        // A hair more than the half-diagonals, against rounding in the corners.
+        let pad = |r: f64| r * (1.0 + 1e-9) + 1e-9;
+        let c = opts.clearance;
+        let radii = (
+            pad((p.foot_length / 2.0 + c).hypot(p.foot_width / 2.0 + c)),
+            pad((p.foot_length / 2.0).hypot(p.foot_width / 2.0)),
+            pad((p.foot_length / 2.0).hypot(p.arm_span / 2.0)),
+        );
         let (max_disp, max_turn) = max_displacement(&moves, p.stance_width);
         let heur = Heuristic::new(scene, &p, opts, amortised_rate(&moves, p.stance_width), max_turn);
         // Region: everything of interest plus a margin wide enough to walk round any obstacle
@@ -203,6 +253,7 @@ impl<'a> Search<'a> {
         }
         lo -= nalgebra::Vector2::new(margin, margin);
         hi += nalgebra::Vector2::new(margin, margin);
+        let clear = ClearGrid::new(world, lo, hi);
         Self {
             world,
             model,
@@ -214,12 +265,16 @@ impl<'a> Search<'a> {
             start_stance: Stance::start_of(scene, p.stance_width),
             first_swing: scene.feet.and_then(|f| f.first_swing),
             moves,
+            apart,
+            clear,
+            radii,
             max_disp,
             max_turn,
             h_scale: 1.0,
             heur,
             eps: if greedy { 1.0 } else { opts.epsilon },
             eps_done: None,
+            fine_pending: false,
             proven: false,
             incons: Vec::new(),
             passes: Vec::new(),
@@ -227,7 +282,7 @@ impl<'a> Search<'a> {
             hi,
             nodes: Arena::with_capacity(4096),
             closings: Vec::new(),
-            open: BinaryHeap::with_capacity(4096),
+            open: OpenList::default(),
             table: Table::with_capacity_and_hasher(4096, Default::default()),
             expanded: 0,
             reopened: 0,
@@ -250,7 +305,7 @@ impl<'a> Search<'a> {
         let ix = round_half_away(((pose.x - self.lo.x) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
         let iy = round_half_away(((pose.y - self.lo.y) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
         let bins = i64::from(self.opts.heading_bins);
-        let ih = round_half_away(wrap_angle(pose.theta) / std::f64::consts::TAU * bins as f64).rem_euclid(bins) as u64;
+        let ih = round_half_away(wrap(pose.theta) / std::f64::consts::TAU * bins as f64).rem_euclid(bins) as u64;
         Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
     }
 
@@ -287,7 +342,11 @@ impl<'a> Search<'a> {
         // The free-floor table first, whatever ε: with the route's admissible margins (half the
         // footprint's depth) the first weighted pass wanders without it (room20: no plan in
         // 100 ms, against 71 at ε ≤ 2.34 with it; the optimum 4.5 s against 4.3 s).
-        self.build_free_table();
+        // The fine table already at hand (cached by an earlier search) costs nothing.
+        let coarse = self.opts.timeout_ms.is_some_and(|t| t <= COARSE_FIRST_MS)
+            && self.wants_free_table()
+            && FreeTable::cached(&self.free_spec(self.opts.position_resolution)).is_none();
+        self.build_free_table(coarse);
         if self.budget_hit() {
             return;
         }
@@ -412,17 +471,15 @@ impl<'a> Search<'a> {
     /// Starts a pass at `eps` (at least 1): the open and inconsistent states re-keyed, every
     /// state table cell open again (ARA* empties CLOSED per pass).
     ///
-    /// The first time, the free-floor table is built and the heuristic of every state to
-    /// re-key raised to it (both bounds are admissible; the larger is kept).
+    /// The first time, the fine free-floor table is built if the search has none or the coarse
+    /// one, and the heuristic of every state to re-key raised to it (both bounds are
+    /// admissible; the larger is kept).
     fn next_pass(&mut self, eps: f64) {
         self.eps = eps.max(1.0);
-        let refresh = !self.heur.has_free() && self.wants_free_table();
-        if refresh {
-            self.build_free_table();
-        }
-        let mut entries: Vec<NodeId> = std::mem::take(&mut self.open).into_iter().map(|o| o.idx).collect();
+        let refresh =
+            (!self.heur.has_free() || self.fine_pending) && self.wants_free_table() && self.build_free_table(false);
+        let mut entries: Vec<NodeId> = self.open.drain().into_iter().map(|o| o.idx).collect();
         entries.append(&mut self.incons);
-        let mut open: Vec<Open> = Vec::with_capacity(entries.len());
         for idx in entries {
             let n = self.nodes[idx];
             if n.state != State::Open {
@@ -430,9 +487,9 @@ impl<'a> Search<'a> {
             }
             let h = if refresh { self.heuristic(&n.stance, n.support, n.kind).max(n.h) } else { n.h };
             self.nodes[idx].h = h;
-            open.push(Open { f: self.f_of(n.g, h), g: n.g, idx });
+            let f = self.f_of(n.g, h);
+            self.open.push(Open { f, g: n.g, idx });
         }
-        self.open = BinaryHeap::from(open);
         // Nodes closed so far were closed in an earlier pass: open again for this one.
         self.pass = self.pass.wrapping_add(1);
     }
@@ -444,23 +501,32 @@ impl<'a> Search<'a> {
     }
 
     /// The free-floor table of the heuristic (`freespace`), for an A* to a goal without a
-    /// heading, built within half the time left (the whole budget is checked first).
-    fn build_free_table(&mut self) {
+    /// heading, built within half the time left (the whole budget is checked first): the fine
+    /// one, or with `coarse` the coarse one (`COARSE_FIRST_MS`). A fine table cut short does
+    /// not replace a complete coarse one. True when the heuristic changed.
+    fn build_free_table(&mut self, coarse: bool) -> bool {
         if !self.wants_free_table() {
-            return;
+            return false;
         }
+        self.fine_pending = false;
         if self.budget.check(self.nodes.len(), true) {
-            return;
+            return false;
         }
         // At most half the time left: a table cut short is still a lower bound (`freespace`),
         // and the search keeps the other half.
         let left = self.budget.deadline().map(|d| d.saturating_duration_since(std::time::Instant::now()));
         let mut own = Budget::new(None, left.map(|d| d.as_secs_f64() * 1e3 / 2.0));
-        let table = FreeTable::get(&self.free_spec(), &mut own, 0);
+        let cell = self.opts.position_resolution * if coarse { COARSE_CELLS } else { 1.0 };
+        let table = FreeTable::get(&self.free_spec(cell), &mut own, 0);
         if own.exhausted() == Some(Exhausted::Cancelled) {
             self.budget.mark(Exhausted::Cancelled);
         }
+        if self.heur.has_free() && !table.complete() {
+            return false;
+        }
+        self.fine_pending = coarse;
         self.heur.set_free(table);
+        true
     }
 
     /// The strong A* (route heuristic, not greedy) to a goal without a heading uses the
@@ -472,9 +538,9 @@ impl<'a> Search<'a> {
     /// What the free-floor table is built from: the canonical set (the left stance's
     /// placements and the right stance's mirrored: the model may accept different ones for
     /// each foot), the swing foot at the roots, the close's reach, a table as wide as the
-    /// lattice region seen from the goal on the lattice's own cell, and the distance bound
-    /// for a support foot beyond it.
-    fn free_spec(&self) -> FreeTableSpec {
+    /// lattice region seen from the goal on cells of side `cell` (the lattice's own, or the
+    /// coarse table's), and the distance bound for a support foot beyond it.
+    fn free_spec(&self, cell: f64) -> FreeTableSpec {
         let w = self.p.stance_width;
         let mut moves: Vec<(Pose2, bool)> = self.moves[0].clone();
         for (q, high) in &self.moves[1] {
@@ -499,7 +565,6 @@ impl<'a> Search<'a> {
             .fold(w, f64::max)
             / 2.0;
         let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
-        let cell = self.opts.position_resolution;
         // Rounded up to half metres, so that rooms of about one size share a cached table; at
         // most `MAX_TABLE_HALF` whatever the scene's extent (beyond the disc the distance bound
         // `outside` stands in, computed from this radius, so a smaller disc stays admissible).
@@ -553,10 +618,36 @@ impl<'a> Search<'a> {
             Ok(true) => Some((StepKind::Enhanced, p.enhanced_swing_height)),
             Ok(false) => {
                 let old = stance.foot(foot);
-                Some((step_kind(&rel, wrap_angle(new.theta - old.theta)), p.normal_swing_height))
+                Some((step_kind(&rel, wrap(new.theta - old.theta)), p.normal_swing_height))
             }
             Err(_) => None,
         }
+    }
+
+    /// True when set placement `i` of `swing` from `stance` to `new` lies on clear floor:
+    /// no obstacle box meets the box around the padded landing sole and the lifted sole (which
+    /// holds the sweep, their hull), nor — with tall obstacles about — a tall one's the box
+    /// around the arms at the new stance; and the two soles are well apart. Then
+    /// `check_footstep` passes every test (each obstacle test starts by rejecting obstacles
+    /// whose box misses the polygon's) and finds nothing crossed: a normal step (`clear`).
+    fn clear_step(&self, stance: &Stance, swing: Foot, new: &Pose2, i: usize) -> bool {
+        let support = swing.other();
+        if !self.apart[support as usize][i] {
+            return false;
+        }
+        let (rp, rs, ra) = self.radii;
+        let old = stance.foot(swing);
+        let lo = ((new.x - rp).min(old.x - rs), (new.y - rp).min(old.y - rs));
+        let hi = ((new.x + rp).max(old.x + rs), (new.y + rp).max(old.y + rs));
+        if !self.clear.clear(lo, hi, false) {
+            return false;
+        }
+        if !self.world.has_tall() {
+            return true;
+        }
+        let s = stance.foot(support);
+        let (mx, my) = ((new.x + s.x) / 2.0, (new.y + s.y) / 2.0);
+        self.clear.clear((mx - ra, my - ra), (mx + ra, my + ra), true)
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {
@@ -622,30 +713,49 @@ impl<'a> Search<'a> {
     ) -> bool {
         let swing = n.support.other();
         let (rel, crossing_only) = self.moves[n.support as usize][i];
-        // The state table first: a cell at least as cheap as the cheapest possible step needs
-        // no collision query, nor a closed one when closed means optimal (A* on a consistent
-        // heuristic).
+        // The step's cheapest kind: the one it has unless the check finds it crossing something
+        // (enhanced, the dearest).
+        let old = n.stance.foot(swing);
+        let cheapest = if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap(new.theta - old.theta)) };
+        // The state table first: a cell at least as cheap as this step at its cheapest needs
+        // no heuristic nor collision query (it would be refused below), nor a closed one when
+        // closed means optimal (A* on a consistent heuristic).
         if let Some(c) = existing
-            && (c.g <= n.g + 1 || (consistent && self.closed_now(c.idx)))
+            && (c.g <= n.g + cheapest.cost() || (consistent && self.closed_now(c.idx)))
         {
             return false;
         }
         // The heuristic before the collision query: a successor that cannot lead to a plan
         // cheaper than the incumbent (even at its cheapest kind; a dearer kind only raises
         // g + h, see `Heuristic::eval`) is not worth checking.
-        let old = n.stance.foot(swing);
-        let cheapest =
-            if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap_angle(new.theta - old.theta)) };
         let mut st = n.stance;
         st.set(swing, new);
-        let h0 = self.heuristic(&st, swing, cheapest);
-        if !self.greedy && !self.beats(f64::from(n.g + cheapest.cost()) + h0) {
+        // Past the incumbent's bound the route need not be asked (`Heuristic::eval_above`).
+        let g0 = f64::from(n.g + cheapest.cost());
+        let h0 = match self.solution {
+            // The same bound as `beats`, so a successor cut short here is one it refuses.
+            Some(s) if !self.greedy && self.h_scale == 1.0 => {
+                let limit = f64::from(self.nodes[s].g) - 1.0 + INTEGER_SLACK;
+                self.heur.eval_above(&st, swing, Some(cheapest), g0, limit)
+            }
+            _ => self.heuristic(&st, swing, cheapest),
+        };
+        if !self.greedy && !self.beats(g0 + h0) {
             return false;
         }
-        let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
-        if crossing_only && kind != StepKind::Enhanced {
-            return false;
-        }
+        let kind = if self.clear_step(&n.stance, swing, &new, i) {
+            // Clear floor: `check_step` would find nothing to cross and nothing in the way.
+            if crossing_only {
+                return false;
+            }
+            cheapest
+        } else {
+            let Some((kind, _)) = self.check_step(&n.stance, swing, new, rel, false) else { return false };
+            if crossing_only && kind != StepKind::Enhanced {
+                return false;
+            }
+            kind
+        };
         let g = n.g + kind.cost();
         // Improved after it was closed in this pass: ARA* defers it to the next pass; at
         // ε = 1 (A*) it is reopened.

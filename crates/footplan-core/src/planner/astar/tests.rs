@@ -1,7 +1,12 @@
+//! Unit and property tests of the search (`search`): over 400 lines because they need its
+//! private state (the passes, the heuristic, the clear-floor shortcut, the free-floor tables)
+//! and share its fixtures; the open list and the clear grid test themselves in their files.
+
 use super::*;
 use crate::footstep::{PlanStatus, check_plan};
 use crate::planner::astar::{AStarOptions, DEFAULT_SET_SIZE, default_set, plan};
 use crate::scene::{Goal, Obstacle};
+use std::collections::BinaryHeap;
 
 fn params() -> WalkingParams {
     WalkingParams::example()
@@ -216,6 +221,9 @@ proptest::proptest! {
         let Some(sol) = d.solution else { return Ok(()) };
         proptest::prop_assert!(d.heur.has_free());
         let c = d.nodes[sol].g;
+        // The coarse table of short time limits (`COARSE_FIRST_MS`) is held to the same bound.
+        let spec = d.free_spec(o.position_resolution * COARSE_CELLS);
+        let coarse_table = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
         for id in d.nodes.path_from_root(sol) {
             let n = d.nodes[id];
             if n.state == State::Terminal {
@@ -224,6 +232,8 @@ proptest::proptest! {
             let last = n.parent.is_some().then_some(n.kind);
             let h = d.heur.eval(&n.stance, n.support, last);
             proptest::prop_assert!(h <= f64::from(c - n.g) + 1e-9, "h {} > cost-to-go {} at g {}", h, c - n.g, n.g);
+            let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position());
+            proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
         }
         // A* with the heuristic finds the optimum too, up to the lattice's duplicate detection:
         // a cell keeps the first stance of least cost to reach it, and two searches that reach
@@ -247,7 +257,7 @@ fn free_table_partial_is_below_complete_and_sees_turning() {
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
-    let spec = search.free_spec();
+    let spec = search.free_spec(o.position_resolution);
     let full = FreeTable::build(&spec, &mut Budget::new(None, None), 0);
     let mut spent = Budget::new(Some(0), None);
     let partial = FreeTable::build(&spec, &mut spent, 0);
@@ -279,7 +289,7 @@ fn free_table_cache_returns_what_a_build_makes() {
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
-    let spec = search.free_spec();
+    let spec = search.free_spec(o.position_resolution);
     let cut = FreeTable::get(&spec, &mut Budget::new(Some(0), None), 0);
     let a = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
     let b = FreeTable::get(&spec, &mut Budget::new(None, None), 0);
@@ -324,5 +334,101 @@ fn passing_margins_hold_at_every_heading() {
         }
         assert!(m.low <= low_min + 1e-9 && low_min - m.low < 1e-3, "low {} against {low_min}", m.low);
         assert!(m.tall <= tall_min + 1e-9 && tall_min - m.tall < 1e-3, "tall {} against {tall_min}", m.tall);
+    }
+}
+
+/// The clear-floor shortcut (`Search::clear_step`) answers exactly as the full check would:
+/// wherever it skips the query, `check_step` accepts the step as the normal step of its
+/// cheapest kind; and it is not vacuous (it skips many, and the rooms block many others).
+#[test]
+fn clear_steps_are_what_check_step_accepts() {
+    let p = params();
+    let boxes = [([0.5, 0.3], 0.08, 0.05), ([1.2, -0.4], 0.3, 0.3), ([0.9, 0.6], 1.5, 0.1), ([1.6, 0.2], 0.3, 0.2)];
+    let obstacles = boxes
+        .iter()
+        .enumerate()
+        .map(|(k, ([x, y], h, r))| {
+            Obstacle::new(k as u32 + 1, [[x - r, y - r], [x + r, y - r], [x + r, y + r], [x - r, y + r]], *h)
+                .expect("box")
+        })
+        .collect();
+    let s = scene(Goal::new(2.5, 0.0, None), obstacles);
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let o = AStarOptions::default();
+    let search = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let (mut skipped, mut refused) = (0, 0);
+    for k in 0..4_000 {
+        let t = k as f64;
+        let body = Pose2::new(-0.3 + (t * 0.618_034).fract() * 2.4, -1.0 + (t * 0.414_214).fract() * 2.0, t * 0.37);
+        let mut st = Stance::from_body(&body, p.stance_width);
+        // Some stances not side by side: the right foot one set step from the left.
+        if k % 2 == 1 {
+            let q = search.moves[Foot::Left as usize][k % search.moves[0].len()].0;
+            st.set(Foot::Right, st.left.compose(&q));
+        }
+        for support in [Foot::Left, Foot::Right] {
+            let swing = support.other();
+            let here = st.foot(support);
+            for (i, (rel, crossing_only)) in search.moves[support as usize].iter().enumerate() {
+                let new = here.compose(rel);
+                let full = search.check_step(&st, swing, new, *rel, false);
+                if search.clear_step(&st, swing, &new, i) {
+                    skipped += 1;
+                    let old = st.foot(swing);
+                    let kind = step_kind(rel, wrap_angle(new.theta - old.theta));
+                    assert_eq!(full, Some((kind, p.normal_swing_height)), "stance {k}, placement {i}");
+                    assert!(!crossing_only || kind != StepKind::Enhanced);
+                } else if full.is_none() {
+                    refused += 1;
+                }
+            }
+        }
+    }
+    assert!(skipped > 20_000 && refused > 2_000, "{skipped} skipped, {refused} refused");
+}
+
+/// A short time limit starts on the coarse free-floor table and moves to the fine one after
+/// the first pass, ending on the same proven optimum as a run without a limit.
+#[test]
+fn short_limits_start_coarse_and_end_fine() {
+    let p = params();
+    let s = scene(
+        Goal::new(1.1, 0.3, None),
+        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
+    );
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    // The options ask for a short limit; the budget itself is long, so that a slow machine
+    // still builds the fine table to the end (the test is about the order, not the clock).
+    let timed = AStarOptions { timeout_ms: Some(COARSE_FIRST_MS), ..Default::default() };
+    let budget = || Budget::new(None, Some(60_000.0));
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, budget());
+    search.build_free_table(true);
+    let cell = |s: &Search| s.heur.free_table().map(|t| t.cell());
+    assert_eq!(cell(&search), Some(COARSE_CELLS * timed.position_resolution));
+    assert!(search.fine_pending);
+    let mut search = Search::new(&s, &p, &timed, false, &set, &world, budget());
+    search.run();
+    assert!(search.passes.len() >= 2, "{:?}", search.passes);
+    assert_eq!(cell(&search), Some(timed.position_resolution));
+    let plan = search.finish(&s);
+    let free = plan_in_full(&s, &p);
+    assert_eq!((plan.cost, plan.stats.optimal), (free.cost, Some(true)));
+}
+
+fn plan_in_full(s: &Scene, p: &WalkingParams) -> Plan {
+    plan(s, p, &AStarOptions::default()).expect("valid options")
+}
+
+/// The search's `wrap` is [`wrap_angle`] bit for bit, on headings the search makes and beyond.
+#[test]
+fn wrap_is_wrap_angle() {
+    use std::f64::consts::{PI, TAU};
+    let mut specials = vec![0.0, -0.0, PI, -PI, TAU, -TAU, 1e-300, -1e-300, f64::NAN, f64::INFINITY, 7.0, -7.0];
+    specials.extend([PI, TAU].iter().flat_map(|&v| [v.next_up(), v.next_down(), -v.next_up(), -v.next_down()]));
+    let sweep = (0..200_000).map(|k| (k as f64 / 200_000.0 - 0.5) * 4.0 * TAU + 1e-7 * (k % 7) as f64);
+    for a in specials.into_iter().chain(sweep) {
+        assert_eq!(wrap(a).to_bits(), wrap_angle(a).to_bits(), "{a}");
     }
 }
