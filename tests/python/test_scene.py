@@ -33,6 +33,17 @@ def test_from_json_fields():
     assert o["corners"] == SQUARE
 
 
+def test_a_none_heading_through_json_is_no_heading():
+    # json.dumps writes None as null: the scene has no goal heading, and plans.
+    text = json.dumps({"start": {"x": 0, "y": 0, "theta": None}, "goal": {"x": 2, "y": 0.5, "theta": None},
+                       "obstacles": []})
+    s = footplan.Scene.from_json(text)
+    assert s.goal["theta"] is None and s.start["theta"] == 0.0
+    assert footplan.plan(s).found
+    with pytest.raises(footplan.SceneError, match="goal.theta: expected a number"):
+        footplan.Scene.from_json(text.replace('"theta": null}, "obstacles"', '"theta": "north"}, "obstacles"'))
+
+
 def test_constructor_matches_json():
     a = footplan.Scene.from_json(TEXT)
     b = footplan.Scene(start=(0.0, 0.0, 0.1), goal=(4.0, 2.5),
