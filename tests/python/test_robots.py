@@ -114,6 +114,31 @@ def test_walks_three_metres_around_a_box(name):
 
 
 @needs_data
+@pytest.mark.parametrize("name", ["talos_data/robots/talos_reduced.urdf", "g1_description/urdf/g1_29dof_rev_1_0.urdf",
+                                  "romeo_description/urdf/romeo.urdf", "icub_description/robots/icub_reduced.urdf"])
+def test_walk_gets_whole_body_joint_angles_within_limits(name, tmp_path):
+    # The bundled room20 walked by each robot: the timed pattern gets leg angles for every
+    # sample. iCub's ankle range is short, so it walks with the lower lift its sidecar names
+    # (docs/walking.md): at the default 5 cm it is refused, naming the ankle joint.
+    sidecar = None
+    if name.startswith("icub"):
+        sidecar = tmp_path / "icub.footplan.json"
+        sidecar.write_text(json.dumps({"swing_height": {"normal": 0.03, "enhanced": 0.08}}))
+    robot = footplan.Robot.from_urdf(str(DATA / name), sidecar=sidecar)
+    scene = footplan.scenes.load("room20")
+    plan = footplan.plan(scene, robot)
+    assert plan.found, plan.status
+    walk = plan.timed(scene, robot=robot)
+    assert walk.checks["zmp_excursions"] == 0
+    q = walk.whole_body()
+    assert q is not None
+    if sidecar is not None:
+        default = footplan.Robot.from_urdf(str(DATA / name))
+        with pytest.raises(footplan.WalkingError, match="ankle_pitch"):
+            footplan.plan(scene, default).timed(scene, robot=default).whole_body()
+
+
+@needs_data
 def test_simple_humanoid_needs_its_sole_and_its_limits_named():
     # Its feet have no geometry at all: the sole must come from a sidecar ...
     with pytest.raises(footplan.FootplanError, match="give the sole in a sidecar"):
