@@ -180,3 +180,28 @@ fn a_long_trip_is_walked_leg_by_leg_along_the_route() {
     assert!(f64::from(legs.cost) <= 1.10 * f64::from(tree.cost), "legs {} against the tree's {}", legs.cost, tree.cost);
     assert!(legs.stats.nodes * 10 < tree.stats.nodes, "{} against {}", legs.stats.nodes, tree.stats.nodes);
 }
+
+/// Boxed in on three sides with its back to the goal: every turn where the robot stands sweeps
+/// into a box, so it steps ahead first and turns there (as a person would), and the human-like
+/// chain answers; before, only the A* fallback did, cut short by its budget.
+#[test]
+fn boxed_in_with_its_back_to_the_goal_it_steps_ahead_before_turning() {
+    let scene = Scene::new(
+        None,
+        Pose2::new(0.0, 0.0, std::f64::consts::PI),
+        Goal::new(3.0, 0.0, None),
+        vec![
+            rect(1, 0.23, 0.0, 0.24, 0.12, 0.0, 0.3),
+            rect(2, 0.05, 0.225, 0.14, 0.15, 0.0, 0.3),
+            rect(3, 0.05, -0.225, 0.14, 0.15, 0.0, 0.3),
+        ],
+    )
+    .expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert!(p.found, "{}", p.status.name());
+    assert_ne!(p.stats.method, Some(PlanMethod::AStar));
+    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
+    // The first footstep after the initial two moves straight ahead (−x), not a turn.
+    let first = &p.footsteps[2];
+    assert!(first.pose.x < -0.05 && first.pose.theta.abs() > 3.0, "{first:?}");
+}

@@ -15,9 +15,13 @@ pub(super) enum Turn {
     Extended,
     Pivot(bool),
     InPlace,
+    /// One step straight ahead, then in place: where an obstacle beside the robot blocks every
+    /// turn where it stands (a person steps clear first).
+    StepFirst,
 }
 
-pub(super) const TURNS: [Turn; 5] = [Turn::Drift, Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace];
+pub(super) const TURNS: [Turn; 6] =
+    [Turn::Drift, Turn::Extended, Turn::Pivot(true), Turn::Pivot(false), Turn::InPlace, Turn::StepFirst];
 
 /// The line of motion through the stance's body along its heading, its origin at the point
 /// nearest `target`.
@@ -174,22 +178,37 @@ impl Search<'_> {
                 Ok((line_through(st, target), pivot))
             }
             Turn::InPlace => {
-                // The in-place turn drifts the body by millimetres; aim from where it ends up.
-                let mut aim = st.body();
-                for _ in 0..3 {
-                    let mut trial = *st;
-                    let mark = self.scratch.len();
-                    let h = bearing(&aim.position(), target);
-                    steps::turn_in_place(&mut self.scratch, &mut trial, h, &p);
-                    self.scratch.truncate(mark);
-                    aim = trial.body();
-                }
-                let h = bearing(&aim.position(), target);
-                self.reserve(steps::turn_in_place_steps(st, h, &p) as f64)?;
-                steps::turn_in_place(&mut self.scratch, st, h, &p);
+                self.turn_in_place_towards(st, target)?;
+                Ok((line_through(st, target), Foot::Left))
+            }
+            Turn::StepFirst => {
+                let b = st.body();
+                let ahead = b.position() + b.forward() * p.max_step_length;
+                self.reserve(4.0)?;
+                steps::walk(&mut self.scratch, st, &line_through(st, &ahead), 0.0, Foot::Left, &p);
+                self.turn_in_place_towards(st, target)?;
                 Ok((line_through(st, target), Foot::Left))
             }
         }
+    }
+
+    /// Turns in place from `st` to face `target`, pushing the steps into `scratch`.
+    fn turn_in_place_towards(&mut self, st: &mut Stance, target: &Point2<f64>) -> Result<(), SegmentFail> {
+        let p = self.p;
+        // The in-place turn drifts the body by millimetres; aim from where it ends up.
+        let mut aim = st.body();
+        for _ in 0..3 {
+            let mut trial = *st;
+            let mark = self.scratch.len();
+            let h = bearing(&aim.position(), target);
+            steps::turn_in_place(&mut self.scratch, &mut trial, h, &p);
+            self.scratch.truncate(mark);
+            aim = trial.body();
+        }
+        let h = bearing(&aim.position(), target);
+        self.reserve(steps::turn_in_place_steps(st, h, &p) as f64)?;
+        steps::turn_in_place(&mut self.scratch, st, h, &p);
+        Ok(())
     }
 
     /// The mesh's first hit between two body poses, scanning no farther than the node budget
