@@ -1,14 +1,17 @@
 //! The A*'s cost-to-go estimate in steps: the 2D route's distance around the inflated
 //! obstacles (or the straight distance), divided by the farthest the body moves per unit of
-//! step cost, a bound from the goal heading, and — for a goal without a heading — the
-//! free-floor table (`freespace`), which charges turning towards the goal, short side steps
-//! and the close. The largest of these admissible bounds is used.
+//! step cost, a bound from the goal heading, and a free-floor table: for a goal without a
+//! heading `freespace`'s, which charges turning towards the goal, short side steps and the
+//! close; for a goal with one `headed`'s, which also knows the goal heading relative to the
+//! support foot (walking there and then facing about costs both). The largest of these
+//! admissible bounds is used.
 
 use nalgebra::Point2;
 
 use crate::footstep::{Stance, StepKind};
 use crate::geometry::{Foot, wrap_angle};
 use crate::planner::astar::freespace::FreeTable;
+use crate::planner::astar::headed::HeadTable;
 use crate::planner::astar::{AStarHeuristic, AStarMode, AStarOptions};
 use crate::robot::WalkingParams;
 use crate::route::{Margins, Route, RouteOptions};
@@ -33,6 +36,8 @@ pub(super) struct Heuristic {
     max_turn: f64,
     /// The free-floor table (`freespace`), for a goal without a heading.
     free: Option<std::sync::Arc<FreeTable>>,
+    /// The free-floor table with the goal heading (`headed`), for a goal with a heading.
+    head: Option<std::sync::Arc<HeadTable>>,
 }
 
 /// Passing margins of the body centre that no legal stance undercuts (as far as the route's
@@ -76,12 +81,18 @@ impl Heuristic {
             greedy: opts.mode == AStarMode::Greedy,
             max_turn,
             free: None,
+            head: None,
         }
     }
 
     /// Adds the free-floor table to the estimate (the larger of the bounds is used).
     pub(super) fn set_free(&mut self, table: std::sync::Arc<FreeTable>) {
         self.free = Some(table);
+    }
+
+    /// Adds the free-floor table of a goal with a heading (`headed`).
+    pub(super) fn set_head(&mut self, table: std::sync::Arc<HeadTable>) {
+        self.head = Some(table);
     }
 
     /// The free-floor table in use.
@@ -92,7 +103,7 @@ impl Heuristic {
 
     /// True when the free-floor table is in use.
     pub(super) fn has_free(&self) -> bool {
-        self.free.is_some()
+        self.free.is_some() || self.head.is_some()
     }
 
     /// The amortised rate and the start's last-step charge (`state::amortised_rate`).
@@ -149,8 +160,9 @@ impl Heuristic {
     /// The route form is admissible but need not be consistent on the lattice, so the search
     /// reopens a closed state reached more cheaply.
     ///
-    /// Free floor (goal without a heading): the table of `freespace` at the goal's position
-    /// in the frame of the support foot `support`, a lower bound on any floor.
+    /// Free floor: the table of `freespace` at the goal's position in the frame of the support
+    /// foot `support` (goal without a heading), or of `headed` at its position and relative
+    /// heading (goal with one); either is a lower bound on any floor (their module docs).
     pub(super) fn eval(&self, st: &Stance, support: Foot, last: Option<StepKind>) -> f64 {
         self.eval_above(st, support, last, 0.0, f64::INFINITY)
     }
@@ -168,7 +180,11 @@ impl Heuristic {
         let by_heading = self.goal_theta.map_or(0.0, |t| {
             2.0 * (wrap_angle(t - st.body().theta).abs() - self.heading_tolerance).max(0.0) / self.max_turn
         });
-        let by_free = self.free.as_ref().map_or(0.0, |t| t.eval(&st.foot(support), support, &self.goal));
+        let by_free = match (&self.free, &self.head, self.goal_theta) {
+            (Some(t), _, _) => t.eval(&st.foot(support), support, &self.goal),
+            (None, Some(t), Some(theta)) => t.eval(&st.foot(support), support, &self.goal, theta),
+            _ => 0.0,
+        };
         let others = by_heading.max(by_free);
         let Some(route) = &self.route else { return by_distance(straight).max(others) };
         let without_route = by_distance(straight).max(others);

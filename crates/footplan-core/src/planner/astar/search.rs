@@ -13,8 +13,8 @@
 //! the incumbent is optimal (`beats`); the ε = 1 pass ends there, and a successor that cannot
 //! beat the incumbent is dropped before its collision query.
 //!
-//! The free-floor table (`freespace`) is built before the first pass, within half the time
-//! left. Under a short time limit (`COARSE_FIRST_MS`), unless an earlier search left the
+//! The free-floor table (`freespace`, or `headed` for a goal with a heading, `head_spec`) is
+//! built before the first pass, within half the time left. Under a short time limit (`COARSE_FIRST_MS`), unless an earlier search left the
 //! fine table in the cache, the first pass runs on a coarse table instead, and the fine one
 //! is built at the end of that pass, replacing it if complete (the re-keyed states keep the
 //! larger h; both are lower bounds). A set step on clear floor
@@ -38,6 +38,7 @@ use crate::footstep::{
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners, wrap_angle};
 use crate::planner::astar::clear::ClearGrid;
 use crate::planner::astar::freespace::{FreeTable, FreeTableSpec};
+use crate::planner::astar::headed::{HeadTable, HeadTableSpec};
 use crate::planner::astar::heuristic::Heuristic;
 use crate::planner::astar::queue::OpenList;
 use crate::planner::astar::set::mirror;
@@ -66,6 +67,15 @@ const COARSE_CELLS: f64 = 7.0;
 /// lattice (4 MB), built in well under a second; a scene's extent alone (a 1,000 km outline,
 /// once) must not size it.
 const MAX_TABLE_HALF: f64 = 10.0;
+/// Cell (metres) and heading bins of the heading table (`headed`), and of its coarse first
+/// version: 6 cm and 64 bins build in about 0.4 s, 15 cm and 32 bins in about 20 ms.
+const HEAD_CELL: f64 = 0.06;
+const HEAD_BINS: usize = 64;
+const HEAD_COARSE_CELL: f64 = 0.20;
+const HEAD_COARSE_BINS: usize = 32;
+/// Radius of the heading table, metres, the same for every scene so that one cached table
+/// serves every room (beyond it, its distance bound `outside` and the route's stand in).
+const HEAD_HALF: f64 = 3.0;
 
 /// Runs the search with `set` and returns the plan (`opts` validated).
 pub(super) fn run(scene: &Scene, model: &dyn StepModel, opts: &AStarOptions, set: &FootstepSet) -> Plan {
@@ -126,6 +136,14 @@ fn wrap(a: f64) -> f64 {
 /// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
 fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
     Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap(here.theta + rel.theta))
+}
+
+/// Farthest the body centre can be from the support foot: half the farthest the swing foot
+/// can stand from it (after a set step `moves`, or at a root `swing_at_start`), at least half
+/// the stance width.
+fn body_reach(moves: &[(Pose2, bool)], swing_at_start: &[Pose2], w: f64) -> f64 {
+    moves.iter().map(|(a, _)| a.x.hypot(a.y)).chain(swing_at_start.iter().map(|q| q.x.hypot(q.y))).fold(w, f64::max)
+        / 2.0
 }
 
 /// The farthest the close's first step may land from the stance foot (its necessary test,
@@ -345,7 +363,7 @@ impl<'a> Search<'a> {
         // The fine table already at hand (cached by an earlier search) costs nothing.
         let coarse = self.opts.timeout_ms.is_some_and(|t| t <= COARSE_FIRST_MS)
             && self.wants_free_table()
-            && FreeTable::cached(&self.free_spec(self.opts.position_resolution)).is_none();
+            && !self.fine_table_cached();
         self.build_free_table(coarse);
         if self.budget_hit() {
             return;
@@ -500,8 +518,8 @@ impl<'a> Search<'a> {
         n.state == State::Closed && n.closed_in == self.pass
     }
 
-    /// The free-floor table of the heuristic (`freespace`), for an A* to a goal without a
-    /// heading, built within half the time left (the whole budget is checked first): the fine
+    /// The free-floor table of the heuristic (`freespace`, or `headed` for a goal with a
+    /// heading), built within half the time left (the whole budget is checked first): the fine
     /// one, or with `coarse` the coarse one (`COARSE_FIRST_MS`). A fine table cut short does
     /// not replace a complete coarse one. True when the heuristic changed.
     fn build_free_table(&mut self, coarse: bool) -> bool {
@@ -516,6 +534,18 @@ impl<'a> Search<'a> {
         // and the search keeps the other half.
         let left = self.budget.deadline().map(|d| d.saturating_duration_since(std::time::Instant::now()));
         let mut own = Budget::new(None, left.map(|d| d.as_secs_f64() * 1e3 / 2.0));
+        if self.goal_theta.is_some() {
+            let table = HeadTable::get(&self.head_spec(coarse), &mut own);
+            if own.exhausted() == Some(Exhausted::Cancelled) {
+                self.budget.mark(Exhausted::Cancelled);
+            }
+            if self.heur.has_free() && !table.complete() {
+                return false;
+            }
+            self.fine_pending = coarse;
+            self.heur.set_head(table);
+            return true;
+        }
         let cell = self.opts.position_resolution * if coarse { COARSE_CELLS } else { 1.0 };
         let table = FreeTable::get(&self.free_spec(cell), &mut own, 0);
         if own.exhausted() == Some(Exhausted::Cancelled) {
@@ -529,10 +559,52 @@ impl<'a> Search<'a> {
         true
     }
 
-    /// The strong A* (route heuristic, not greedy) to a goal without a heading uses the
-    /// free-floor table; the Euclidean baseline stays the section-2 heuristic it was.
+    /// True when the fine table this search would use is already cached.
+    fn fine_table_cached(&self) -> bool {
+        if self.goal_theta.is_some() {
+            HeadTable::cached(&self.head_spec(false)).is_some()
+        } else {
+            FreeTable::cached(&self.free_spec(self.opts.position_resolution)).is_some()
+        }
+    }
+
+    /// What the heading table (`headed`) is built from: the free-floor table's set, roots and
+    /// reach, the close's twist and the goal's heading tolerance, on coarser cells than the
+    /// lattice's (`HEAD_CELL`, or `HEAD_COARSE_CELL` first under a short limit) and
+    /// `HEAD_BINS` heading bins, at most `MAX_HEAD_HALF` wide with its own distance bound
+    /// beyond.
+    fn head_spec(&self, coarse: bool) -> HeadTableSpec {
+        let (cell, bins) = if coarse { (HEAD_COARSE_CELL, HEAD_COARSE_BINS) } else { (HEAD_CELL, HEAD_BINS) };
+        let f = self.free_spec(cell);
+        let half = HEAD_HALF;
+        let (rate, c_root) = self.heur.rate();
+        let last = f64::from(StepKind::Enhanced.cost()).max(c_root);
+        let outside = (half - body_reach(&f.moves, &f.swing_at_start, f.stance_width) - self.opts.goal_tolerance)
+            / rate
+            - last / 2.0;
+        // The roots' swing foot to 1e-9 (the start heading leaves rounding in it), so that
+        // one cached table serves every start; the seeds' 1e-6 boxes still hold the exact pose.
+        let snap = |v: f64| (v * 1e9).round() / 1e9;
+        let swing_at_start = f.swing_at_start.iter().map(|q| Pose2::new(snap(q.x), snap(q.y), snap(q.theta))).collect();
+        HeadTableSpec {
+            moves: f.moves,
+            stance_width: f.stance_width,
+            swing_at_start,
+            close_reach: f.close_reach,
+            max_twist: self.p.max_twist,
+            heading_tolerance: self.opts.heading_tolerance,
+            half,
+            cell,
+            bins,
+            outside,
+        }
+    }
+
+    /// The strong A* (route heuristic, not greedy) uses a free-floor table: `freespace`'s for
+    /// a goal without a heading, `headed`'s for one with a heading; the Euclidean baseline
+    /// stays the section-2 heuristic it was.
     fn wants_free_table(&self) -> bool {
-        !self.greedy && self.goal_theta.is_none() && self.opts.heuristic == AStarHeuristic::Route
+        !self.greedy && self.opts.heuristic == AStarHeuristic::Route
     }
 
     /// What the free-floor table is built from: the canonical set (the left stance's
@@ -558,12 +630,7 @@ impl<'a> Search<'a> {
             .to_vec();
         // Farthest the body centre can be from the support foot: half the farthest the swing
         // foot can stand from it (after a set step, or at a root).
-        let rho = moves
-            .iter()
-            .map(|(a, _)| a.x.hypot(a.y))
-            .chain(swing_at_start.iter().map(|q| q.x.hypot(q.y)))
-            .fold(w, f64::max)
-            / 2.0;
+        let rho = body_reach(&moves, &swing_at_start, w);
         let corners = [self.lo, self.hi, Point2::new(self.lo.x, self.hi.y), Point2::new(self.hi.x, self.lo.y)];
         // Rounded up to half metres, so that rooms of about one size share a cached table; at
         // most `MAX_TABLE_HALF` whatever the scene's extent (beyond the disc the distance bound

@@ -246,6 +246,49 @@ proptest::proptest! {
     }
 }
 
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(10))]
+    /// The same for a goal with a heading (the heading table of `headed`, fine and coarse),
+    /// with and without a heading tolerance: every state of a Dijkstra-optimal plan, and A*
+    /// finds the optimum.
+    #[test]
+    fn heading_heuristic_never_exceeds_the_cost_to_go(
+        gx in -0.4f64..0.7, gy in -0.4f64..0.4, theta in -3.1f64..3.1, goal_theta in -3.1f64..3.1,
+        tolerant in proptest::bool::ANY, boxed in proptest::bool::ANY,
+    ) {
+        let p = params();
+        let obstacles = if boxed {
+            vec![Obstacle::new(1, [[0.25, -0.05], [0.35, -0.05], [0.35, 0.25], [0.25, 0.25]], 0.3).expect("box")]
+        } else {
+            vec![]
+        };
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, Some(goal_theta)), obstacles);
+        let Ok(s) = s else { return Ok(()) };
+        let o = AStarOptions { heading_tolerance: if tolerant { 0.3 } else { 0.0 }, ..coarse() };
+        let set = default_set(&p);
+        let world = CollisionWorld::new(&s, &p);
+        let d = searched(&s, &p, &o, &set, &world, 0.0);
+        let Some(sol) = d.solution else { return Ok(()) };
+        proptest::prop_assert!(d.heur.has_free());
+        let c = d.nodes[sol].g;
+        let coarse_table = HeadTable::build(&d.head_spec(true), &mut Budget::new(None, None));
+        for id in d.nodes.path_from_root(sol) {
+            let n = d.nodes[id];
+            if n.state == State::Terminal {
+                continue;
+            }
+            let last = n.parent.is_some().then_some(n.kind);
+            let h = d.heur.eval(&n.stance, n.support, last);
+            proptest::prop_assert!(h <= f64::from(c - n.g) + 1e-9, "h {} > cost-to-go {} at g {}", h, c - n.g, n.g);
+            let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position(), goal_theta);
+            proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
+        }
+        let a = searched(&s, &p, &o, &set, &world, 1.0);
+        let ga = a.solution.map(|i| a.nodes[i].g);
+        proptest::prop_assert!(ga.is_some_and(|g| g.abs_diff(c) <= 1), "A* {:?} against Dijkstra {}", ga, c);
+    }
+}
+
 /// The free-floor table, cut short by its budget, stays below the complete one (a partial
 /// table is still a lower bound), and the complete one sees what the distance cannot: facing
 /// away from a goal costs turning steps.
