@@ -475,3 +475,30 @@ fn wrap_is_wrap_angle() {
         assert_eq!(wrap(a).to_bits(), wrap_angle(a).to_bits(), "{a}");
     }
 }
+
+/// The heading table: 0 at the goal stance, and facing away from the goal heading at the goal
+/// costs turning steps; a table cut short by its budget stays below the complete one.
+#[test]
+fn head_table_sees_facing_about_and_partial_is_below() {
+    let p = params();
+    let s = scene(Goal::new(1.0, 0.0, Some(0.0)), vec![]);
+    let o = AStarOptions::default();
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let d = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let spec = d.head_spec(true);
+    let full = HeadTable::build(&spec, &mut Budget::new(None, None));
+    assert!(full.complete());
+    let goal = s.goal.position();
+    let at = |theta: f64| Stance::from_body(&Pose2::new(1.0, 0.0, theta), p.stance_width);
+    assert_eq!(full.eval(&at(0.0).left, Foot::Left, &goal, 0.0), 0.0);
+    let about = full.eval(&at(std::f64::consts::PI).left, Foot::Left, &goal, 0.0);
+    // More than the close and the first turning steps (a table blind to the heading says 2).
+    assert!(about >= 6.0, "facing about costs {about}");
+    let mut tiny = Budget::new(Some(1), Some(0.0));
+    let part = HeadTable::build(&spec, &mut tiny);
+    for theta in [0.0, 1.0, 2.0, 3.0] {
+        let st = Stance::from_body(&Pose2::new(0.2, 0.3, theta), p.stance_width);
+        assert!(part.eval(&st.left, Foot::Left, &goal, 0.0) <= full.eval(&st.left, Foot::Left, &goal, 0.0));
+    }
+}
