@@ -246,6 +246,49 @@ proptest::proptest! {
     }
 }
 
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(10))]
+    /// The same for a goal with a heading (the heading table of `headed`, fine and coarse),
+    /// with and without a heading tolerance: every state of a Dijkstra-optimal plan, and A*
+    /// finds the optimum.
+    #[test]
+    fn heading_heuristic_never_exceeds_the_cost_to_go(
+        gx in -0.4f64..0.7, gy in -0.4f64..0.4, theta in -3.1f64..3.1, goal_theta in -3.1f64..3.1,
+        tolerant in proptest::bool::ANY, boxed in proptest::bool::ANY,
+    ) {
+        let p = params();
+        let obstacles = if boxed {
+            vec![Obstacle::new(1, [[0.25, -0.05], [0.35, -0.05], [0.35, 0.25], [0.25, 0.25]], 0.3).expect("box")]
+        } else {
+            vec![]
+        };
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, Some(goal_theta)), obstacles);
+        let Ok(s) = s else { return Ok(()) };
+        let o = AStarOptions { heading_tolerance: if tolerant { 0.3 } else { 0.0 }, ..coarse() };
+        let set = default_set(&p);
+        let world = CollisionWorld::new(&s, &p);
+        let d = searched(&s, &p, &o, &set, &world, 0.0);
+        let Some(sol) = d.solution else { return Ok(()) };
+        proptest::prop_assert!(d.heur.has_free());
+        let c = d.nodes[sol].g;
+        let coarse_table = HeadTable::build(&d.head_spec(true), &mut Budget::new(None, None));
+        for id in d.nodes.path_from_root(sol) {
+            let n = d.nodes[id];
+            if n.state == State::Terminal {
+                continue;
+            }
+            let last = n.parent.is_some().then_some(n.kind);
+            let h = d.heur.eval(&n.stance, n.support, last);
+            proptest::prop_assert!(h <= f64::from(c - n.g) + 1e-9, "h {} > cost-to-go {} at g {}", h, c - n.g, n.g);
+            let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position(), goal_theta);
+            proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
+        }
+        let a = searched(&s, &p, &o, &set, &world, 1.0);
+        let ga = a.solution.map(|i| a.nodes[i].g);
+        proptest::prop_assert!(ga.is_some_and(|g| g.abs_diff(c) <= 1), "A* {:?} against Dijkstra {}", ga, c);
+    }
+}
+
 /// The free-floor table, cut short by its budget, stays below the complete one (a partial
 /// table is still a lower bound), and the complete one sees what the distance cannot: facing
 /// away from a goal costs turning steps.
@@ -430,5 +473,32 @@ fn wrap_is_wrap_angle() {
     let sweep = (0..200_000).map(|k| (k as f64 / 200_000.0 - 0.5) * 4.0 * TAU + 1e-7 * (k % 7) as f64);
     for a in specials.into_iter().chain(sweep) {
         assert_eq!(wrap(a).to_bits(), wrap_angle(a).to_bits(), "{a}");
+    }
+}
+
+/// The heading table: 0 at the goal stance, and facing away from the goal heading at the goal
+/// costs turning steps; a table cut short by its budget stays below the complete one.
+#[test]
+fn head_table_sees_facing_about_and_partial_is_below() {
+    let p = params();
+    let s = scene(Goal::new(1.0, 0.0, Some(0.0)), vec![]);
+    let o = AStarOptions::default();
+    let set = default_set(&p);
+    let world = CollisionWorld::new(&s, &p);
+    let d = Search::new(&s, &p, &o, false, &set, &world, Budget::new(None, None));
+    let spec = d.head_spec(true);
+    let full = HeadTable::build(&spec, &mut Budget::new(None, None));
+    assert!(full.complete());
+    let goal = s.goal.position();
+    let at = |theta: f64| Stance::from_body(&Pose2::new(1.0, 0.0, theta), p.stance_width);
+    assert_eq!(full.eval(&at(0.0).left, Foot::Left, &goal, 0.0), 0.0);
+    let about = full.eval(&at(std::f64::consts::PI).left, Foot::Left, &goal, 0.0);
+    // More than the close and the first turning steps (a table blind to the heading says 2).
+    assert!(about >= 6.0, "facing about costs {about}");
+    let mut tiny = Budget::new(Some(1), Some(0.0));
+    let part = HeadTable::build(&spec, &mut tiny);
+    for theta in [0.0, 1.0, 2.0, 3.0] {
+        let st = Stance::from_body(&Pose2::new(0.2, 0.3, theta), p.stance_width);
+        assert!(part.eval(&st.left, Foot::Left, &goal, 0.0) <= full.eval(&st.left, Foot::Left, &goal, 0.0));
     }
 }
