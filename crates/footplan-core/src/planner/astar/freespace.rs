@@ -37,7 +37,9 @@
 //! budget, and a value not reached by then is bounded by the bucket being processed (every
 //! cell still unsettled costs at least that much), so a partial table is still a lower bound.
 
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+
+use super::cache::TableCache;
 
 use nalgebra::Point2;
 
@@ -45,19 +47,8 @@ use crate::footstep::{EPS, StepKind, step_kind};
 use crate::geometry::{Foot, Pose2};
 use crate::search::Budget;
 
-/// Complete tables kept for reuse (each a few MB at most).
-const CACHED: usize = 4;
-/// Tables by spec, most recent last: the table depends on the robot, the set and the table's
-/// size, not on the scene, so a process planning many rooms builds each one once. A hit
-/// returns exactly the table a build would (the key is the whole spec), so planning stays
-/// deterministic.
-static CACHE: Mutex<Vec<(FreeTableSpec, Arc<FreeTable>)>> = Mutex::new(Vec::new());
-
-/// The cache, locked. A poisoned lock only means another thread panicked while holding it:
-/// the tables in it are complete or absent, never half-written, so the cache is still usable.
-fn lock_cache() -> std::sync::MutexGuard<'static, Vec<(FreeTableSpec, Arc<FreeTable>)>> {
-    CACHE.lock().unwrap_or_else(|e| e.into_inner())
-}
+/// Complete tables by spec (`cache.rs`).
+static CACHE: TableCache<FreeTableSpec, FreeTable> = TableCache::new();
 
 /// Cells processed between two looks at the clock.
 const CLOCK_EVERY: usize = 4096;
@@ -127,18 +118,14 @@ impl FreeTable {
         }
         let t = Arc::new(FreeTable::build(spec, budget, nodes));
         if t.floor.is_infinite() {
-            let mut cache = lock_cache();
-            if cache.len() >= CACHED {
-                cache.remove(0);
-            }
-            cache.push((spec.clone(), Arc::clone(&t)));
+            CACHE.keep(spec, &t);
         }
         t
     }
 
     /// The table of `spec` if a complete one is cached.
     pub(super) fn cached(spec: &FreeTableSpec) -> Option<Arc<FreeTable>> {
-        lock_cache().iter().find(|(k, _)| k == spec).map(|(_, t)| Arc::clone(t))
+        CACHE.find(spec)
     }
 
     /// Builds the table within `budget` (a spent budget leaves a partial, still admissible

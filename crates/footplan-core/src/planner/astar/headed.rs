@@ -39,7 +39,9 @@
 //! small (a coarse cell, a radius of a few metres, the route bound beyond) and cached.
 
 use std::f64::consts::{PI, TAU};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+
+use super::cache::TableCache;
 
 use nalgebra::Point2;
 
@@ -47,14 +49,8 @@ use crate::footstep::{StepKind, step_kind};
 use crate::geometry::{Foot, Pose2, wrap_angle};
 use crate::search::Budget;
 
-/// Complete tables kept for reuse.
-const CACHED: usize = 4;
-/// Tables by spec (as `freespace`'s cache: a hit is exactly the table a build would give).
-static CACHE: Mutex<Vec<(HeadTableSpec, Arc<HeadTable>)>> = Mutex::new(Vec::new());
-
-fn lock_cache() -> std::sync::MutexGuard<'static, Vec<(HeadTableSpec, Arc<HeadTable>)>> {
-    CACHE.lock().unwrap_or_else(|e| e.into_inner())
-}
+/// Complete tables by spec (`cache.rs`).
+static CACHE: TableCache<HeadTableSpec, HeadTable> = TableCache::new();
 
 /// States processed between two looks at the clock.
 const CLOCK_EVERY: usize = 4096;
@@ -120,18 +116,14 @@ impl HeadTable {
         }
         let t = Arc::new(HeadTable::build(spec, budget));
         if t.complete() {
-            let mut cache = lock_cache();
-            if cache.len() >= CACHED {
-                cache.remove(0);
-            }
-            cache.push((spec.clone(), Arc::clone(&t)));
+            CACHE.keep(spec, &t);
         }
         t
     }
 
     /// The table of `spec` if a complete one is cached.
     pub(super) fn cached(spec: &HeadTableSpec) -> Option<Arc<HeadTable>> {
-        lock_cache().iter().find(|(k, _)| k == spec).map(|(_, t)| Arc::clone(t))
+        CACHE.find(spec)
     }
 
     /// True when built to the end.

@@ -14,7 +14,8 @@
 //! Files: `options` (the A*'s own [`AStarOptions`]), `set` (the action set), `heuristic` (the
 //! cost-to-go estimate), `freespace` (its free-floor table: the exact cost of turning, side
 //! steps and the close, as a function of where the goal lies from the support foot), `headed`
-//! (the same with the goal's heading relative to the support foot, for a goal with one), `search`
+//! (the same with the goal's heading relative to the support foot, for a goal with one), `cache`
+//! (the process-wide cache both tables are kept in), `search`
 //! (passes, state table, expansion, plan), `queue` (the open list), `clear` (the floor no
 //! obstacle box meets, where a set step needs no collision query). Every step is judged by
 //! the footstep kernel's [`crate::footstep::check_footstep`].
@@ -38,6 +39,7 @@
 //! assert!(check_plan(&plan, &scene, &model, 0.02).is_ok());
 //! ```
 
+mod cache;
 mod clear;
 mod freespace;
 mod headed;
