@@ -113,32 +113,37 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         return Ok(tree);
     }
     used += tree.stats.nodes;
-    let route = match route {
-        Some(r) => r,
-        None => match plan_route() {
-            Ok(r) => r,
-            Err(mut p) => {
-                p.stats = std::mem::take(&mut tree.stats);
-                return Ok(elapsed(*p, used));
-            }
-        },
-    };
     // The guide keeps the walkable test's extra berth where the room allows (a route at the bare
-    // berth threads gaps the tree cannot walk with its clearance), else the bare one.
-    if let Some(route) = route {
-        let ropts = route_opts();
-        let m = ropts.margins;
-        let roomy =
-            RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
-        let guides = [Route::plan(scene, params, &roomy).ok(), Some(route)];
-        // Both guides first with legs that do not widen (a leg that finds no way gives its turn
-        // to the next target, quicker than searching it out three times), then, if those walks
-        // fail, with legs that do.
-        let runs = [false, true]
-            .into_iter()
-            .filter(|&w| !w || opts.widen)
-            .flat_map(|w| guides.iter().flatten().map(move |g| (g, w)));
-        for (guide, widen) in runs {
+    // berth threads gaps the tree cannot walk with its clearance), else the bare one. A roomy
+    // route also shows that the goal is not enclosed (its free floor lies within the bare
+    // route's), so the bare route is planned only when the roomy one fails or its walks do.
+    let ropts = route_opts();
+    let m = ropts.margins;
+    let roomy_opts =
+        RouteOptions { margins: Margins { low: m.low + WALKABLE_EXTRA, tall: m.tall + WALKABLE_EXTRA }, ..ropts };
+    let roomy = Route::plan(scene, params, &roomy_opts).ok();
+    let mut bare = route;
+    // Both guides first with legs that do not widen (a leg that finds no way gives its turn to
+    // the next target, quicker than searching it out three times), then, if those walks fail,
+    // with legs that do.
+    for widen in [false, true].into_iter().filter(|&w| !w || opts.widen) {
+        for roomy_guide in [true, false] {
+            let guide = if roomy_guide {
+                let Some(r) = &roomy else { continue };
+                r
+            } else {
+                if bare.is_none() {
+                    bare = Some(match plan_route() {
+                        Ok(r) => r,
+                        Err(mut p) => {
+                            p.stats = std::mem::take(&mut tree.stats);
+                            return Ok(elapsed(*p, used));
+                        }
+                    });
+                }
+                let Some(Some(r)) = &bare else { continue };
+                r
+            };
             let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), widen, ..*opts };
             match humanlike::plan_guided(scene, &world, model, &left, guide, started) {
                 humanlike::Guided::Found(p) => {
@@ -147,7 +152,7 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                 }
                 humanlike::Guided::Budget { nodes } => {
                     let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
-                    p.stats = tree.stats;
+                    p.stats = std::mem::take(&mut tree.stats);
                     return Ok(elapsed(p, used + nodes));
                 }
                 humanlike::Guided::Failed { nodes } => used += nodes,
