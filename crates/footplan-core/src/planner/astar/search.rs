@@ -536,26 +536,32 @@ impl<'a> Search<'a> {
         let mut own = Budget::new(None, left.map(|d| d.as_secs_f64() * 1e3 / 2.0));
         if self.goal_theta.is_some() {
             let table = HeadTable::get(&self.head_spec(coarse), &mut own);
-            if own.exhausted() == Some(Exhausted::Cancelled) {
-                self.budget.mark(Exhausted::Cancelled);
+            let installed = self.accept_table(&own, table.complete(), coarse);
+            if installed {
+                self.heur.set_head(table);
             }
-            if self.heur.has_free() && !table.complete() {
-                return false;
-            }
-            self.fine_pending = coarse;
-            self.heur.set_head(table);
-            return true;
+            return installed;
         }
         let cell = self.opts.position_resolution * if coarse { COARSE_CELLS } else { 1.0 };
         let table = FreeTable::get(&self.free_spec(cell), &mut own, 0);
+        let installed = self.accept_table(&own, table.complete(), coarse);
+        if installed {
+            self.heur.set_free(table);
+        }
+        installed
+    }
+
+    /// After a table's build within `own`: passes a cancellation on to the search, and says
+    /// whether the table replaces the one in use (a table cut short never replaces one;
+    /// `coarse` leaves the fine build pending).
+    fn accept_table(&mut self, own: &Budget, complete: bool, coarse: bool) -> bool {
         if own.exhausted() == Some(Exhausted::Cancelled) {
             self.budget.mark(Exhausted::Cancelled);
         }
-        if self.heur.has_free() && !table.complete() {
+        if self.heur.has_free() && !complete {
             return false;
         }
         self.fine_pending = coarse;
-        self.heur.set_free(table);
         true
     }
 

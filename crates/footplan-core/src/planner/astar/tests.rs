@@ -105,15 +105,20 @@ fn astar_matches_dijkstra() {
     }
 }
 
+/// A 1.1 m walk past one box: small enough for several anytime passes and a table build.
+fn box_room() -> Scene {
+    scene(
+        Goal::new(1.1, 0.3, None),
+        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
+    )
+}
+
 /// The anytime passes: ε falls strictly from the first pass's to 1, the incumbent's cost never
 /// rises, and the last pass's plan is the Dijkstra optimum (proven: `optimal` true, ε 1).
 #[test]
 fn anytime_passes_lower_epsilon_to_the_optimum() {
     let p = params();
-    let s = scene(
-        Goal::new(1.1, 0.3, None),
-        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
-    );
+    let s = box_room();
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     let o = AStarOptions { epsilon: 3.0, epsilon_step: 0.5, ..Default::default() };
@@ -436,10 +441,7 @@ fn clear_steps_are_what_check_step_accepts() {
 #[test]
 fn short_limits_start_coarse_and_end_fine() {
     let p = params();
-    let s = scene(
-        Goal::new(1.1, 0.3, None),
-        vec![Obstacle::new(1, [[0.45, -0.1], [0.6, -0.1], [0.6, 0.45], [0.45, 0.45]], 0.3).expect("box")],
-    );
+    let s = box_room();
     let set = default_set(&p);
     let world = CollisionWorld::new(&s, &p);
     // The options ask for a short limit; the budget itself is long, so that a slow machine

@@ -102,40 +102,17 @@ pub(super) fn free_targets(
         let mut ok = false;
         // A few rounds settle a target between two obstacles, or show there is no room.
         for _ in 0..4 {
-            let q0 = q;
             let r = reach + PUSH_SLACK;
             near.clear();
             world.for_each_in_box(&Point2::new(q.x - r, q.y - r), &Point2::new(q.x + r, q.y + r), |k| near.push(k));
             // In the scene's order, as a scan of them all would push.
             near.sort_unstable();
-            let mut moved = false;
-            let mut k = 0;
-            let mut all = false;
-            while k < if all { obstacles.len() } else { near.len() } {
-                let o = &obstacles[if all { k } else { near[k] }];
-                k += 1;
-                let need = m.of(o.classify(p)).max(m.low) + room;
-                let d = distance_to_obstacle(o, &q);
-                if d >= need {
-                    continue;
-                }
-                let away = if d > EPS {
-                    let h = 1e-4;
-                    let gx = distance_to_obstacle(o, &Point2::new(q.x + h, q.y)) - d;
-                    let gy = distance_to_obstacle(o, &Point2::new(q.x, q.y + h)) - d;
-                    Vector2::new(gx, gy)
-                } else {
-                    q - o.centroid()
-                };
-                if away.norm() > EPS {
-                    q += away.normalize() * (need - d + 1e-3);
-                    moved = true;
-                    if !all && (q - q0).norm() > PUSH_SLACK {
-                        // Pushed beyond what the index was asked about: redo the round in full.
-                        (q, moved, k, all) = (q0, false, 0, true);
-                    }
-                }
-            }
+            let (pushed, moved) = match push_round(obstacles, near.iter().copied(), q, p, m, room, Some(PUSH_SLACK)) {
+                Some(r) => r,
+                // Pushed beyond what the index was asked about: the round again over them all.
+                None => push_round(obstacles, 0..obstacles.len(), q, p, m, room, None).unwrap_or((q, true)),
+            };
+            q = pushed;
             if !moved {
                 ok = true;
                 break;
@@ -146,6 +123,45 @@ pub(super) fn free_targets(
         }
     }
     *targets = keep;
+}
+
+/// One round of [`free_targets`] over `ids` (in the scene's order): each obstacle whose berth
+/// plus `room` holds `q` pushes it out, away from its nearest point. Returns where `q` ends and
+/// whether it moved; `None` once the pushes carry it farther than `slack` from where it began.
+fn push_round(
+    obstacles: &[crate::scene::Obstacle],
+    ids: impl Iterator<Item = usize>,
+    mut q: Point2<f64>,
+    p: &WalkingParams,
+    m: &Margins,
+    room: f64,
+    slack: Option<f64>,
+) -> Option<(Point2<f64>, bool)> {
+    let q0 = q;
+    let mut moved = false;
+    for o in ids.map(|k| &obstacles[k]) {
+        let need = m.of(o.classify(p)).max(m.low) + room;
+        let d = distance_to_obstacle(o, &q);
+        if d >= need {
+            continue;
+        }
+        let away = if d > EPS {
+            let h = 1e-4;
+            let gx = distance_to_obstacle(o, &Point2::new(q.x + h, q.y)) - d;
+            let gy = distance_to_obstacle(o, &Point2::new(q.x, q.y + h)) - d;
+            Vector2::new(gx, gy)
+        } else {
+            q - o.centroid()
+        };
+        if away.norm() > EPS {
+            q += away.normalize() * (need - d + 1e-3);
+            moved = true;
+            if slack.is_some_and(|s| (q - q0).norm() > s) {
+                return None;
+            }
+        }
+    }
+    Some((q, moved))
 }
 
 /// How far a target's pushes in one round may carry it before [`free_targets`] looks at every
