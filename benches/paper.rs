@@ -146,7 +146,7 @@ fn table(rows: &[Row]) -> String {
     );
     let _ = writeln!(
         md,
-        "| scene | planner | status | nodes | expanded | paths | median ms (N) | cost | steps | chapter / Kuffner |"
+        "| scene | planner | status | nodes | expanded | paths (§5.6 count) | median ms (N) | cost | steps | chapter / Kuffner |"
     );
     let _ = writeln!(md, "|---|---|---|---:|---:|---:|---:|---:|---:|---|");
     for r in rows {
@@ -159,7 +159,10 @@ fn table(rows: &[Row]) -> String {
             status(&r.plan),
             thousands(s.nodes),
             thousands(s.expanded),
-            s.paths,
+            match s.alternatives {
+                Some(n) if n != s.paths => format!("{} ({n})", s.paths),
+                _ => s.paths.to_string(),
+            },
             fmt_ms(r.median_ms),
             r.runs,
             if r.plan.found { r.plan.cost.to_string() } else { "–".into() },

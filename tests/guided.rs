@@ -156,9 +156,42 @@ fn the_chapter_preset_lists_at_least_our_alternatives() {
     assert_eq!(b.stats.method, Some(PlanMethod::Tree));
     // No merging across the tree: never fewer alternatives than the default search lists.
     assert!(b.stats.paths >= a.stats.paths, "chapter {} vs ours {}", b.stats.paths, a.stats.paths);
-    assert_eq!(b.paths.len(), b.stats.paths.min(4096));
+    // Listed: the complete paths, then each alternative merged on a pivot once.
+    assert!(b.paths.len() >= b.stats.paths.min(4096));
+    assert!(b.stats.alternatives.is_some_and(|n| n >= b.paths.len()));
     assert_eq!(b.paths.iter().filter(|p| p.best).count(), 1);
     check_plan(&b, &scene, robot_model(), 0.02).expect("legal");
+}
+
+/// Section 5.6: a box on the way to the wall's right-hand pivot is dodged on both sides; the two
+/// intermediate paths converge on the pivot and only the cheaper goes on, but both are counted
+/// (and listed) as alternatives, with the way round the wall's left: three in all, two complete.
+#[test]
+fn alternatives_converging_on_a_pivot_are_counted_as_the_chapter_counts_them() {
+    let wall = rect(1, 2.1, 0.0, 0.2, 1.8, 0.0, 0.3);
+    let boxed = rect(2, 0.95, -0.6, 0.2, 0.2, 0.0, 0.3);
+    let s = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(4.0, 0.0, None), vec![wall, boxed]).expect("scene");
+    let chapter = PlanOptions { search: SearchMode::Exhaustive, ..PlanOptions::chapter() };
+    let p = plan(&s, robot(), &chapter).expect("plans");
+    check_plan(&p, &s, robot_model(), 0.02).expect("legal");
+    assert_eq!((p.stats.paths, p.stats.alternatives, p.paths.len()), (2, Some(3), 3));
+    let merged = &p.paths[2];
+    assert!(!merged.best && merged.cost > p.cost);
+    // It starts where the robot stands, ends at the goal, and passes the box's other side.
+    let (first, last) = (merged.waypoints[0], merged.waypoints[merged.waypoints.len() - 1]);
+    assert_eq!(first, [0.0, 0.0]);
+    assert!((last[0] - 4.0).hypot(last[1]) <= 0.02);
+    // Two of the three pass the wall on its right (below y = -0.8 beside it), one each side of
+    // the box (its pivots before the wall, above and below the box's centre line).
+    let right: Vec<_> = p.paths.iter().filter(|a| a.waypoints.iter().any(|w| w[0] > 1.5 && w[1] < -0.8)).collect();
+    assert_eq!(right.len(), 2, "{:?}", p.paths);
+    let by_box = |a: &&footplan::planner::AlternativePath, above: bool| {
+        a.waypoints[1..].iter().any(|w| w[0] < 1.5 && (w[1] > -0.6) == above)
+    };
+    assert!(right.iter().any(|a| by_box(a, true)) && right.iter().any(|a| by_box(a, false)), "{:?}", right);
+    // Merged globally as well, the count never falls below the complete paths.
+    let ours = plan(&s, robot(), &PlanOptions { search: SearchMode::Exhaustive, ..Default::default() }).expect("plans");
+    assert!(ours.stats.alternatives.is_some_and(|n| n >= ours.stats.paths));
 }
 
 /// A walk across a hall: the chain walks it leg by leg along the route, a legal plan within a

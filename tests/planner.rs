@@ -4,7 +4,7 @@ mod common;
 use common::{rect, robot, robot_model};
 
 use footplan::geometry::Pose2;
-use footplan::planner::{PlanOptions, PlanStatus, SearchMode, StepKind, check_plan, plan};
+use footplan::planner::{PlanMethod, PlanOptions, PlanStatus, SearchMode, StepKind, check_plan, plan};
 use footplan::scene::{Goal, Obstacle, Scene};
 use proptest::prelude::*;
 
@@ -159,6 +159,10 @@ proptest! {
             prop_assert_eq!(min, ex.cost);
             prop_assert_eq!(ex.paths.iter().filter(|p| p.best).count(), 1);
             prop_assert_eq!(&bnb.footsteps, &ex.footsteps);
+            // Section 5.6's count covers every listed alternative (complete or merged).
+            if ex.stats.method == Some(PlanMethod::Tree) {
+                prop_assert!(ex.stats.alternatives.is_some_and(|n| n >= ex.paths.len() && ex.paths.len() >= ex.stats.paths));
+            }
         }
         prop_assert!(bnb.stats.nodes <= ex.stats.nodes);
     }

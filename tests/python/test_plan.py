@@ -25,12 +25,17 @@ def check_plan(p: footplan.Plan, scene: footplan.Scene, params: dict):
     """Invariants of every plan."""
     steps = p.footsteps
     assert p.status in {"found", "no_path", "budget_exhausted", "enclosed"}
-    assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS | {"method"}
+    assert STATS_KEYS <= set(p.stats) <= STATS_KEYS | ASTAR_STATS_KEYS | {"method", "alternatives"}
     if p.planner == "humanlike":
         assert p.stats["method"] in {"tree", "guided", "astar"}
         # The A* at the end of the human-like chain reports its epsilon and optimality too.
         extra = ASTAR_STATS_KEYS if p.stats["method"] == "astar" else set()
-        assert STATS_KEYS | {"method"} <= set(p.stats) <= STATS_KEYS | {"method"} | extra
+        assert STATS_KEYS | {"method"} <= set(p.stats) - {"alternatives"} <= STATS_KEYS | {"method"} | extra
+    # The chapter's tree counts its alternatives as section 5.6 does: at least those it lists.
+    if p.stats.get("method") == "tree":
+        assert p.stats["alternatives"] >= len(p.paths) >= min(p.stats["paths"], 4096)
+    else:
+        assert "alternatives" not in p.stats
     if not p.found:
         assert p.cost == 0
         return

@@ -147,6 +147,12 @@ pub struct PlanStats {
     pub expanded: usize,
     /// Complete alternative paths found.
     pub paths: usize,
+    /// The chapter's tree only: its alternative paths counted as section 5.6 counts them —
+    /// intermediate paths that converge on a pivot are merged into the cheapest, and each
+    /// complete path counts once for every combination of the alternatives merged on its way
+    /// (so at least `paths`). Absent for the other searches.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alternatives: Option<usize>,
     /// Collision-mesh lines used (0 for planners without a mesh).
     pub mesh_lines: usize,
     /// Wall-clock planning time in milliseconds.

@@ -122,8 +122,11 @@ pub struct PlanOptions {
     /// side and target) anywhere in the tree — section 5.6 applied globally. Off, only
     /// alternatives within one intermediate path are merged, as in the chapter.
     pub merge_pivots: bool,
-    /// When the first tree holds no way at all, search again with pivots reached exactly, then
-    /// with roomy berths everywhere (not in the chapter).
+    /// Our additions to the pivots (not in the chapter): a segment to a pivot may close up to
+    /// half a step short of it (a pivot is a berth, not a mark), and when the first tree holds
+    /// no way at all, the search runs again with pivots reached exactly, then with roomy berths
+    /// everywhere. Off, one search reaches every pivot exactly, as the chapter's robot stands
+    /// on them (section 5.3).
     pub widen: bool,
     /// When the tree finds no plan: check the 2D route (an enclosed goal ends the run with
     /// status `enclosed`), walk the tree leg by leg at the route's corners (`guided`), and

@@ -109,8 +109,10 @@ def _plan_options(p: argparse.ArgumentParser) -> None:
                         f"tree; off: only within one intermediate path, as in the chapter "
                         f"(default: {'on' if D['merge_pivots'] else 'off'})")
     g.add_argument("--widen", action=argparse.BooleanOptionalAction, default=None,
-                   help=f"when the first tree holds no way, search again with pivots reached exactly, "
-                        f"then with roomy berths (default: {'on' if D['widen'] else 'off'})")
+                   help=f"let a walk to a pivot stop up to half a step short of it, and when the first "
+                        f"tree holds no way, search again with pivots reached exactly, then with roomy "
+                        f"berths; off: one search, every pivot reached exactly, as in the chapter "
+                        f"(default: {'on' if D['widen'] else 'off'})")
     g.add_argument("--fallback", action=argparse.BooleanOptionalAction, default=None,
                    help=f"when the tree finds no plan: the 2D route (an enclosed goal ends the run), "
                         f"the tree leg by leg along it, then the A*; trips of 30 m or more are walked leg by leg "

@@ -106,6 +106,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         print(f"cost: {result.cost}")
         print(f"nodes: {stats.get('nodes', 0)}")
         print(f"paths: {stats.get('paths', 0)}")
+        if stats.get("alternatives") is not None:
+            print(f"alternatives (section 5.6 count): {stats['alternatives']}")
         print(f"planning time: {stats.get('planning_time_ms', 0.0):.1f} ms")
     if args.plot:
         from . import plot

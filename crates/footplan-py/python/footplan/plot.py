@@ -247,7 +247,8 @@ def plan(
 
     stats = plan.stats
     if plan.found:
-        paths = stats.get("paths", 0)
+        # The chapter counts its paths as section 5.6 does; other planners have just theirs.
+        paths = stats.get("alternatives", stats.get("paths", 0))
         title = (f"{plan.planner}: cost {plan.cost}, {max(len(plan.footsteps) - 2, 0)} steps, "
                  f"{stats.get('nodes', 0)} nodes, {paths} path{'' if paths == 1 else 's'}, "
                  f"{stats.get('planning_time_ms', 0.0):.1f} ms")

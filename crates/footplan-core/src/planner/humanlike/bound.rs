@@ -82,6 +82,7 @@ impl Search<'_> {
             steps_start: start,
             steps_end: self.steps.len() as u32,
             hist,
+            ways: par.ways,
         })
     }
 
@@ -128,6 +129,18 @@ impl Search<'_> {
         );
         self.groups.pop();
         let best = self.arrivals[mark..].iter().copied().min_by_key(|&a| self.nodes[a].cost);
+        if let Some(best) = best {
+            // The others converge here and have the best one's descendants: they count on in
+            // its tally, and are kept to be listed spliced onto its completions.
+            let mut ways = 0u64;
+            for &a in &self.arrivals[mark..] {
+                ways = ways.saturating_add(self.nodes[a].ways);
+                if a != best {
+                    self.converged.push((best, a));
+                }
+            }
+            self.nodes[best].ways = ways;
+        }
         self.arrivals.truncate(mark);
         let best = best?;
         if self.opts.merge_pivots {

@@ -66,6 +66,9 @@ struct Node {
     steps_end: u32,
     /// Head of this path's obstacle history (in `hist`).
     hist: Option<NodeId>,
+    /// Ways from the root to this node as section 5.6 counts them: alternatives that
+    /// converged on a pivot are merged into the cheapest, which carries their count on.
+    ways: u64,
 }
 
 impl Linked for Node {
@@ -180,6 +183,8 @@ struct Search<'a> {
     /// Per open pivot sub-search: the pivot and the cheapest arrival's cost so far.
     groups: Vec<(Point2<f64>, Option<u32>)>,
     complete: Vec<NodeId>,
+    /// Alternatives that converged on a pivot and lost to a cheaper one: (kept, merged).
+    converged: Vec<(NodeId, NodeId)>,
     merged: std::collections::HashMap<PivotKey, u32>,
     segment_memo: std::collections::HashMap<SegmentKey, (Verdict, u32, u32)>,
     memo_steps: Vec<Footstep>,
@@ -261,6 +266,7 @@ pub(crate) fn plan_leg(
         arrivals: Vec::with_capacity(64),
         groups: Vec::with_capacity(32),
         complete: Vec::with_capacity(64),
+        converged: Vec::with_capacity(64),
         merged: std::collections::HashMap::new(),
         segment_memo: std::collections::HashMap::with_capacity(256),
         memo_steps: Vec::with_capacity(1024),
@@ -275,11 +281,14 @@ pub(crate) fn plan_leg(
     let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
     // The first search closes segments early at pivots and tries a roomy berth only where the
     // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
-    // alternatives, shape the tree; when it holds no way at all, the search runs again (unless
-    // `widen` is off) with pivots reached exactly, then also with roomy berths everywhere.
-    for (k, (early, roomy)) in [(EARLY_CLOSE, false), (0.0, false), (0.0, true)].into_iter().enumerate() {
+    // alternatives, shape the tree; when it holds no way at all, the search runs again with
+    // pivots reached exactly, then also with roomy berths everywhere. Without `widen` there is
+    // one search, every pivot reached exactly: the chapter's robot stands on its pivots.
+    let passes: &[(f64, bool)] =
+        if opts.widen { &[(EARLY_CLOSE, false), (0.0, false), (0.0, true)] } else { &[(0.0, false)] };
+    for (k, &(early, roomy)) in passes.iter().enumerate() {
         if k > 0 {
-            if s.best.is_some() || s.budget_hit() || !opts.widen {
+            if s.best.is_some() || s.budget_hit() {
                 break;
             }
             s.earlier_steps += s.steps.len();
@@ -288,8 +297,15 @@ pub(crate) fn plan_leg(
         }
         s.early_close = early;
         s.roomy_everywhere = roomy;
-        let root =
-            s.nodes.push(Node { parent: None, stance: start, cost: 0, steps_start: 0, steps_end: 0, hist: None });
+        let root = s.nodes.push(Node {
+            parent: None,
+            stance: start,
+            cost: 0,
+            steps_start: 0,
+            steps_end: 0,
+            hist: None,
+            ways: 1,
+        });
         s.reach(root, goal, None, Bound::Global, 0);
     }
     // The pass is bounded by the path's length; it must not turn a finished search into an
@@ -314,6 +330,7 @@ impl Search<'_> {
         self.arrivals.clear();
         self.groups.clear();
         self.complete.clear();
+        self.converged.clear();
         self.merged.clear();
         self.best = None;
     }
