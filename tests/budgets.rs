@@ -125,7 +125,7 @@ fn the_whole_chain_keeps_one_node_budget() {
     // Rooms where the tree finds no way and the guided legs answer (found by the batch tool):
     // the chain's node count — tree, guided legs, A* — is what `max_nodes` bounds.
     let robot = robot();
-    for name in ["uniform_1400013", "uniform_1500024", "uniform_1500038"] {
+    for name in ["uniform_1400007", "uniform_1500024", "uniform_1500038"] {
         let path = format!("{}/tests/data/guided/{name}.json", env!("CARGO_MANIFEST_DIR"));
         let scene = Scene::load(&path).expect("scene");
         let full = plan(&scene, &robot, &PlanOptions::default()).expect("plans");

@@ -222,8 +222,14 @@ impl Search<'_> {
                 k = i;
             }
         }
-        let along = |i: usize| (hull[i] - c).dot(&e);
-        let step = if along((k + 1) % n) >= along((k + n - 1) % n) { 1 } else { n - 1 };
+        // On round it keeping it on the same hand: counter-clockwise (the hull's order) when
+        // passing on its right, clockwise on its left. (The neighbour farther along the line
+        // of sight is not always that one: seen end-on, a thin bar's far neighbour lies across
+        // its near end, and rounding toward it cuts along the side facing the robot.)
+        let step = match side {
+            Side::Right => 1,
+            Side::Left => n - 1,
+        };
         let tall = self.world.obstacle_type(o) == ObstacleType::Tall;
         let d0 = if tall { self.p.arm_half_diagonal() } else { self.p.support_half_diagonal() } + self.opts.clearance;
         let half_width = if tall { self.p.arm_span / 2.0 } else { (self.p.stance_width + self.p.foot_width) / 2.0 };
@@ -273,5 +279,44 @@ impl Search<'_> {
             }
         });
         clear
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A thin bar whose near end is seen almost edge-on: its left-most corner, as seen from the
+    /// robot, is the near end's lower one, whose neighbour farther along the line of sight lies on
+    /// the side facing the robot. Dodged on the left, the pivots must go round the near end and
+    /// along the far side, keeping the bar on the right.
+    #[test]
+    fn dodging_on_the_left_rounds_the_obstacle_clockwise() {
+        let bar =
+            crate::scene::Obstacle::new(1, [[0.5, 1.0], [1.5, 1.0], [1.54, 1.06], [0.54, 1.06]], 0.3).expect("bar");
+        let scene = Scene::new(
+            None,
+            Pose2::new(0.0, 0.0, std::f64::consts::FRAC_PI_4),
+            crate::scene::Goal::new(4.0, 4.0, None),
+            vec![bar],
+        )
+        .expect("scene");
+        let p = WalkingParams::example();
+        let world = CollisionWorld::new(&scene, &p);
+        let opts = PlanOptions::default();
+        let leg = Leg::to_goal(&scene, Stance::from_body(&scene.start, p.stance_width));
+        let s = Search::new(&world, &p, &opts, &leg, Instant::now());
+        let (chain, m) = s.pivots(&scene.start, 0, Side::Left, &scene.goal.position(), false).expect("pivots");
+        assert_eq!(m, 3);
+        // Each pivot beside the corner it rounds: the near end's lower, its upper, then the far
+        // end's upper corner (corners 0, 3, 2 as stored).
+        let (corners, _) = s.hull(0);
+        let nearest =
+            |q: &Point2<f64>| (0..4).min_by(|&a, &b| (corners[a] - q).norm().total_cmp(&(corners[b] - q).norm()));
+        assert_eq!(chain[..3].iter().map(nearest).collect::<Vec<_>>(), [Some(0), Some(3), Some(2)], "{chain:?}");
+        assert!(chain[0].x < 0.5 && chain[1].y > 1.06 && chain[2].y > 1.06, "{chain:?}");
+        // On the right the way goes round the far end instead.
+        let (right, _) = s.pivots(&scene.start, 0, Side::Right, &scene.goal.position(), false).expect("pivots");
+        assert!(right[0].y < 1.0 && right[1].x > 1.54, "{right:?}");
     }
 }

@@ -250,34 +250,8 @@ pub(crate) fn plan_leg(
     leg: &Leg,
     started: Instant,
 ) -> Plan {
-    let p = *model.params();
     let start = leg.start;
-    let mut s = Search {
-        world,
-        model,
-        p,
-        opts,
-        goal: leg.goal,
-        goal_theta: leg.goal_theta,
-        nodes: Arena::with_capacity(256),
-        steps: Vec::with_capacity(4096),
-        hist: Arena::with_capacity(256),
-        scratch: Vec::with_capacity(256),
-        arrivals: Vec::with_capacity(64),
-        groups: Vec::with_capacity(32),
-        complete: Vec::with_capacity(64),
-        converged: Vec::with_capacity(64),
-        merged: std::collections::HashMap::new(),
-        segment_memo: std::collections::HashMap::with_capacity(256),
-        memo_steps: Vec::with_capacity(1024),
-        best: None,
-        segments: 0,
-        generated: 0,
-        budget: Budget::starting_at(opts.max_nodes, opts.timeout_ms, started),
-        roomy_everywhere: false,
-        early_close: EARLY_CLOSE,
-        earlier_steps: 0,
-    };
+    let mut s = Search::new(world, model, opts, leg, started);
     let goal = Target { point: s.goal, is_goal: true, id: u64::MAX, rest: 0.0 };
     // The first search closes segments early at pivots and tries a roomy berth only where the
     // tight one is degenerate (see `overcome`). Both choices, and the merging of converging
@@ -314,6 +288,45 @@ pub(crate) fn plan_leg(
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
     s.budget.restore(searched_out);
     s.finish(leg.start_xy, start, shortcut)
+}
+
+impl<'a> Search<'a> {
+    /// An empty tree for `leg`, its budget counted from `started`.
+    fn new(
+        world: &'a CollisionWorld,
+        model: &'a dyn StepModel,
+        opts: &'a PlanOptions,
+        leg: &Leg,
+        started: Instant,
+    ) -> Self {
+        let p = *model.params();
+        Search {
+            world,
+            model,
+            p,
+            opts,
+            goal: leg.goal,
+            goal_theta: leg.goal_theta,
+            nodes: Arena::with_capacity(256),
+            steps: Vec::with_capacity(4096),
+            hist: Arena::with_capacity(256),
+            scratch: Vec::with_capacity(256),
+            arrivals: Vec::with_capacity(64),
+            groups: Vec::with_capacity(32),
+            complete: Vec::with_capacity(64),
+            converged: Vec::with_capacity(64),
+            merged: std::collections::HashMap::new(),
+            segment_memo: std::collections::HashMap::with_capacity(256),
+            memo_steps: Vec::with_capacity(1024),
+            best: None,
+            segments: 0,
+            generated: 0,
+            budget: Budget::starting_at(opts.max_nodes, opts.timeout_ms, started),
+            roomy_everywhere: false,
+            early_close: EARLY_CLOSE,
+            earlier_steps: 0,
+        }
+    }
 }
 
 impl Search<'_> {
