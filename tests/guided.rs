@@ -109,6 +109,19 @@ fn where_the_tree_finds_nothing_the_guided_legs_do() {
     assert_eq!(p.footsteps.iter().filter(|f| f.kind == footplan::planner::StepKind::Initial).count(), 2);
 }
 
+/// A room the tree finds no way through: walked along the roomy route (round a cluster, cost
+/// 109) and along the bare one (through the gap beside it, cost 73), the cheaper walk is the
+/// plan — a walk must not be kept only because its guide was tried first.
+#[test]
+fn of_the_two_guides_the_cheaper_walk_is_kept() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided/uniform_1400007.json");
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Guided)));
+    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
+    assert!(p.cost < 90, "cost {}", p.cost);
+}
+
 #[test]
 fn the_tree_answers_first_where_it_can() {
     let s = Scene::new(

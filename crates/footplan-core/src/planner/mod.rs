@@ -125,7 +125,10 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     let mut bare = route;
     // Both guides first with legs that do not widen (a leg that finds no way gives its turn to
     // the next target, quicker than searching it out three times), then, if those walks fail,
-    // with legs that do.
+    // with legs that do. Where the roomy guide's walk succeeds and the bare route is shorter
+    // by more than a step (it threads a gap the roomy one walks round), the bare guide is walked
+    // too and the cheaper walk kept: either may be the dearer one.
+    let mut walked: Option<Box<Plan>> = None;
     for widen in [false, true].into_iter().filter(|&w| !w || opts.widen) {
         for roomy_guide in [true, false] {
             let guide = if roomy_guide {
@@ -142,21 +145,38 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                     });
                 }
                 let Some(Some(r)) = &bare else { continue };
+                if walked.is_some() && roomy.as_ref().is_some_and(|w| r.length() + params.max_step_length >= w.length())
+                {
+                    continue;
+                }
                 r
             };
             let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), widen, ..*opts };
             match humanlike::plan_guided(scene, &world, model, &left, guide, started) {
                 humanlike::Guided::Found(p) => {
-                    let nodes = used + p.stats.nodes;
-                    return Ok(elapsed(*p, nodes));
+                    used += p.stats.nodes;
+                    let best = match walked.take() {
+                        Some(first) if first.cost <= p.cost => first,
+                        Some(_) | None => p,
+                    };
+                    if !roomy_guide {
+                        return Ok(elapsed(*best, used));
+                    }
+                    walked = Some(best);
                 }
                 humanlike::Guided::Budget { nodes } => {
+                    if let Some(first) = walked {
+                        return Ok(elapsed(*first, used + nodes));
+                    }
                     let mut p = Plan::empty("humanlike", params, PlanStatus::BudgetExhausted);
                     p.stats = std::mem::take(&mut tree.stats);
                     return Ok(elapsed(p, used + nodes));
                 }
                 humanlike::Guided::Failed { nodes } => used += nodes,
             }
+        }
+        if let Some(first) = walked {
+            return Ok(elapsed(*first, used));
         }
     }
     // The A* gets what the tree and the legs left of the node budget (at most its own cap).
