@@ -138,6 +138,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                 if bare.is_none() {
                     bare = Some(match plan_route() {
                         Ok(r) => r,
+                        // A walk along the roomy route already answers: nothing is enclosed.
+                        Err(_) if walked.is_some() => None,
                         Err(mut p) => {
                             p.stats = std::mem::take(&mut tree.stats);
                             return Ok(elapsed(*p, used));
