@@ -477,6 +477,59 @@ impl CollisionWorld {
         Hull8::of(&mut pts)
     }
 
+    /// Calls `f` with every obstacle the sole's sweep from `from` to `to` overlaps (the
+    /// [`Self::swing_hull`]), in no particular order. Most swings have no obstacle near, so
+    /// the hull is built only when an obstacle's box meets the two soles' box, which is the
+    /// hull's own.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// let s = Scene::from_json(r#"{"start":{"x":0,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[1,-0.1],[1.2,-0.1],[1.2,0.1],[1,0.1]],"height":0.03}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let mut hits = vec![];
+    /// w.for_each_sweep_overlap(&Pose2::new(0.8, 0.0, 0.0), &Pose2::new(1.4, 0.0, 0.0), |i| hits.push(i));
+    /// assert_eq!(hits, [0]);
+    /// hits.clear();
+    /// w.for_each_sweep_overlap(&Pose2::new(0.2, 0.0, 0.0), &Pose2::new(0.5, 0.0, 0.0), |i| hits.push(i));
+    /// assert!(hits.is_empty());
+    /// ```
+    pub fn for_each_sweep_overlap(&self, from: &Pose2, to: &Pose2, mut f: impl FnMut(usize)) {
+        const CAP: usize = 32;
+        let a = sole_corners(from, self.params.foot_length, self.params.foot_width);
+        let b = sole_corners(to, self.params.foot_length, self.params.foot_width);
+        let mut pts = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]];
+        let bb = aabb_of(&pts);
+        let (lo, hi) = (bb.mins, bb.maxs);
+        let (mut near, mut n, mut overflow) = ([0u32; CAP], 0usize, false);
+        self.index.for_each_meeting(&bb, |i| {
+            // The exact test's own box test (strict), done here so a touching box builds no hull.
+            let (olo, ohi) = self.obstacles[i].aabb();
+            if hi.x <= olo.x || lo.x >= ohi.x || hi.y <= olo.y || lo.y >= ohi.y {
+                return;
+            }
+            if n < CAP {
+                near[n] = i as u32;
+                n += 1;
+            } else {
+                overflow = true;
+            }
+        });
+        if n == 0 {
+            return;
+        }
+        let hull = Hull8::of(&mut pts);
+        if overflow {
+            self.for_each_overlap(&hull, f);
+            return;
+        }
+        for &i in &near[..n] {
+            if self.obstacles[i as usize].overlaps_polygon(&hull) {
+                f(i as usize);
+            }
+        }
+    }
+
     /// The arms' footprint at a stance: a rectangle `arm_span` wide and one sole long, centred
     /// on the midpoint of the two soles and aligned with their mean heading.
     ///
@@ -764,5 +817,48 @@ mod tests {
         let w = CollisionWorld::new(&s, &WalkingParams::example());
         let h = w.swing_hull(&Pose2::new(0.0, 0.0, 0.0), &Pose2::new(0.2, 0.1, 0.3));
         assert!(h.len() >= 5 && h.len() <= 8);
+    }
+
+    /// The sweep test builds its hull only when an obstacle's box is near; it must find what
+    /// the hull's own overlap query finds, in crowded and open places alike (more obstacles
+    /// near than it keeps on the stack, too).
+    #[test]
+    fn sweep_overlaps_are_the_hulls_overlaps() {
+        let mut obs = String::new();
+        for i in 0..60 {
+            let (x, y) = ((i % 10) as f64 * 0.13, (i / 10) as f64 * 0.11);
+            if i > 0 {
+                obs.push(',');
+            }
+            obs.push_str(&format!(
+                r#"{{"id":{},"corners":[[{x},{y}],[{},{y}],[{},{}],[{x},{}]],"height":0.3}}"#,
+                i + 1,
+                x + 0.05,
+                x + 0.05,
+                y + 0.04,
+                y + 0.04
+            ));
+        }
+        let s = scene(&obs);
+        let w = CollisionWorld::new(&s, &WalkingParams::example());
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut met = 0;
+        for _ in 0..2000 {
+            let a = Pose2::new(next() * 2.0 - 0.3, next() * 1.2 - 0.3, next() * 6.0);
+            let b = Pose2::new(a.x + next() * 0.6 - 0.3, a.y + next() * 0.6 - 0.3, next() * 6.0);
+            let mut want = vec![];
+            w.for_each_overlap(&w.swing_hull(&a, &b), |i| want.push(i));
+            let mut got = vec![];
+            w.for_each_sweep_overlap(&a, &b, |i| got.push(i));
+            want.sort();
+            got.sort();
+            assert_eq!(got, want, "{a:?} -> {b:?}");
+            met += usize::from(!want.is_empty());
+        }
+        assert!(met > 200 && met < 1900, "{met} of 2000 sweeps meet an obstacle");
     }
 }

@@ -176,36 +176,24 @@ pub fn check_footstep(
         admitted && world.obstacle_type(i) == ObstacleType::StepOver && world.obstacles()[i].height < rules.lift
     };
     let old = stance.foot(foot);
-    let hull = world.swing_hull(&old, pose);
+    // One pass over the sweep's obstacles: any not admitted blocks (the lowest index is
+    // reported), any admitted makes a step whose posture the crossing decides an enhanced one.
+    let (mut crosses, mut blocked) = (false, None::<usize>);
+    let admitted = |i: usize| posture != SwingPosture::Normal && admits(i);
+    world.for_each_sweep_overlap(&old, pose, |i| {
+        if admitted(i) {
+            crosses = true;
+        } else if blocked.is_none_or(|b| i < b) {
+            blocked = Some(i);
+        }
+    });
+    if let Some(i) = blocked {
+        return Err(Violation::Sweep(i));
+    }
     let enhanced = match posture {
-        SwingPosture::Normal => {
-            if let Some(i) = world.first_overlap(&hull, |_| true) {
-                return Err(Violation::Sweep(i));
-            }
-            false
-        }
-        SwingPosture::Enhanced => {
-            if let Some(i) = world.first_overlap(&hull, |i| !admits(i)) {
-                return Err(Violation::Sweep(i));
-            }
-            true
-        }
-        SwingPosture::CrossingDecides => {
-            // One pass over the sweep's obstacles: any not admitted blocks, any admitted makes
-            // the step an enhanced one.
-            let (mut crosses, mut blocked) = (false, None::<usize>);
-            world.for_each_overlap(&hull, |i| {
-                if admits(i) {
-                    crosses = true;
-                } else if blocked.is_none_or(|b| i < b) {
-                    blocked = Some(i);
-                }
-            });
-            if let Some(i) = blocked {
-                return Err(Violation::Sweep(i));
-            }
-            crosses
-        }
+        SwingPosture::Normal => false,
+        SwingPosture::Enhanced => true,
+        SwingPosture::CrossingDecides => crosses,
     };
     // The sweep contains the landing sole, so a clear sweep clears the sole too; only a swing
     // allowed over an obstacle needs its sole checked on its own.

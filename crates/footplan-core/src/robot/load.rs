@@ -206,7 +206,7 @@ impl Robot {
                 .collect::<Result<Vec<_>, _>>()?,
             None => discover::upper_body_links(&model, &feet),
         };
-        let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()] };
+        let placeholder = Stance { pelvis: Isometry3::identity(), q: vec![0.0; model.dof()], com: Default::default() };
         let mut robot = Robot {
             model,
             walk,
@@ -290,6 +290,8 @@ impl Robot {
                         support.name()
                     ))
                 })?;
+                let mut st = st;
+                st.com = self.model.com_frame(&st.q, &self.legs[foot_index(support.other())].q_idx);
                 self.stances[posture.index()][foot_index(support)] = st;
             }
         }

@@ -51,6 +51,7 @@ pub use stability::{convex_hull, is_statically_stable, support_polygon};
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};
 use heading::Heading;
 use legs::{Ik, Leg, iso};
+use model::ComFrame;
 
 /// Tolerance for "on the boundary counts as usable" (m, rad).
 const USABLE_TOL: f64 = 1e-6;
@@ -122,6 +123,8 @@ fn foot_index(f: Foot) -> usize {
 struct Stance {
     pelvis: Isometry3<f64>,
     q: Vec<f64>,
+    /// `q`'s centre-of-gravity terms, the swing leg's joints moving (`Robot::balance_postures`).
+    com: ComFrame,
 }
 
 /// A humanoid robot model with its legs, soles, postures and derived walking parameters.
@@ -223,7 +226,7 @@ impl Robot {
             let c = pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
             if c.x.abs() < 1e-13 && c.y.abs() < 1e-13 {
                 return match (limited, first_limited) {
-                    (None, None) => Ok(Stance { pelvis, q }),
+                    (None, None) => Ok(Stance { pelvis, q, com: ComFrame::default() }),
                     (Some(j), _) => {
                         let joint = &self.model.joints()[j];
                         let v = joint.q_index.map_or(f64::NAN, |i| q[i]);
@@ -517,10 +520,11 @@ impl Robot {
         if !swing.is_finite() {
             return Err(RobotError::InvalidArgument(format!("swing pose {swing:?} is not finite")));
         }
-        let (ik, mut q) = self.swing_ik(posture, support, &swing);
+        let ik = self.swing_ik(posture, support, &swing);
         let leg = &self.legs[foot_index(support.other())];
         match ik {
             Ik::Ok(v) => {
+                let mut q = self.stances[posture.index()][foot_index(support)].q.clone();
                 leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
                 Ok(q)
             }
@@ -546,12 +550,12 @@ impl Robot {
         }
     }
 
-    fn swing_ik(&self, posture: Posture, support: Foot, swing: &Pose2) -> (Ik, Vec<f64>) {
+    fn swing_ik(&self, posture: Posture, support: Foot, swing: &Pose2) -> Ik {
         let st = &self.stances[posture.index()][foot_index(support)];
         let leg = &self.legs[foot_index(support.other())];
         let target = self.foot_target(&st.pelvis, support.other(), swing);
         let seed = leg.q_idx.map(|i| st.q[i]);
-        (leg.solve(&self.model, &st.q, &target, &seed), st.q.clone())
+        leg.solve(&self.model, &st.q, &target, &seed)
     }
 
     /// Classifies a swing-foot placement (support sole frame) for a posture, Fig. 2 legend.
@@ -566,16 +570,18 @@ impl Robot {
         if !swing.is_finite() {
             return CellClass::Unstable;
         }
-        let (ik, mut q) = self.swing_ik(posture, support, &swing);
+        let ik = self.swing_ik(posture, support, &swing);
         let leg = &self.legs[foot_index(support.other())];
         let (v, limited) = match ik {
             Ik::Ok(v) => (v, false),
             Ik::Limited(v, _) => (v, true),
             Ik::None => return CellClass::Unstable,
         };
-        leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
         let st = &self.stances[posture.index()][foot_index(support)];
-        let c = st.pelvis * self.model.com_of(&self.model.fk_unchecked(&q));
+        let value = |i: usize| {
+            leg.q_idx.iter().position(|&k| k == i).map_or_else(|| st.q.get(i).copied().unwrap_or(0.0), |k| v[k])
+        };
+        let c = st.pelvis * self.model.com_moving(&st.com, value);
         let poly = support_polygon(&[Pose2::new(0.0, 0.0, 0.0)], self.foot_length, self.foot_width);
         if !is_statically_stable(&Point2::new(c.x, c.y), &poly) {
             return CellClass::Unstable;

@@ -597,6 +597,68 @@ impl KinematicModel {
         }
         Point3::from(s / self.mass)
     }
+
+    /// The centre of gravity's terms at configuration `q`, for [`Self::com_moving`] to
+    /// recompute only the links that the joints `moving` (indices into q) carry.
+    pub(crate) fn com_frame(&self, q: &[f64], moving: &[usize]) -> ComFrame {
+        let t = self.fk_unchecked(q);
+        let terms = self.links.iter().zip(&t).map(|(l, ti)| (ti * l.com).coords * l.mass).collect();
+        let mut slot = vec![None; self.links.len()];
+        let mut moved = Vec::new();
+        for &ji in &self.order {
+            let j = &self.joints[ji];
+            let carried = j.q_index.is_some_and(|i| moving.contains(&i)) || slot[j.parent].is_some();
+            if carried {
+                slot[j.child] = Some(moved.len() as u32);
+                moved.push(ji);
+            }
+        }
+        ComFrame { t, terms, slot, moved }
+    }
+
+    /// The centre of gravity in the root frame with the joints of `frame`'s moving set at
+    /// `value(q index)` and every other joint as in the frame. It equals
+    /// `com_of(&fk_unchecked(q))` bit for bit: each term is computed as there and summed in
+    /// the same order; only the unmoved links' terms are taken from the frame.
+    pub(crate) fn com_moving(&self, frame: &ComFrame, value: impl Fn(usize) -> f64) -> Point3<f64> {
+        thread_local! {
+            static MOVED: std::cell::RefCell<Vec<Isometry3<f64>>> = const { std::cell::RefCell::new(Vec::new()) };
+        }
+        MOVED.with(|m| {
+            let mut m = m.borrow_mut();
+            m.clear();
+            for &ji in &frame.moved {
+                let j = &self.joints[ji];
+                let v = j.q_index.map_or(0.0, &value);
+                let parent = match frame.slot[j.parent] {
+                    Some(k) => m[k as usize],
+                    None => frame.t[j.parent],
+                };
+                m.push(parent * j.transform(v));
+            }
+            let mut s = Vector3::zeros();
+            for (k, l) in self.links.iter().enumerate() {
+                s += match frame.slot[k] {
+                    Some(i) => (m[i as usize] * l.com).coords * l.mass,
+                    None => frame.terms[k],
+                };
+            }
+            Point3::from(s / self.mass)
+        })
+    }
+}
+
+/// A configuration's link poses and centre-of-gravity terms, and which links a set of
+/// joints carries (`KinematicModel::com_frame`): a swing leg's placements change only its
+/// own links, so a stability test need not redo the whole body.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ComFrame {
+    t: Vec<Isometry3<f64>>,
+    terms: Vec<Vector3<f64>>,
+    /// Per link, its place in `moved`'s order when the moving joints carry it.
+    slot: Vec<Option<u32>>,
+    /// The joints whose child links move, parents first.
+    moved: Vec<usize>,
 }
 
 /// Mass, centre of mass and inertia of a link, checked (see [`KinematicModel`]).

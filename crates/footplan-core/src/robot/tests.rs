@@ -259,3 +259,37 @@ fn joint_limits_can_be_ignored_by_name() {
     assert!(both > 50, "the grid must reach into the stepping area ({both})");
     eprintln!("placements usable with limits {both}, only without {only_loose}");
 }
+
+/// The stepping-area test recomputes only the swing leg's links; its centre of gravity must be
+/// the whole-body one bit for bit, or a placement on the support polygon's edge could flip.
+#[test]
+fn swing_leg_centre_of_gravity_equals_the_whole_body_one() {
+    let r = robot();
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for posture in [Posture::Normal, Posture::Enhanced] {
+        for support in [Foot::Left, Foot::Right] {
+            let st = &r.stances[posture.index()][foot_index(support)];
+            let leg = &r.legs[foot_index(support.other())];
+            for _ in 0..50 {
+                let v: [f64; 6] = std::array::from_fn(|_| next());
+                let mut q = st.q.clone();
+                leg.q_idx.iter().zip(v).for_each(|(&i, a)| q[i] = a);
+                let whole = r.model.com_of(&r.model.fk_unchecked(&q));
+                let part = r.model.com_moving(&st.com, |i| q[i]);
+                assert_eq!(whole, part);
+            }
+            // Moving the other leg's joints is not what the frame was built for: it differs.
+            let other = &r.legs[foot_index(support)];
+            let mut q = st.q.clone();
+            q[other.q_idx[2]] += 0.3;
+            let whole = r.model.com_of(&r.model.fk_unchecked(&q));
+            assert_ne!(whole, r.model.com_moving(&st.com, |i| q[i]));
+        }
+    }
+}
