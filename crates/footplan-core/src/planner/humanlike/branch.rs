@@ -246,12 +246,16 @@ impl Search<'_> {
             if j > 0 {
                 dir = v - hull[(k + (j - 1) * step) % n];
             }
+            let rho_max = if roomy { 3.0 } else { 1.0 } * d0;
+            // A roomy berth tries many radii, each candidate `rho` from the corner: the
+            // obstacles near any of them are gathered once.
+            let near = if roomy { Near::around(self, &v, rho_max) } else { Near::none() };
             let mut rho = d0;
             let mut chosen = None;
-            while rho <= if roomy { 3.0 } else { 1.0 } * d0 {
+            while rho <= rho_max {
                 let q = tangent_point(&from, &v, rho, sign, &dir);
                 chosen.get_or_insert(q);
-                if self.room_to_turn(&q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
+                if near.room_to_turn(self, &q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
                     chosen = Some(q);
                     break;
                 }
@@ -263,22 +267,84 @@ impl Search<'_> {
         Some((chain, n - 1))
     }
 
+    /// The feet's and the arms' turning radii with the clearance.
+    fn turning_radii(&self) -> (f64, f64) {
+        (self.p.support_half_diagonal() + self.opts.clearance, self.p.arm_half_diagonal() + self.opts.clearance)
+    }
+
+    /// How near obstacle `i` may come to a spot where the robot turns.
+    fn turn_limit(&self, i: usize) -> f64 {
+        let (feet, arms) = self.turning_radii();
+        if self.world.obstacle_type(i) == ObstacleType::Tall { arms } else { feet }
+    }
+
     /// True when a robot standing at `q` can turn on the spot: no obstacle within the feet's
     /// turning radius, no type-3 obstacle within the arms'.
     pub(super) fn room_to_turn(&self, q: &Point2<f64>) -> bool {
-        let feet = self.p.support_half_diagonal() + self.opts.clearance;
-        let arms = self.p.arm_half_diagonal() + self.opts.clearance;
+        let (feet, arms) = self.turning_radii();
         let reach = feet.max(arms);
         let lo = Point2::new(q.x - reach, q.y - reach);
         let hi = Point2::new(q.x + reach, q.y + reach);
         let mut clear = true;
         self.world.for_each_in_box(&lo, &hi, |i| {
-            let limit = if self.world.obstacle_type(i) == ObstacleType::Tall { arms } else { feet };
-            if clear && distance_to_outline(q, &self.world.obstacles()[i].corners) < limit {
+            if clear && distance_to_outline(q, &self.world.obstacles()[i].corners) < self.turn_limit(i) {
                 clear = false;
             }
         });
         clear
+    }
+}
+
+/// The obstacles near one point, gathered once for many [`Search::room_to_turn`] tests within
+/// a radius of it, each with its box and its limit; when there are too many to keep here
+/// (`overflow`), the tests ask the index.
+struct Near {
+    items: [(u32, [f64; 4], f64); Near::CAP],
+    len: usize,
+    overflow: bool,
+}
+
+impl Near {
+    const CAP: usize = 32;
+    /// A box this much farther than the limit certainly clears it, whatever the rounding of
+    /// the exact distance.
+    const SURE: f64 = 1e-9;
+
+    /// Gathers nothing: every test asks the index.
+    fn none() -> Near {
+        Near { items: [(0, [0.0; 4], 0.0); Near::CAP], len: 0, overflow: true }
+    }
+
+    fn around(s: &Search<'_>, centre: &Point2<f64>, radius: f64) -> Near {
+        let (feet, arms) = s.turning_radii();
+        let r = radius + feet.max(arms);
+        let mut near = Near { items: [(0, [0.0; 4], 0.0); Near::CAP], len: 0, overflow: false };
+        let (lo, hi) = (Point2::new(centre.x - r, centre.y - r), Point2::new(centre.x + r, centre.y + r));
+        s.world.for_each_in_box(&lo, &hi, |i| {
+            if near.len == Near::CAP {
+                near.overflow = true;
+                return;
+            }
+            let (blo, bhi) = s.world.obstacles()[i].aabb();
+            near.items[near.len] = (i as u32, [blo.x, blo.y, bhi.x, bhi.y], s.turn_limit(i));
+            near.len += 1;
+        });
+        near
+    }
+
+    /// [`Search::room_to_turn`] for a `q` within the gathered radius: the exact distance only
+    /// where the obstacle's box comes within its limit (the outline lies inside the box).
+    fn room_to_turn(&self, s: &Search<'_>, q: &Point2<f64>) -> bool {
+        if self.overflow {
+            return s.room_to_turn(q);
+        }
+        self.items[..self.len].iter().all(|&(i, b, limit)| {
+            let dx = (b[0] - q.x).max(q.x - b[2]).max(0.0);
+            let dy = (b[1] - q.y).max(q.y - b[3]).max(0.0);
+            let sure = limit + Near::SURE;
+            dx * dx + dy * dy >= sure * sure
+                || distance_to_outline(q, &s.world.obstacles()[i as usize].corners) >= limit
+        })
     }
 }
 
