@@ -214,6 +214,7 @@ impl Robot {
             soles,
             foot_length,
             foot_width,
+            sole_polygon: super::stability::support_polygon(&[Pose2::new(0.0, 0.0, 0.0)], foot_length, foot_width),
             stance_width,
             ankle_height,
             sidecar,

@@ -144,6 +144,8 @@ pub struct Robot {
     soles: [Isometry3<f64>; 2],
     foot_length: f64,
     foot_width: f64,
+    /// The support sole's polygon in its own frame, for the stepping area's stability test.
+    sole_polygon: Vec<Point2<f64>>,
     stance_width: f64,
     ankle_height: f64,
     sidecar: Sidecar,
@@ -582,8 +584,7 @@ impl Robot {
             leg.q_idx.iter().position(|&k| k == i).map_or_else(|| st.q.get(i).copied().unwrap_or(0.0), |k| v[k])
         };
         let c = st.pelvis * self.model.com_moving(&st.com, value);
-        let poly = support_polygon(&[Pose2::new(0.0, 0.0, 0.0)], self.foot_length, self.foot_width);
-        if !is_statically_stable(&Point2::new(c.x, c.y), &poly) {
+        if !is_statically_stable(&Point2::new(c.x, c.y), &self.sole_polygon) {
             return CellClass::Unstable;
         }
         if limited {

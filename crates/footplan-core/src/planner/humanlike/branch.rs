@@ -3,8 +3,86 @@
 
 use super::*;
 
-/// The pivots of one way round an obstacle, in order.
-pub(super) type PivotChain = [Point2<f64>; 4];
+/// The pivots of one way round an obstacle, in order (section 5.3, Fig. 8), each computed
+/// when the way first needs it: most ways leave the obstacle behind at the first.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Pivots {
+    pts: [Point2<f64>; 4],
+    /// How many of `pts` are computed.
+    done: usize,
+    /// How many pivots the way has: one fewer than the obstacle's hull has corners.
+    pub(super) len: usize,
+    hull: [Point2<f64>; 4],
+    n: usize,
+    /// The first corner rounded, and the step to the next one in the hull's order.
+    k: usize,
+    step: usize,
+    /// Where the way to the next pivot starts, and the side of the hull it leads along.
+    from: Point2<f64>,
+    dir: Vector2<f64>,
+    o: usize,
+    roomy: bool,
+    d0: f64,
+    half_width: f64,
+    sign: f64,
+}
+
+impl Pivots {
+    /// The first pivot (computed when the chain is made).
+    pub(super) fn first(&self) -> Point2<f64> {
+        self.pts[0]
+    }
+
+    /// Pivot `j`, if it has been computed.
+    fn known(&self, j: usize) -> Option<Point2<f64>> {
+        (j < self.done).then(|| self.pts[j])
+    }
+
+    /// Pivot `j` (< `len`), computing it and those before it if need be.
+    pub(super) fn at(&mut self, s: &Search<'_>, j: usize) -> Point2<f64> {
+        let obstacle = &s.world.obstacles()[self.o].corners;
+        let rho_max = if self.roomy { 3.0 } else { 1.0 } * self.d0;
+        while self.done <= j.min(self.len - 1) {
+            let i = self.done;
+            let v = self.hull[(self.k + i * self.step) % self.n];
+            if i > 0 {
+                self.dir = v - self.hull[(self.k + (i - 1) * self.step) % self.n];
+            }
+            // A roomy berth tries many radii, each candidate `rho` from the corner: the
+            // obstacles near any of them are gathered once.
+            let near = if self.roomy { Near::around(s, &v, rho_max) } else { Near::none() };
+            let mut rho = self.d0;
+            let mut chosen = None;
+            while rho <= rho_max {
+                let q = tangent_point(&self.from, &v, rho, self.sign, &self.dir);
+                chosen.get_or_insert(q);
+                if near.room_to_turn(s, &q) && segment_outline_distance(&self.from, &q, obstacle) >= self.half_width {
+                    chosen = Some(q);
+                    break;
+                }
+                rho += 0.02;
+            }
+            self.pts[i] = chosen.unwrap_or(v);
+            self.from = self.pts[i];
+            self.done += 1;
+        }
+        self.pts[j.min(self.len - 1)]
+    }
+
+    /// True when both ways have the same pivots, computing only until they differ.
+    pub(super) fn same_as(&mut self, other: &mut Pivots, s: &Search<'_>) -> bool {
+        self.len == other.len && (0..self.len).all(|j| self.at(s, j) == other.at(s, j))
+    }
+
+    /// Every pivot, computed.
+    #[cfg(test)]
+    pub(super) fn all(&mut self, s: &Search<'_>) -> [Point2<f64>; 4] {
+        for j in 0..self.len {
+            self.at(s, j);
+        }
+        self.pts
+    }
+}
 
 #[derive(Debug, Clone, Copy)]
 pub(super) enum Side {
@@ -32,13 +110,16 @@ impl Search<'_> {
         // Each side has a tight berth (`d` at its smallest) and, where that is degenerate, a
         // roomy one (grown until there is room to turn); the roomy reuses what it shares.
         let sides = [Side::Right, Side::Left].map(|side| {
-            let tight = self.pivots(&here, o, side, &target.point, false);
+            let mut tight = self.pivots(&here, o, side, &target.point, false);
             // A tight pivot less than a step from where the robot stands dodges nothing: the
             // robot would turn on the spot beside the obstacle.
             let degenerate = self.roomy_everywhere
-                || tight.is_some_and(|(ch, _)| (ch[0] - here.position()).norm() < self.p.max_step_length);
+                || tight.is_some_and(|ch| (ch.first() - here.position()).norm() < self.p.max_step_length);
             let roomy = if degenerate {
-                self.pivots(&here, o, side, &target.point, true).filter(|r| tight.is_none_or(|t| t.0 != r.0))
+                self.pivots(&here, o, side, &target.point, true).and_then(|mut r| {
+                    let twin = tight.as_mut().is_some_and(|t| t.same_as(&mut r, self));
+                    (!twin).then_some(r)
+                })
             } else {
                 None
             };
@@ -46,15 +127,16 @@ impl Search<'_> {
         });
         // The side whose way round is shorter goes first, so a good path bounds the search
         // early (ties keep the chapter's order: right, left, then over).
-        let way = |c: &Option<([Point2<f64>; 4], usize)>| {
-            c.map_or(f64::INFINITY, |(chain, _)| (chain[0] - here.position()).norm() + (target.point - chain[0]).norm())
+        let way = |c: &Option<Pivots>| {
+            c.map_or(f64::INFINITY, |ch| (ch.first() - here.position()).norm() + (target.point - ch.first()).norm())
         };
         let order = if way(&sides[1].1[0]) < way(&sides[0].1[0]) { [1, 0] } else { [0, 1] };
         for (side, variants) in order.map(|i| sides[i]) {
             // Arrivals of the first variant at each pivot of its chain.
-            let mut shared: Option<(PivotChain, [Option<NodeId>; 4])> = None;
+            let mut shared: Option<(Pivots, [Option<NodeId>; 4])> = None;
             for (roomy, pivots) in variants.into_iter().enumerate() {
-                let Some((chain, m)) = pivots else { continue };
+                let Some(mut chain) = pivots else { continue };
+                let m = chain.len;
                 let key = |i: usize| PivotKey {
                     obstacle: o as u32,
                     side: side as u8 | ((roomy as u8) << 1),
@@ -64,19 +146,25 @@ impl Search<'_> {
                 let mut arrivals = [None; 4];
                 // True while every pivot so far is the first variant's, reached by its search.
                 let mut same = shared.is_some();
-                let step =
-                    |s: &mut Self, from: NodeId, hist: Option<NodeId>, j: usize, same: &mut bool| -> Option<NodeId> {
-                        if *same
-                            && let Some((c, arr)) = shared
-                            && c[j] == chain[j]
-                            && let Some(a) = arr[j]
-                        {
-                            return Some(a);
-                        }
-                        *same = false;
-                        s.reach_best(from, chain[j], &target, hist, depth, key(j))
-                    };
-                let Some(mut a) = step(self, from, h, 0, &mut same) else { continue };
+                let step = |s: &mut Self,
+                            chain: &mut Pivots,
+                            from: NodeId,
+                            hist: Option<NodeId>,
+                            j: usize,
+                            same: &mut bool|
+                 -> Option<NodeId> {
+                    let pivot = chain.at(s, j);
+                    if *same
+                        && let Some((c, arr)) = shared
+                        && c.known(j) == Some(pivot)
+                        && let Some(a) = arr[j]
+                    {
+                        return Some(a);
+                    }
+                    *same = false;
+                    s.reach_best(from, pivot, &target, hist, depth, key(j))
+                };
+                let Some(mut a) = step(self, &mut chain, from, h, 0, &mut same) else { continue };
                 arrivals[0] = Some(a);
                 let mut next = 1;
                 loop {
@@ -85,7 +173,7 @@ impl Search<'_> {
                     let verdict = self.evaluate(&a_stance, target);
                     if verdict == Verdict::Blocked(o) && next < m {
                         // Still in the way: round its next corner on this side first.
-                        let Some(b) = step(self, a, a_hist, next, &mut same) else { break };
+                        let Some(b) = step(self, &mut chain, a, a_hist, next, &mut same) else { break };
                         a = b;
                         arrivals[next] = Some(a);
                         next += 1;
@@ -200,7 +288,7 @@ impl Search<'_> {
         side: Side,
         target: &Point2<f64>,
         roomy: bool,
-    ) -> Option<([Point2<f64>; 4], usize)> {
+    ) -> Option<Pivots> {
         let (hull, n) = self.hull(o);
         if n < 3 {
             return None;
@@ -237,34 +325,24 @@ impl Search<'_> {
             Side::Right => -1.0,
             Side::Left => 1.0,
         };
-        let obstacle = &self.world.obstacles()[o].corners;
-        let mut chain = [Point2::origin(); 4];
-        let mut from = c;
-        let mut dir = hull[k] - c;
-        for (j, slot) in chain.iter_mut().enumerate().take(n - 1) {
-            let v = hull[(k + j * step) % n];
-            if j > 0 {
-                dir = v - hull[(k + (j - 1) * step) % n];
-            }
-            let rho_max = if roomy { 3.0 } else { 1.0 } * d0;
-            // A roomy berth tries many radii, each candidate `rho` from the corner: the
-            // obstacles near any of them are gathered once.
-            let near = if roomy { Near::around(self, &v, rho_max) } else { Near::none() };
-            let mut rho = d0;
-            let mut chosen = None;
-            while rho <= rho_max {
-                let q = tangent_point(&from, &v, rho, sign, &dir);
-                chosen.get_or_insert(q);
-                if near.room_to_turn(self, &q) && segment_outline_distance(&from, &q, obstacle) >= half_width {
-                    chosen = Some(q);
-                    break;
-                }
-                rho += 0.02;
-            }
-            *slot = chosen.unwrap_or(v);
-            from = *slot;
-        }
-        Some((chain, n - 1))
+        let mut chain = Pivots {
+            pts: [Point2::origin(); 4],
+            done: 0,
+            len: n - 1,
+            hull,
+            n,
+            k,
+            step,
+            from: c,
+            dir: hull[k] - c,
+            o,
+            roomy,
+            d0,
+            half_width,
+            sign,
+        };
+        chain.at(self, 0);
+        Some(chain)
     }
 
     /// The feet's and the arms' turning radii with the clearance.
@@ -372,8 +450,12 @@ mod tests {
         let opts = PlanOptions::default();
         let leg = Leg::to_goal(&scene, Stance::from_body(&scene.start, p.stance_width));
         let s = Search::new(&world, &p, &opts, &leg, Instant::now());
-        let (chain, m) = s.pivots(&scene.start, 0, Side::Left, &scene.goal.position(), false).expect("pivots");
-        assert_eq!(m, 3);
+        let mut left = s.pivots(&scene.start, 0, Side::Left, &scene.goal.position(), false).expect("pivots");
+        assert_eq!(left.len, 3);
+        // Computed as the way needs them, the pivots are those of the whole chain at once.
+        let first = left.first();
+        let chain = left.all(&s);
+        assert_eq!(chain[0], first);
         // Each pivot beside the corner it rounds: the near end's lower, its upper, then the far
         // end's upper corner (corners 0, 3, 2 as stored).
         let (corners, _) = s.hull(0);
@@ -382,7 +464,7 @@ mod tests {
         assert_eq!(chain[..3].iter().map(nearest).collect::<Vec<_>>(), [Some(0), Some(3), Some(2)], "{chain:?}");
         assert!(chain[0].x < 0.5 && chain[1].y > 1.06 && chain[2].y > 1.06, "{chain:?}");
         // On the right the way goes round the far end instead.
-        let (right, _) = s.pivots(&scene.start, 0, Side::Right, &scene.goal.position(), false).expect("pivots");
+        let right = s.pivots(&scene.start, 0, Side::Right, &scene.goal.position(), false).expect("pivots").all(&s);
         assert!(right[0].y < 1.0 && right[1].x > 1.54, "{right:?}");
     }
 }
