@@ -94,6 +94,10 @@ pub struct CollisionWorld {
     /// The bounding box of each edge (the mesh scan's exact pre-test).
     edge_boxes: Vec<Aabb>,
     index: ObstacleIndex,
+    /// The type-3 obstacles alone (scene indices in `tall_ids`), for the arms' checks: a
+    /// stance's arm band meets far fewer of them than of all obstacles.
+    tall_index: ObstacleIndex,
+    tall_ids: Vec<u32>,
     has_tall: bool,
 }
 
@@ -197,9 +201,12 @@ impl CollisionWorld {
             types.push(o.classify(params));
             obstacles.push(*o);
         }
-        let index = ObstacleIndex::build(&outline_boxes, stop)?;
-        let has_tall = types.contains(&ObstacleType::Tall);
-        Some(Self { params: *params, obstacles, types, edges, edge_boxes, index, has_tall })
+        let index = ObstacleIndex::build(&outline_boxes, &mut stop)?;
+        let tall_ids: Vec<u32> = (0..n as u32).filter(|&i| types[i as usize] == ObstacleType::Tall).collect();
+        let tall_boxes: Vec<Aabb> = tall_ids.iter().map(|&i| outline_boxes[i as usize]).collect();
+        let tall_index = ObstacleIndex::build(&tall_boxes, &mut stop)?;
+        let has_tall = !tall_ids.is_empty();
+        Some(Self { params: *params, obstacles, types, edges, edge_boxes, index, tall_index, tall_ids, has_tall })
     }
 
     /// True when the scene has a type-3 obstacle, i.e. when arm checks can fail at all.
@@ -556,7 +563,14 @@ impl CollisionWorld {
     /// ```
     pub fn arms_overlap(&self, left: &Pose2, right: &Pose2) -> Option<usize> {
         let arms = self.arm_box(left, right);
-        self.first_overlap(&arms, |i| self.types[i] == ObstacleType::Tall)
+        let mut best: Option<usize> = None;
+        self.tall_index.for_each_meeting(&aabb_of(&arms), |k| {
+            let i = self.tall_ids[k] as usize;
+            if best.is_none_or(|b| i < b) && self.obstacles[i].overlaps_polygon(&arms) {
+                best = Some(i);
+            }
+        });
+        best
     }
 }
 
