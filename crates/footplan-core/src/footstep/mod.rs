@@ -21,6 +21,7 @@ mod verify;
 
 pub use kind::{EXTENDED_FORWARD, step_kind};
 pub use legal::{PassOver, StepRules, SwingPosture, Violation, check_footstep};
+pub(crate) use model::Memoized;
 pub use model::{RobotStepModel, StepModel};
 pub use stance::Stance;
 pub use start::check_start;

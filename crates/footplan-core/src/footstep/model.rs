@@ -81,3 +81,108 @@ impl StepModel for RobotStepModel<'_> {
         self.robot.is_usable_step(posture, support, *swing)
     }
 }
+
+/// A plan's memo of stepping-area answers: the same placement is asked again by the tree's
+/// later passes, the guided legs and the final check, and the exact test (inverse kinematics,
+/// the centre of gravity) costs thousands of times a lookup. Keys are the exact bits of the
+/// query, so every answer is the wrapped model's own; the memo stops growing at `CAP` entries.
+pub(crate) struct Memoized<'a> {
+    inner: &'a dyn StepModel,
+    memo: std::sync::Mutex<std::collections::HashMap<[u64; 4], bool, std::hash::BuildHasherDefault<BitsHasher>>>,
+}
+
+impl<'a> Memoized<'a> {
+    const CAP: usize = 1 << 16;
+
+    pub(crate) fn new(inner: &'a dyn StepModel) -> Self {
+        Memoized { inner, memo: std::sync::Mutex::new(Default::default()) }
+    }
+}
+
+impl StepModel for Memoized<'_> {
+    fn params(&self) -> &WalkingParams {
+        self.inner.params()
+    }
+
+    fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool {
+        let flags = u64::from(enhanced) | (u64::from(support == Foot::Left) << 1);
+        let key = [swing.x.to_bits(), swing.y.to_bits(), swing.theta.to_bits(), flags];
+        if let Ok(memo) = self.memo.lock()
+            && let Some(&v) = memo.get(&key)
+        {
+            return v;
+        }
+        let v = self.inner.is_usable_step(enhanced, support, swing);
+        if let Ok(mut memo) = self.memo.lock()
+            && memo.len() < Self::CAP
+        {
+            memo.insert(key, v);
+        }
+        v
+    }
+}
+
+/// One multiply-xorshift round per word: the keys are float bits, already well spread.
+#[derive(Default)]
+pub(crate) struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u64(u64::from(*b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        let x = (self.0 ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        self.0 = x ^ (x >> 29);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// The parametric model, counting the questions that reach it.
+    struct Counting(WalkingParams, AtomicUsize);
+
+    impl StepModel for Counting {
+        fn params(&self) -> &WalkingParams {
+            &self.0
+        }
+        fn is_usable_step(&self, enhanced: bool, support: Foot, swing: &Pose2) -> bool {
+            self.1.fetch_add(1, Ordering::Relaxed);
+            self.0.is_usable_step(enhanced, support, swing)
+        }
+    }
+
+    #[test]
+    fn the_memo_answers_as_the_model_and_asks_each_question_once() {
+        let p = WalkingParams::example();
+        let inner = Counting(p, AtomicUsize::new(0));
+        let memo = Memoized::new(&inner);
+        let mut asked = 0;
+        let mut usable = 0;
+        for round in 0..2 {
+            for i in 0..40 {
+                let swing = Pose2::new(0.01 * i as f64 - 0.05, -p.stance_width - 0.004 * i as f64, 0.02 * i as f64);
+                for enhanced in [false, true] {
+                    for support in [Foot::Left, Foot::Right] {
+                        let want = p.is_usable_step(enhanced, support, &swing);
+                        assert_eq!(memo.is_usable_step(enhanced, support, &swing), want);
+                        usable += usize::from(want);
+                        asked += usize::from(round == 0);
+                    }
+                }
+            }
+        }
+        // The second round is answered from the memo; the flags keep the four questions apart.
+        assert_eq!(inner.1.load(Ordering::Relaxed), asked);
+        assert!(usable > 0 && usable < 2 * asked, "{usable} of {}", 2 * asked);
+        // A non-finite pose is answered (and never usable) like any other.
+        assert!(!memo.is_usable_step(false, Foot::Left, &Pose2::new(f64::NAN, 0.0, 0.0)));
+    }
+}

@@ -56,6 +56,8 @@ const FALLBACK_ASTAR_NODES: usize = 300_000;
 /// fails). `stats.method` says which answered.
 fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate::Result<Plan> {
     use crate::route::{Margins, Route, RouteError, RouteOptions, WALKABLE_EXTRA};
+    let memo = crate::footstep::Memoized::new(model);
+    let model: &dyn StepModel = &memo;
     let started = std::time::Instant::now();
     let params = model.params();
     // The index is built once for the tree, the guided legs and the A*, inside the budget.
