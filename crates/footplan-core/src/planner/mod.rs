@@ -73,8 +73,9 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     };
     // The route gets what is left of the time budget.
     let left = || opts.timeout_ms.map(|t| (t - started.elapsed().as_secs_f64() * 1e3).max(0.001));
-    // Only the route's corners guide the walks: no corridor of settled field around it.
-    let route_opts = || RouteOptions { timeout_ms: left(), corridor: 0.0, ..RouteOptions::for_params(params) };
+    // The default corridor stays: the corners depend on it (the descent picks among the nodes
+    // it settles, and the string-pulling sees only the tiles it rasterises).
+    let route_opts = || RouteOptions { timeout_ms: left(), ..RouteOptions::for_params(params) };
     // The route, planned once when the chain first needs it: `Err` holds the enclosure's
     // plan, `Ok(None)` a route that ran out or could not be built (it proves nothing).
     let plan_route = || match Route::plan(scene, params, &route_opts()) {
