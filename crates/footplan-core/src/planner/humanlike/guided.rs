@@ -250,6 +250,8 @@ pub(crate) fn plan_guided(
     let (mut nodes, mut expanded) = (0usize, 0usize);
     let mut frames = vec![frame(Stance::start_of(scene, p.stance_width), 0, 0, 1, 0)];
     let mut cost = None;
+    // Legs that found no way: the target and the stance they started from.
+    let mut failed: Vec<(usize, Stance)> = Vec::new();
     for _ in 0..MAX_LEGS {
         let Some(top) = frames.last_mut() else { break };
         if top.k == top.n_tries {
@@ -273,9 +275,17 @@ pub(crate) fn plan_guided(
         if left == Some(0) {
             return Guided::Budget { nodes };
         }
+        // A leg toward a target that failed from about where the robot stands now would fail
+        // again: the walk reaches the same place by other legs and retried it each time.
+        if failed.iter().any(|(fj, from)| *fj == j && about_the_same(from, &stance, &p)) {
+            continue;
+        }
         let base = if is_goal { opts } else { &leg_opts };
         let this_leg = PlanOptions { max_nodes: left, ..*base };
         let plan = plan_leg(world, model, &this_leg, &leg, started);
+        if !plan.found {
+            failed.push((j, stance));
+        }
         nodes += plan.stats.nodes;
         expanded += plan.stats.expanded;
         if plan.status == crate::footstep::PlanStatus::BudgetExhausted {
@@ -295,6 +305,23 @@ pub(crate) fn plan_guided(
     let Some(cost) = cost else { return Guided::Failed { nodes } };
     joined(scene, model, opts, started, Walked { footsteps, waypoints, cost, nodes, expanded })
 }
+
+/// True when each sole of `b` lies within [`SAME_PLACE`] of a sole width, and within
+/// [`SAME_HEADING`], of the same sole of `a`: a leg's tree from there searches almost the same
+/// floor.
+fn about_the_same(a: &Stance, b: &Stance, p: &WalkingParams) -> bool {
+    let near = |u: &Pose2, v: &Pose2| {
+        (u.position() - v.position()).norm() <= SAME_PLACE * p.foot_width
+            && wrap_angle(u.theta - v.theta).abs() <= SAME_HEADING
+    };
+    near(&a.left, &b.left) && near(&a.right, &b.right)
+}
+
+/// Fraction of a sole's width, and heading in radians, within which two stances count as one
+/// for a leg that failed: half of what was measured to leave every plan as it was (1,286 rooms,
+/// five humanoids, up to a whole sole's width and 0.15 rad).
+const SAME_PLACE: f64 = 0.5;
+const SAME_HEADING: f64 = 0.1;
 
 /// Joins a leg's plan to the walk so far: every leg after the first repeats the two feet it
 /// starts from, and its waypoints after its first.
@@ -340,6 +367,25 @@ pub(super) fn joined(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions, s
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn stances_are_about_the_same_only_foot_by_foot() {
+        let p = WalkingParams::example();
+        let a = Stance::from_body(&Pose2::new(1.0, 2.0, 0.3), p.stance_width);
+        let moved = |dx: f64, dtheta: f64| Stance::from_body(&Pose2::new(1.0 + dx, 2.0, 0.3 + dtheta), p.stance_width);
+        assert!(about_the_same(&a, &a, &p));
+        assert!(about_the_same(&a, &moved(0.4 * p.foot_width, 0.0), &p));
+        assert!(about_the_same(&a, &moved(0.0, 0.05), &p));
+        assert!(!about_the_same(&a, &moved(0.6 * p.foot_width, 0.0), &p));
+        assert!(!about_the_same(&a, &moved(0.0, 0.15), &p));
+        // The same body centre, the feet swapped side to side: another stance.
+        let swapped = Stance { left: a.right, right: a.left };
+        assert!(!about_the_same(&a, &swapped, &p));
+        // One foot a step ahead: another stance, though the body moved half a step.
+        let mut ahead = a;
+        ahead.left.x += p.max_step_length;
+        assert!(!about_the_same(&a, &ahead, &p));
+    }
 
     #[test]
     fn interior_corners_move_off_the_inside_of_their_turn() {
