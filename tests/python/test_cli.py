@@ -344,11 +344,21 @@ def test_ctrl_c_stops_planning_with_one_line_and_status_130(tmp_path):
     import signal
     import time
 
-    # The lattice A* proving room20's optimum: tens of seconds of search.
-    p = subprocess.Popen([sys.executable, "-m", "footplan", "plan", "room20", "--planner", "astar",
+    # The lattice A* proving its optimum over a 20 m trip through 64 pillars: minutes of
+    # search. (room20's proof takes about 3 s on a fast machine: too close to the wait.)
+    pillars = [
+        {"id": 1 + 8 * i + j, "height": 1.0,
+         "corners": [[x - 0.2, y - 0.2], [x + 0.2, y - 0.2], [x + 0.2, y + 0.2], [x - 0.2, y + 0.2]]}
+        for i in range(8) for j in range(8)
+        for x, y in [(1.75 + 1.5 * i, 1.75 + 1.5 * j)]
+    ]
+    scene = tmp_path / "pillars.json"
+    scene.write_text(json.dumps({"start": {"x": 0.3, "y": 0.3, "theta": 0.0}, "goal": {"x": 14.7, "y": 14.7},
+                                 "obstacles": pillars}))
+    p = subprocess.Popen([sys.executable, "-m", "footplan", "plan", str(scene), "--planner", "astar",
                           "--max-nodes", "100000000"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
-    time.sleep(3.0)
+    time.sleep(2.0)
     assert p.poll() is None, "the plan ended before Ctrl-C: nothing was measured"
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
