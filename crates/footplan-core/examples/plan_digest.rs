@@ -1,5 +1,6 @@
 //! Behaviour-equivalence digest: plans every bundled scene (human-like bnb and exhaustive, A* and
-//! greedy on a node budget) and a seeded batch of random rooms (human-like under rotating
+//! greedy on a node budget), the rooms of `tests/data/guided` (the human-like chain's fallbacks)
+//! and a seeded batch of random rooms (human-like under rotating
 //! options, A* on a small budget for some), printing one line per plan: cost, status, footstep
 //! count, search counters and a hash of every footstep (foot, kind, pose rounded to 1e-9).
 //! A refactor that keeps behaviour keeps every line. `tests/equivalence.rs` compares a small
@@ -49,7 +50,7 @@ fn hash_plan(p: &Plan) -> u64 {
 /// One digest line.
 fn line(label: &str, p: &Plan) -> String {
     format!(
-        "{label}: cost={} status={} found={} steps={} nodes={} expanded={} paths={} listed={} hash={:016x}",
+        "{label}: cost={} status={} found={} steps={} nodes={} expanded={} paths={} listed={} method={} hash={:016x}",
         p.cost,
         p.status.name(),
         p.found,
@@ -58,6 +59,7 @@ fn line(label: &str, p: &Plan) -> String {
         p.stats.expanded,
         p.stats.paths,
         p.paths.len(),
+        p.stats.method.map_or("-", |m| m.name()),
         hash_plan(p)
     )
 }
@@ -84,19 +86,29 @@ fn variant(seed: u64) -> (&'static str, PlanOptions) {
     }
 }
 
-/// Every digest line: bundled scenes in `assets` (sorted by name), then `rooms` random rooms.
-pub fn digest(rooms: u64, assets: &std::path::Path) -> Result<Vec<String>, Box<dyn std::error::Error>> {
+/// The scene files (`.json`) in `dir`, sorted by name.
+fn scene_files(dir: &std::path::Path) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Every digest line: bundled scenes in `assets` (sorted by name), the rooms in `guided` where
+/// the tree finds no way (the chain's guided walks, sorted by name), then `rooms` random rooms.
+pub fn digest(
+    rooms: u64,
+    assets: &std::path::Path,
+    guided: &std::path::Path,
+) -> Result<Vec<String>, Box<dyn std::error::Error>> {
     let robot = Robot::saika3()?;
     let model = RobotStepModel::new(&robot)?;
     let example = WalkingParams::example();
     let params = *model.params();
     let mut out = Vec::new();
-    let mut files: Vec<_> = std::fs::read_dir(assets)?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .collect();
-    files.sort();
-    for f in &files {
+    for f in &scene_files(assets)? {
         let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         let scene = Scene::load(f)?;
         for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
@@ -125,6 +137,10 @@ pub fn digest(rooms: u64, assets: &std::path::Path) -> Result<Vec<String>, Box<d
             out.push(plan_line(&format!("short{i} {}", planner.name()), &scene, &model, &opts));
             out.push(plan_line(&format!("short{i} {} example-model", planner.name()), &scene, &example, &opts));
         }
+    }
+    for f in &scene_files(guided)? {
+        let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        out.push(plan_line(&format!("{name} humanlike"), &Scene::load(f)?, &model, &PlanOptions::default()));
     }
     for seed in 0..rooms {
         let n = [6, 12, 20, 30][(seed % 4) as usize];
@@ -173,7 +189,8 @@ fn main() {
         time_room20(&assets, runs.max(1));
         return;
     }
-    match digest(rooms, &assets) {
+    let guided = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/guided");
+    match digest(rooms, &assets, &guided) {
         Ok(lines) => {
             for l in lines {
                 println!("{l}");
