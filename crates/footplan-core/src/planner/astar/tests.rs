@@ -224,6 +224,11 @@ proptest::proptest! {
         let world = CollisionWorld::new(&s, &p);
         let d = searched(&s, &p, &o, &set, &world, 0.0);
         let Some(sol) = d.solution else { return Ok(()) };
+        // A start that already stands at the goal is the whole plan: no search, no table.
+        if d.nodes[sol].parent.is_none() {
+            proptest::prop_assert_eq!(d.nodes[sol].g, 0);
+            return Ok(());
+        }
         proptest::prop_assert!(d.heur.has_free());
         let c = d.nodes[sol].g;
         // The coarse table of short time limits (`COARSE_FIRST_MS`) is held to the same bound.
@@ -274,6 +279,11 @@ proptest::proptest! {
         let world = CollisionWorld::new(&s, &p);
         let d = searched(&s, &p, &o, &set, &world, 0.0);
         let Some(sol) = d.solution else { return Ok(()) };
+        // Already at the goal, heading within tolerance: no search, no table.
+        if d.nodes[sol].parent.is_none() {
+            proptest::prop_assert_eq!(d.nodes[sol].g, 0);
+            return Ok(());
+        }
         proptest::prop_assert!(d.heur.has_free());
         let c = d.nodes[sol].g;
         let coarse_table = HeadTable::build(&d.head_spec(true), &mut Budget::new(None, None));
