@@ -355,7 +355,14 @@ def test_ctrl_c_stops_planning_with_one_line_and_status_130(tmp_path):
     scene = tmp_path / "pillars.json"
     scene.write_text(json.dumps({"start": {"x": 0.3, "y": 0.3, "theta": 0.0}, "goal": {"x": 14.7, "y": 14.7},
                                  "obstacles": pillars}))
-    p = subprocess.Popen([sys.executable, "-m", "footplan", "plan", str(scene), "--planner", "astar",
+    # Ctrl-C as at a terminal: a suite started in the background (`cmd &` without job control)
+    # passes SIGINT on ignored, and Python then installs no handler for it; so the command line
+    # runs under Python's own handler, as `python -m footplan` at a terminal does.
+    code = ("import signal, sys\n"
+            "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+            "from footplan.cli import main\n"
+            "sys.exit(main(sys.argv[1:]))\n")
+    p = subprocess.Popen([sys.executable, "-c", code, "plan", str(scene), "--planner", "astar",
                           "--max-nodes", "100000000"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
     time.sleep(2.0)
