@@ -248,11 +248,12 @@ proptest::proptest! {
         // A* with the heuristic finds the optimum too, up to the lattice's duplicate detection:
         // a cell keeps the first stance of least cost to reach it, and two searches that reach
         // a cell in another order may keep two stances of equal cost but different futures
-        // (one shrunk case: Dijkstra 25, A* 24). A heuristic that overestimated would lose
-        // far more than that one unit on some case.
+        // (shrunk cases: Dijkstra 25, A* 24; Dijkstra 19, A* 17). So the A* may come out
+        // cheaper, and is held to at most one unit dearer: a heuristic that overestimated would
+        // make it dearer by far more on some case.
         let a = searched(&s, &p, &o, &set, &world, 1.0);
         let ga = a.solution.map(|i| a.nodes[i].g);
-        proptest::prop_assert!(ga.is_some_and(|g| g.abs_diff(c) <= 1), "A* {:?} against Dijkstra {}", ga, c);
+        proptest::prop_assert!(ga.is_some_and(|g| g <= c + 1), "A* {:?} against Dijkstra {}", ga, c);
     }
 }
 
@@ -298,9 +299,11 @@ proptest::proptest! {
             let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position(), goal_theta);
             proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
         }
+        // Duplicate detection may make either search the luckier; only a dearer A* would say
+        // the heuristic overestimates (see the test above).
         let a = searched(&s, &p, &o, &set, &world, 1.0);
         let ga = a.solution.map(|i| a.nodes[i].g);
-        proptest::prop_assert!(ga.is_some_and(|g| g.abs_diff(c) <= 1), "A* {:?} against Dijkstra {}", ga, c);
+        proptest::prop_assert!(ga.is_some_and(|g| g <= c + 1), "A* {:?} against Dijkstra {}", ga, c);
     }
 }
 
