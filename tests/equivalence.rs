@@ -1,6 +1,6 @@
 //! Behaviour lock: the plans of the bundled scenes, a few short scenes, the guided rooms of
-//! `tests/data/guided` and 40 seeded random rooms (see `crates/footplan-core/examples/plan_digest.rs`) must match the committed digest
-//! line for line. A change of behaviour fails here; when it is intended, regenerate with
+//! `tests/data/guided` and 40 seeded random rooms (see
+//! `crates/footplan-core/examples/plan_digest.rs`) must match the committed digest line for line. A change of behaviour fails here; when it is intended, regenerate with
 //! `cargo run -p footplan-core --example plan_digest -- 40 > tests/data/plan_digest.txt` and
 //! say why in the commit.
 

@@ -7,7 +7,7 @@
 //! sample with `tests/data/plan_digest.txt`.
 //!
 //! Usage: `cargo run -p footplan-core --example plan_digest -- [ROOMS] [ASSETS_DIR]` (300 rooms
-//! and `assets/scenes` by default). `FOOTPLAN_TIME=N` instead prints the median of N human-like
+//! and `assets/scenes` by default; the guided rooms are always `tests/data/guided`). `FOOTPLAN_TIME=N` instead prints the median of N human-like
 //! runs on room20 (build with `--release` for a figure comparable with the benches).
 
 use footplan_core::planner::{Plan, PlanOptions, PlannerKind, RobotStepModel, SearchMode, StepModel};
@@ -86,14 +86,20 @@ fn variant(seed: u64) -> (&'static str, PlanOptions) {
     }
 }
 
-/// The scene files (`.json`) in `dir`, sorted by name.
-fn scene_files(dir: &std::path::Path) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+/// The scenes (`.json` files) in `dir` with their file stems, sorted by name.
+fn scenes_in(dir: &std::path::Path) -> Result<Vec<(String, Scene)>, Box<dyn std::error::Error>> {
     let mut files: Vec<_> = std::fs::read_dir(dir)?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "json"))
         .collect();
     files.sort();
-    Ok(files)
+    files
+        .iter()
+        .map(|f| {
+            let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            Ok((name, Scene::load(f)?))
+        })
+        .collect()
 }
 
 /// Every digest line: bundled scenes in `assets` (sorted by name), the rooms in `guided` where
@@ -108,19 +114,17 @@ pub fn digest(
     let example = WalkingParams::example();
     let params = *model.params();
     let mut out = Vec::new();
-    for f in &scene_files(assets)? {
-        let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        let scene = Scene::load(f)?;
+    for (name, scene) in &scenes_in(assets)? {
         for search in [SearchMode::BranchAndBound, SearchMode::Exhaustive] {
             let opts = PlanOptions { search, ..Default::default() };
-            out.push(plan_line(&format!("{name} humanlike {search:?}"), &scene, &model, &opts));
+            out.push(plan_line(&format!("{name} humanlike {search:?}"), scene, &model, &opts));
         }
         let chapter = PlanOptions { shortcut: false, merge_pivots: false, mesh_lines: 3, ..Default::default() };
-        out.push(plan_line(&format!("{name} humanlike chapter3"), &scene, &model, &chapter));
-        out.push(plan_line(&format!("{name} humanlike example-model"), &scene, &example, &PlanOptions::default()));
+        out.push(plan_line(&format!("{name} humanlike chapter3"), scene, &model, &chapter));
+        out.push(plan_line(&format!("{name} humanlike example-model"), scene, &example, &PlanOptions::default()));
         for planner in [PlannerKind::AStar, PlannerKind::Greedy] {
             let opts = PlanOptions { planner, max_nodes: Some(ASTAR_NODES), ..Default::default() };
-            out.push(plan_line(&format!("{name} {}", planner.name()), &scene, &model, &opts));
+            out.push(plan_line(&format!("{name} {}", planner.name()), scene, &model, &opts));
         }
     }
     // Short scenes the A* finishes: open floor, a low bar to step over, a post to walk round.
@@ -138,9 +142,8 @@ pub fn digest(
             out.push(plan_line(&format!("short{i} {} example-model", planner.name()), &scene, &example, &opts));
         }
     }
-    for f in &scene_files(guided)? {
-        let name = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        out.push(plan_line(&format!("{name} humanlike"), &Scene::load(f)?, &model, &PlanOptions::default()));
+    for (name, scene) in &scenes_in(guided)? {
+        out.push(plan_line(&format!("{name} humanlike"), scene, &model, &PlanOptions::default()));
     }
     for seed in 0..rooms {
         let n = [6, 12, 20, 30][(seed % 4) as usize];
