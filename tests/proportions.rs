@@ -58,3 +58,44 @@ proptest! {
         prop_assert!(checked.is_ok(), "plan rejected: {:?} for {p:?}", checked.err());
     }
 }
+
+/// A thin bar of `height` from `(x0, y0)` to `(x1, y1)`.
+fn bar(id: u32, (x0, y0): (f64, f64), (x1, y1): (f64, f64), height: f64) -> footplan::scene::Obstacle {
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    let n = (dx * dx + dy * dy).sqrt();
+    let (nx, ny) = (-dy / n * 0.02, dx / n * 0.02);
+    footplan::scene::Obstacle::new(id, [[x0 - nx, y0 - ny], [x1 - nx, y1 - ny], [x1 + nx, y1 + ny], [x0 + nx, y0 + ny]], height)
+        .expect("bar")
+}
+
+/// A robot whose ankle stands taller than its enhanced swing lifts the foot (a large robot
+/// on a small one's swing heights) cannot step over what lies between the two: for it such a
+/// bar is a type-2 obstacle, the route and the walkable test must not count on crossing it, and
+/// a pen of such bars encloses the start. (A 1.6-times Saika-3 on the bundled sidecar had rooms
+/// the walkable test passed that no planner could walk: the route led over bars the foot could
+/// not clear, the guided walks failed along it and the A* ran out.)
+#[test]
+fn a_bar_above_the_enhanced_lift_is_walked_round_not_stepped_over() {
+    use footplan::footstep::{PlanStatus, StepKind};
+    use footplan::scene::ObstacleType;
+    let p = WalkingParams::example();
+    let low_lift = WalkingParams { enhanced_swing_height: p.step_over_height * 0.6, ..p };
+    let h = p.step_over_height * 0.8;
+    let pen = vec![
+        bar(1, (-0.7, -0.7), (0.7, -0.7), h),
+        bar(2, (0.7, -0.7), (0.7, 0.7), h),
+        bar(3, (0.7, 0.7), (-0.7, 0.7), h),
+        bar(4, (-0.7, 0.7), (-0.7, -0.7), h),
+    ];
+    assert_eq!(pen[0].classify(&p), ObstacleType::StepOver);
+    assert_eq!(pen[0].classify(&low_lift), ObstacleType::Low);
+    let scene = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(2.0, 0.0, None), pen).expect("scene");
+    let over = plan_with_model(&scene, &p, &PlanOptions::default()).expect("plans");
+    assert!(over.found, "{:?} ({:?})", over.status, over.reason);
+    assert!(over.footsteps.iter().any(|f| f.kind == StepKind::Enhanced), "the pen is left by stepping over it");
+    let penned = plan_with_model(&scene, &low_lift, &PlanOptions::default()).expect("plans");
+    assert!(!penned.found);
+    assert_eq!(penned.status, PlanStatus::Enclosed, "{:?}", penned.reason);
+    let reason = penned.reason.unwrap_or_default();
+    assert!(["1", "2", "3", "4"].iter().all(|id| reason.contains(id)), "{reason}");
+}

@@ -431,9 +431,15 @@ fn classification_thresholds() {
     // The thresholds come from the parameters, not from constants.
     let mut q = p;
     q.step_over_height = 0.2;
+    q.enhanced_swing_height = 0.25;
     q.arm_height = 0.3;
     assert_eq!(Obstacle::new(1, sq, 0.15).unwrap().classify(&q), ObstacleType::StepOver);
     assert_eq!(Obstacle::new(1, sq, 0.3).unwrap().classify(&q), ObstacleType::Tall);
+    // Type 1 also needs the enhanced swing to lift the foot above it (strictly, as the
+    // legality rule passes over only what lies below the lift).
+    q.enhanced_swing_height = 0.15;
+    assert_eq!(Obstacle::new(1, sq, 0.149).unwrap().classify(&q), ObstacleType::StepOver);
+    assert_eq!(Obstacle::new(1, sq, 0.15).unwrap().classify(&q), ObstacleType::Low);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -38,7 +38,8 @@ pub struct WalkingParams {
     pub extended_step_length: f64,
     /// Longest forward offset in the enhanced (lowered-hip) posture.
     pub enhanced_reach: f64,
-    /// Height of the ankle top above the sole: type-1 obstacles are at most this tall.
+    /// Height of the ankle top above the sole: type-1 obstacles are at most this tall (and
+    /// lower than `enhanced_swing_height`, [`crate::scene::Obstacle::classify`]).
     pub step_over_height: f64,
     /// Gap between the current and next placement of the swing foot in the enhanced posture:
     /// the widest obstacle that can be stepped over.

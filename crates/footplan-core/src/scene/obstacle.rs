@@ -144,8 +144,11 @@ impl Obstacle {
         Ok(Obstacle { id, corners, height })
     }
 
-    /// Section 5.1: type 1 (step-over) when `height <= p.step_over_height`, else type 2
-    /// (low) when `height < p.arm_height`, else type 3 (tall).
+    /// Section 5.1: type 1 (step-over) when `height <= p.step_over_height` and the enhanced
+    /// swing lifts the foot above it (`height < p.enhanced_swing_height`, the legality rule's
+    /// test for passing over), else type 2 (low) when `height < p.arm_height`, else type 3
+    /// (tall). A robot whose ankle stands taller than its enhanced lift walks round what lies
+    /// between the two, and the route and the walkable test must not count on stepping over it.
     ///
     /// ```
     /// use footplan_core::{robot::WalkingParams, scene::{Obstacle, ObstacleType}};
@@ -154,9 +157,12 @@ impl Obstacle {
     /// assert_eq!(Obstacle::new(1, sq, p.step_over_height).unwrap().classify(&p), ObstacleType::StepOver);
     /// assert_eq!(Obstacle::new(1, sq, 0.3).unwrap().classify(&p), ObstacleType::Low);
     /// assert_eq!(Obstacle::new(1, sq, p.arm_height).unwrap().classify(&p), ObstacleType::Tall);
+    /// // A foot lifted only 6 cm cannot step over an 8 cm bar, however low the ankle says it is.
+    /// let low_lift = WalkingParams { enhanced_swing_height: 0.06, ..p };
+    /// assert_eq!(Obstacle::new(1, sq, 0.08).unwrap().classify(&low_lift), ObstacleType::Low);
     /// ```
     pub fn classify(&self, p: &WalkingParams) -> ObstacleType {
-        if self.height <= p.step_over_height {
+        if self.height <= p.step_over_height && self.height < p.enhanced_swing_height {
             ObstacleType::StepOver
         } else if self.height < p.arm_height {
             ObstacleType::Low
