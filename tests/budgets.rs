@@ -35,6 +35,9 @@ fn a_goal_100_km_ahead_stops_at_a_20_ms_budget() {
     let (p, ms) =
         timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":100000,"y":0},"obstacles":[]}"#, None, Some(20.0));
     assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    // The no-plan answer names its ground: which budget ran out.
+    let reason = p.reason.unwrap_or_default();
+    assert!(reason.starts_with("the time limit of 20 ms ran out"), "{reason}");
     assert!(ms < 2.0 * 20.0 + 50.0, "{ms:.0} ms under a 20 ms budget");
 }
 
@@ -57,6 +60,8 @@ fn a_turn_in_place_respects_a_tiny_node_budget() {
         timed(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":0,"y":0,"theta":3.0},"obstacles":[]}"#, Some(5), None);
     assert!(p.stats.nodes <= 5, "{} nodes under a 5-node budget", p.stats.nodes);
     assert_eq!(p.status, PlanStatus::BudgetExhausted);
+    let reason = p.reason.unwrap_or_default();
+    assert!(reason.starts_with("the node budget of 5 ran out"), "{reason}");
 }
 
 /// 141 × 141 boxes a metre apart: 19,881 obstacles, a goal 140 m away along a free lane.

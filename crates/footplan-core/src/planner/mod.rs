@@ -37,12 +37,34 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     model.params().validate().map_err(PlanError::Config)?;
     scene.validate_for(model.params())?;
     crate::footstep::check_start(scene, model)?;
-    let plan = match opts.planner {
+    let mut plan = match opts.planner {
         PlannerKind::HumanLike => human_like(scene, model, opts)?,
         PlannerKind::AStar => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::AStar))?,
         PlannerKind::Greedy => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::Greedy))?,
     };
+    name_the_budget(&mut plan, opts);
     Ok(plan)
+}
+
+/// A plan without a path because a budget ran out says which one, unless the search that
+/// stopped already did: the caller's time limit, the caller's node budget, or the cap of the
+/// A* that ends the human-like chain (a no-plan answer is a claim, and this is its ground).
+fn name_the_budget(plan: &mut Plan, opts: &PlanOptions) {
+    if plan.found || plan.status != PlanStatus::BudgetExhausted || plan.reason.is_some() {
+        return;
+    }
+    let (ms, nodes) = (plan.stats.planning_time_ms, plan.stats.nodes);
+    let fallback = plan.stats.method == Some(PlanMethod::AStar) && opts.planner == PlannerKind::HumanLike;
+    let what = match (opts.timeout_ms, opts.max_nodes) {
+        (Some(t), _) if ms >= t => format!("the time limit of {t} ms ran out"),
+        (_, m) if fallback && m.is_none_or(|m| nodes < m) => format!(
+            "the chapter's tree and the route-guided walks found no way, and the A* after them ran out of its \
+             {FALLBACK_ASTAR_NODES} states"
+        ),
+        (_, Some(m)) => format!("the node budget of {m} ran out"),
+        (_, None) => "planning was cancelled or a budget ran out".to_string(),
+    };
+    plan.reason = Some(format!("{what} ({nodes} nodes, {ms:.0} ms)"));
 }
 
 /// Node budget of the A* at the end of the human-like chain (at most the caller's).
