@@ -64,8 +64,12 @@ fn bar(id: u32, (x0, y0): (f64, f64), (x1, y1): (f64, f64), height: f64) -> foot
     let (dx, dy) = (x1 - x0, y1 - y0);
     let n = (dx * dx + dy * dy).sqrt();
     let (nx, ny) = (-dy / n * 0.02, dx / n * 0.02);
-    footplan::scene::Obstacle::new(id, [[x0 - nx, y0 - ny], [x1 - nx, y1 - ny], [x1 + nx, y1 + ny], [x0 + nx, y0 + ny]], height)
-        .expect("bar")
+    footplan::scene::Obstacle::new(
+        id,
+        [[x0 - nx, y0 - ny], [x1 - nx, y1 - ny], [x1 + nx, y1 + ny], [x0 + nx, y0 + ny]],
+        height,
+    )
+    .expect("bar")
 }
 
 /// A robot whose ankle stands taller than its enhanced swing lifts the foot (a large robot
@@ -98,4 +102,70 @@ fn a_bar_above_the_enhanced_lift_is_walked_round_not_stepped_over() {
     assert_eq!(penned.status, PlanStatus::Enclosed, "{:?}", penned.reason);
     let reason = penned.reason.unwrap_or_default();
     assert!(["1", "2", "3", "4"].iter().all(|id| reason.contains(id)), "{reason}");
+}
+
+/// Plans a room of `n` obstacles drawn to a robot of the given proportions (and enhanced
+/// lift); `Err` when the room is walkable but gets no legal plan.
+fn walkable_case(size: f64, stance: f64, step: f64, lift: f64, n: usize, seed: u64) -> Result<(), String> {
+    let base = proportions(size, stance, step, 0.35);
+    let p = WalkingParams { enhanced_swing_height: base.enhanced_swing_height * lift, ..base };
+    if p.validate().is_err() {
+        return Ok(());
+    }
+    let scene = footplan::scene::generate::random_room(n, seed, n as f64 / 36.0, &p).map_err(|e| e.to_string())?;
+    if scene.validate_for(&p).is_err() || !footplan::route::walkable(&scene, &p).map_err(|e| e.to_string())? {
+        return Ok(());
+    }
+    let result = plan_with_model(&scene, &p, &PlanOptions::default()).map_err(|e| e.to_string())?;
+    if !result.found {
+        return Err(format!("walkable but {} ({:?}) for {p:?}", result.status.name(), result.reason));
+    }
+    check_plan(&result, &scene, &p, PlanOptions::default().goal_tolerance)
+        .map_err(|e| format!("{:?} plan rejected: {e} for {p:?}", result.stats.method))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// Issue 9's property for robots of other proportions: a room of obstacles drawn to the
+    /// robot's own size that the walkable test passes gets a legal plan. The enhanced lift is
+    /// drawn on its own, from well below the ankle to above it (the fault above: a lift below
+    /// the ankle made rooms walkable on paper that no step could cross). It found a second
+    /// fault: a tree plan whose first step of a walk overreached (the other foot stood off the
+    /// line), now refused by the plan check so the guided legs answer (saved case 425512).
+    ///
+    /// The ranges stop short of what fails today (`known_misses_of_wide_and_large_robots`):
+    /// robots over 1.4 times the bundled one's size, stances over 1.2 times as wide for their
+    /// soles, or steps under 0.9 times as long get no plan in some walkable rooms.
+    #[test]
+    fn walkable_implies_found_for_other_proportions(
+        size in 0.6f64..1.4,
+        stance in 0.8f64..1.2,
+        step in 0.9f64..1.3,
+        lift in 0.5f64..1.5,
+        n in 15usize..40,
+        seed in 0u64..1_000_000,
+    ) {
+        let outcome = walkable_case(size, stance, step, lift, n, seed);
+        prop_assert!(outcome.is_ok(), "{}", outcome.err().unwrap_or_default());
+    }
+}
+
+/// Walkable rooms that robots outside the property's ranges do not get a plan in: the tree
+/// and the guided legs find no way and the A* runs out of its 300,000 states (a known
+/// limitation: the pivots of a wide robot among obstacles drawn to its size). Run with
+/// `cargo test --test proportions -- --ignored`.
+#[test]
+#[ignore = "known misses, kept to reproduce them"]
+fn known_misses_of_wide_and_large_robots() {
+    let cases = [
+        (1.6117899018680477, 1.3948823870180265, 0.7559861270334826, 1.0, 35, 963265),
+        (1.7429317176845693, 1.1492123211237837, 0.9, 0.779957695244372, 29, 355575),
+        (1.2612585993260492, 1.367812325246059, 0.8154573987297474, 0.79801413599418, 39, 67169),
+    ];
+    let misses: Vec<String> = cases
+        .iter()
+        .filter_map(|&(size, stance, step, lift, n, seed)| walkable_case(size, stance, step, lift, n, seed).err())
+        .collect();
+    assert!(misses.is_empty(), "{}", misses.join("\n"));
 }

@@ -214,7 +214,24 @@ pub(crate) fn plan(
         return start::plan_from_feet(scene, world, model, opts, started);
     }
     let leg = Leg::to_goal(scene, Stance::from_body(&scene.start, model.params().stance_width));
-    plan_leg(world, model, opts, &leg, started)
+    let plan = plan_leg(world, model, opts, &leg, started);
+    if !plan.found {
+        return plan;
+    }
+    // The tree's walks are built from placements usable by construction and are not asked of
+    // the stepping area one by one; where a construction misses (the first step of a walk
+    // whose other foot stands off the line can overreach), the plan fails here and the chain
+    // goes on to the guided legs, which check theirs, rather than hand out an illegal step.
+    match crate::footstep::check_plan_with(&plan, scene, model, opts.goal_tolerance, opts.heading_tolerance) {
+        Ok(()) => plan,
+        Err(e) => {
+            let mut out = Plan::empty("humanlike", model.params(), crate::footstep::PlanStatus::NoPath);
+            out.stats = plan.stats;
+            out.stats.paths = 0;
+            out.reason = Some(format!("the tree's best path failed the plan check: {e}"));
+            out
+        }
+    }
 }
 
 /// One run of the tree: from a stance (not necessarily a normal one) to a target.
