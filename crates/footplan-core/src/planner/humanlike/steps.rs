@@ -218,7 +218,12 @@ pub(crate) fn walk_until(
             }
             u_end = u_other;
         }
-        let u_new = (u_other + s).min(u_end);
+        let mut u_new = (u_other + s).min(u_end);
+        // A full step lies in the area when the other foot stands on the line; where it stands
+        // off it (the first step after a turn), the step is shortened until it does.
+        if !on_line(mover.other()) {
+            u_new = within_reach(st.foot(mover.other()), mover, line, u_other.min(u_new), u_new, r, p);
+        }
         push(steps, st, mover, line.foot_at(mover, u_new, r), StepKind::Straight, p.normal_swing_height);
         last = Some(mover);
         if u_new >= stop_at {
@@ -226,6 +231,23 @@ pub(crate) fn walk_until(
         }
     }
     true
+}
+
+/// The farthest coordinate in `[lo, hi]` at which `mover`, on `line`, lands within the normal
+/// area of the other foot standing at `other` (`hi` when it already does, or when not even
+/// `lo`, beside the other foot, does: the plan check then refuses the walk).
+fn within_reach(other: Pose2, mover: Foot, line: &Line, lo: f64, hi: f64, r: f64, p: &WalkingParams) -> f64 {
+    use crate::footstep::StepModel;
+    let usable = |u: f64| p.is_usable_step(false, mover.other(), &other.relative(&line.foot_at(mover, u, r)));
+    if usable(hi) || lo >= hi || !usable(lo) {
+        return hi;
+    }
+    let (mut a, mut b) = (lo, hi);
+    for _ in 0..40 {
+        let m = 0.5 * (a + b);
+        if usable(m) { a = m } else { b = m }
+    }
+    a
 }
 
 /// How many two-step chunks [`turn_in_place`] takes to turn by `delta` (0 for no turn).
@@ -530,6 +552,25 @@ mod tests {
             st.set(s.foot, s.pose);
             params.is_usable_step(false, s.foot.other(), &rel)
         })
+    }
+
+    #[test]
+    fn a_walk_starting_beside_an_off_line_foot_stays_in_reach() {
+        // The left foot stands 5 mm outward of the line and a little ahead: the right foot's
+        // full step past it would overreach the area (found by the proportions property test).
+        let params = p();
+        let w = params.stance_width;
+        let start = Stance { left: Pose2::new(0.02, w / 2.0 + 0.005, 0.0), right: Pose2::new(0.0, -w / 2.0, 0.0) };
+        let line = Line::new(Point2::new(1.0, 0.0), 0.0);
+        let (mut st, mut steps) = (start, vec![]);
+        walk(&mut steps, &mut st, &line, 0.0, Foot::Left, &params);
+        assert!(all_usable(&start, &steps, &params));
+        assert!((st.body().x - 1.0).abs() < 1e-9 && st.body().y.abs() < 1e-9);
+        // Only the first step is shortened: the walk takes at most one step more than from
+        // the line itself.
+        let (mut on, mut plain) = (Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), w), vec![]);
+        walk(&mut plain, &mut on, &line, 0.0, Foot::Left, &params);
+        assert!(steps.len() <= plain.len() + 1, "{} steps against {}", steps.len(), plain.len());
     }
 
     #[test]
