@@ -180,3 +180,19 @@ def test_repr_is_readable():
     r = repr(footplan.scenes.load("room20"))
     assert r.startswith("Scene(name='20-obstacle room") and "Some(" not in r
     assert "name=None" in repr(footplan.Scene(start=(0, 0), goal=(1, 0)))
+
+
+def test_a_value_that_contains_itself_is_a_scene_error_not_a_crash():
+    loop = []
+    loop.append(loop)
+    with pytest.raises(footplan.SceneError, match="nested deeper than 128 levels"):
+        footplan.Scene(start=loop, goal=(3, 0.5))
+    deep = [0.0, 0.0]
+    for _ in range(20_000):
+        deep = [deep]
+    with pytest.raises(footplan.SceneError, match="nested deeper"):
+        footplan.Scene(start=(0, 0), goal=(3, 0.5), obstacles=deep)
+    plan = {}
+    plan["footsteps"] = plan
+    with pytest.raises(footplan.FootplanError, match="nested deeper"):
+        footplan.Plan.from_dict(plan)

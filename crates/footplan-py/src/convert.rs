@@ -59,8 +59,20 @@ pub(crate) struct ValueError {
 /// None; numpy arrays and scalars through `tolist()`. Python floats are IEEE doubles, so the
 /// numbers are exact (no decimal round trip).
 pub(crate) fn py_to_value(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, ValueError> {
+    value_at(obj, path, 0)
+}
+
+/// [`py_to_value`] at nesting `depth`: deeper than the JSON reader's limit is refused, which
+/// also ends a value that contains itself (recursion without it overflows the stack).
+fn value_at(obj: &Bound<'_, PyAny>, path: &str, depth: usize) -> Result<serde_json::Value, ValueError> {
     use serde_json::Value;
     let invalid = |message: String| ValueError { path: path.to_string(), message };
+    if depth > footplan_core::scene::MAX_NESTING {
+        return Err(invalid(format!(
+            "nested deeper than {} levels (a list or dict that contains itself?)",
+            footplan_core::scene::MAX_NESTING
+        )));
+    }
     let finite = |v: f64| {
         serde_json::Number::from_f64(v)
             .map(Value::Number)
@@ -98,20 +110,20 @@ pub(crate) fn py_to_value(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_js
                 ))
             })?;
             let sub = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
-            map.insert(key, py_to_value(&v, &sub)?);
+            map.insert(key, value_at(&v, &sub, depth + 1)?);
         }
         return Ok(Value::Object(map));
     }
     if is_sequence(obj) {
         let mut items = Vec::new();
         for (i, item) in obj.try_iter().map_err(py_err)?.enumerate() {
-            items.push(py_to_value(&item.map_err(py_err)?, &format!("{path}[{i}]"))?);
+            items.push(value_at(&item.map_err(py_err)?, &format!("{path}[{i}]"), depth + 1)?);
         }
         return Ok(Value::Array(items));
     }
     if obj.hasattr("tolist").unwrap_or(false) {
         // numpy arrays and numpy scalars
-        return py_to_value(&obj.call_method0("tolist").map_err(py_err)?, path);
+        return value_at(&obj.call_method0("tolist").map_err(py_err)?, path, depth + 1);
     }
     if let Ok(v) = obj.extract::<f64>() {
         return finite(v);

@@ -10,7 +10,13 @@
 use serde_json::{Map, Number, Value};
 
 /// Deepest nesting of arrays and objects accepted (serde_json's default is the same).
-const MAX_DEPTH: usize = 128;
+/// Deepest nesting of arrays and objects a scene or plan document may have: JSON text deeper
+/// than this is refused, and so is a Python value converted by the bindings.
+///
+/// ```
+/// assert_eq!(footplan_core::scene::MAX_NESTING, 128);
+/// ```
+pub const MAX_DEPTH: usize = 128;
 
 pub(super) fn parse_json(text: &str) -> Result<Value, String> {
     let mut r = Reader { s: text.as_bytes(), i: 0 };
