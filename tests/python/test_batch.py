@@ -52,6 +52,19 @@ def test_options_are_checked_before_planning():
         footplan.plan_many(["room20"], mesh_lines=4, progress=False)
     with pytest.raises(footplan.PlanError, match="workers"):
         footplan.plan_many(["room20"], workers=0, progress=False)
+    # A negative count is the same typed error, not Python's OverflowError.
+    with pytest.raises(footplan.PlanError, match="workers must be at least 1, got -1"):
+        footplan.plan_many(["room20"], workers=-1, progress=False)
+
+
+def test_a_huge_worker_count_starts_no_more_threads_than_scenes():
+    import time
+
+    started = time.perf_counter()
+    results = footplan.plan_many(["room20"], workers=100_000, mesh_lines=3, progress=False)
+    assert results[0].plan is not None and results[0].plan.found
+    # Starting 100,000 threads would take minutes; one scene gets one.
+    assert time.perf_counter() - started < 10.0
     with pytest.raises(footplan.FootplanError, match="backend"):
         footplan.plan_many(["room20"], backend="dask", progress=False)
 

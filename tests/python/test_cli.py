@@ -445,3 +445,8 @@ def test_chapter_flag_is_the_chapters_own_tree(tmp_path):
     bare = json.loads(run("plan", boxed, "--no-fallback", "--json").stdout)
     assert enclosed["status"] == "enclosed" and "reason" in enclosed
     assert bare["status"] == "no_path" and "reason" not in bare
+
+
+def test_an_empty_robot_path_is_an_error_not_the_bundled_robot():
+    # '--robot "$URDF"' with URDF unset must not plan for another robot.
+    assert_one_line_error(run("plan", "room20", "--robot", ""), "--robot needs a URDF path")

@@ -16,8 +16,11 @@ use crate::plan::PyPlan;
 use crate::robot::{PyRobot, robot_or_default};
 use crate::scene::PyScene;
 
+/// Most threads a batch starts, whatever `workers` asks.
+const MAX_WORKERS: usize = 256;
+
 /// Plans every scene with the same robot and options on `workers` threads (None: one per
-/// core). Options are those of `plan` and are checked once, before any planning. Returns a
+/// core; at most one per scene and at most 256). Options are those of `plan` and are checked once, before any planning. Returns a
 /// list, in input order, of `(Plan, None)` or `(None, error message)`.
 #[pyfunction]
 #[pyo3(
@@ -28,7 +31,7 @@ pub(crate) fn plan_batch(
     py: Python<'_>,
     scenes: Vec<Bound<'_, PyScene>>,
     robot: Option<&Bound<'_, PyRobot>>,
-    workers: Option<usize>,
+    workers: Option<i64>,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Vec<(Option<PyPlan>, Option<String>)>> {
     let robot = robot_or_default(robot)?;
@@ -42,8 +45,11 @@ pub(crate) fn plan_batch(
     };
     let results = match workers {
         None => py.detach(run),
-        Some(0) => return Err(PlanError::new_err("workers must be at least 1, got 0")),
+        Some(n) if n < 1 => return Err(PlanError::new_err(format!("workers must be at least 1, got {n}"))),
         Some(n) => {
+            // No more threads than scenes, nor than MAX_WORKERS: starting thousands of threads
+            // takes seconds that no budget counts.
+            let n = usize::try_from(n).unwrap_or(MAX_WORKERS).min(MAX_WORKERS).min(refs.len().max(1));
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()

@@ -169,7 +169,10 @@ def _robot(path: Optional[str], package_dirs: Optional[List[str]] = None, sideca
            joint_limits: Optional[str] = None):
     from . import Robot
 
-    if not path:
+    if path == "":
+        # An unset variable ('--robot "$URDF"') must not plan for the bundled robot instead.
+        raise _UsageError("--robot needs a URDF path, got an empty string")
+    if path is None:
         for given, flag in ((package_dirs, "--package-dir"), (sidecar, "--sidecar"), (joint_limits, "--joint-limits")):
             if given:
                 raise _UsageError(f"{flag} needs --robot")
