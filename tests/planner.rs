@@ -59,9 +59,32 @@ fn boxed_in_goal_is_reported_enclosed_by_its_walls() {
     let reason = p.reason.as_deref().expect("a reason");
     assert!(reason.contains("goal is enclosed by obstacles 1, 2, 3, 4"), "{reason}");
     assert_eq!(p.to_value()["reason"], reason);
-    // Without the fallback the tree's own answer stands.
+    // Without the fallback the tree's own answer stands, and says what it rests on.
     let tree = plan(&s, robot(), &PlanOptions { fallback: false, ..Default::default() }).expect("plans");
-    assert_eq!((tree.status, tree.reason), (PlanStatus::NoPath, None));
+    assert_eq!(tree.status, PlanStatus::NoPath);
+    let reason = tree.reason.unwrap_or_default();
+    assert!(reason.starts_with("the chapter's tree found no way (the fallback"), "{reason}");
+}
+
+#[test]
+fn a_start_whose_arms_are_in_a_tall_box_gets_a_no_path_with_its_ground() {
+    // Found by an input audit: the soles are clear (so the scene is valid), the arms are not,
+    // and no step leads anywhere. The answer was a bare no_path.
+    let s = Scene::from_json(
+        r#"{"start": {"x": 0, "y": 0, "theta": 7.23742763451769}, "goal": {"x": -0.0601, "y": -2.2895},
+        "obstacles": [{"corners": [[1.1938665292097568, -0.6727415390101275], [0.23900049164101483, 0.0651428251456374],
+        [-0.029563372489484208, -0.2823947095056667], [0.9253026650792577, -1.0202790736614316]],
+        "height": 1.1574147223393112}]}"#,
+    )
+    .expect("valid scene");
+    let astar = PlanOptions { planner: footplan::planner::PlannerKind::AStar, ..Default::default() };
+    let a = plan(&s, robot(), &astar).expect("plans");
+    assert_eq!(a.status, PlanStatus::NoPath);
+    let reason = a.reason.unwrap_or_default();
+    assert!(reason.starts_with("the search reached every lattice state it could"), "{reason}");
+    let chain = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+    assert!(!chain.found);
+    assert!(chain.reason.is_some_and(|r| r.contains("found no way")), "{:?}", chain.status);
 }
 
 #[test]

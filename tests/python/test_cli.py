@@ -438,13 +438,14 @@ def test_chapter_flag_is_the_chapters_own_tree(tmp_path):
     assert [f["x"] for f in chapter["footsteps"]] == [f.x for f in want.footsteps]
     assert chapter["stats"]["nodes"] == want.stats["nodes"]
     assert chapter["stats"]["method"] == "tree"
-    # A walled-in goal: the chain proves it enclosed; without the fallback the tree just finds none.
+    # A walled-in goal: the chain proves it enclosed; without the fallback the tree just finds none,
+    # and says so.
     boxed = tmp_path / "boxed.json"
     boxed.write_text(boxed_in_scene().to_json())
     enclosed = json.loads(run("plan", boxed, "--json").stdout)
     bare = json.loads(run("plan", boxed, "--no-fallback", "--json").stdout)
     assert enclosed["status"] == "enclosed" and "reason" in enclosed
-    assert bare["status"] == "no_path" and "reason" not in bare
+    assert bare["status"] == "no_path" and "the fallback to the route-guided walks and the A* is off" in bare["reason"]
 
 
 def test_an_empty_robot_path_is_an_error_not_the_bundled_robot():

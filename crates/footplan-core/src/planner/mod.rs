@@ -46,23 +46,39 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
     Ok(plan)
 }
 
-/// A plan without a path because a budget ran out says which one, unless the search that
-/// stopped already did: the caller's time limit, the caller's node budget, or the cap of the
-/// A* that ends the human-like chain (a no-plan answer is a claim, and this is its ground).
+/// A plan without a path says why, unless the search that stopped already did (a no-plan
+/// answer is a claim, and this is its ground): which budget ran out — the caller's time
+/// limit, the caller's node budget, or the cap of the A* that ends the human-like chain — or,
+/// with no budget spent, which searches came up empty.
 fn name_the_budget(plan: &mut Plan, opts: &PlanOptions) {
-    if plan.found || plan.status != PlanStatus::BudgetExhausted || plan.reason.is_some() {
+    if plan.found || plan.reason.is_some() {
         return;
     }
     let (ms, nodes) = (plan.stats.planning_time_ms, plan.stats.nodes);
     let fallback = plan.stats.method == Some(PlanMethod::AStar) && opts.planner == PlannerKind::HumanLike;
-    let what = match (opts.timeout_ms, opts.max_nodes) {
-        (Some(t), _) if ms >= t => format!("the time limit of {t} ms ran out"),
-        (_, m) if fallback && m.is_none_or(|m| nodes < m) => format!(
-            "the chapter's tree and the route-guided walks found no way, and the A* after them ran out of its \
-             {FALLBACK_ASTAR_NODES} states"
-        ),
-        (_, Some(m)) => format!("the node budget of {m} ran out"),
-        (_, None) => "planning was cancelled or a budget ran out".to_string(),
+    let what = match plan.status {
+        PlanStatus::BudgetExhausted => match (opts.timeout_ms, opts.max_nodes) {
+            (Some(t), _) if ms >= t => format!("the time limit of {t} ms ran out"),
+            (_, m) if fallback && m.is_none_or(|m| nodes < m) => format!(
+                "the chapter's tree and the route-guided walks found no way, and the A* after them ran out of its \
+                 {FALLBACK_ASTAR_NODES} states"
+            ),
+            (_, Some(m)) => format!("the node budget of {m} ran out"),
+            (_, None) => "planning was cancelled or a budget ran out".to_string(),
+        },
+        PlanStatus::NoPath => match opts.planner {
+            _ if fallback => "the chapter's tree and the route-guided walks found no way, and the A* after them \
+                              reached every state it could without reaching the goal"
+                .to_string(),
+            PlannerKind::HumanLike if !opts.fallback => {
+                "the chapter's tree found no way (the fallback to the route-guided walks and the A* is off)".to_string()
+            }
+            PlannerKind::HumanLike => "the chapter's tree and the route-guided walks found no way".to_string(),
+            PlannerKind::AStar | PlannerKind::Greedy => {
+                "the search reached every lattice state it could without reaching the goal".to_string()
+            }
+        },
+        _ => return,
     };
     plan.reason = Some(format!("{what} ({nodes} nodes, {ms:.0} ms)"));
 }
