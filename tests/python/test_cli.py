@@ -138,6 +138,17 @@ def test_even_mesh_lines_rejected(scene_file):
     assert_one_line_error(run("plan", scene_file, "--mesh-lines", 4), "odd integer >= 3")
 
 
+def test_plot_names_are_checked_before_planning(scene_file, tmp_path):
+    # Before: '.xyz' failed after the summary was printed, and a folder or a name without a
+    # suffix was written as NAME.png while 'plot: NAME' was printed.
+    before = sorted(tmp_path.iterdir())
+    for name, fragment in (("out.xyz", "image suffix"), ("noext", "image suffix"), ("", "is a folder")):
+        r = run("plan", scene_file, "--mesh-lines", 3, "--plot", tmp_path / name if name else tmp_path)
+        assert_one_line_error(r, fragment)
+        assert r.stdout == "", r.stdout
+    assert sorted(tmp_path.iterdir()) == before
+
+
 def test_plot_into_missing_folder_fails_before_planning(scene_file, tmp_path):
     r = run("plan", scene_file, "--plot", tmp_path / "no" / "such" / "plan.png")
     assert_one_line_error(r, "does not exist")

@@ -159,10 +159,19 @@ def _check_plot(path: Optional[str]) -> None:
     if path is None:
         return
     _check_output(path)
+    if os.path.isdir(path):
+        raise _UsageError(f"cannot write {path}: it is a folder")
     try:
-        import matplotlib  # noqa: F401
+        from matplotlib.backend_bases import FigureCanvasBase
     except ImportError:
         raise ImportError('--plot needs matplotlib; install it with: pip install "footplan[plot]"') from None
+    # Matplotlib would write a name without a known suffix under another name (OUT.png) and
+    # fail on an unknown one only after planning.
+    formats = sorted(FigureCanvasBase.get_supported_filetypes())
+    suffix = os.path.splitext(path)[1].lstrip(".").lower()
+    if suffix not in formats:
+        raise _UsageError(f"cannot write {path}: the name must end in an image suffix "
+                          f"({', '.join('.' + f for f in formats)})")
 
 
 def _robot(path: Optional[str], package_dirs: Optional[List[str]] = None, sidecar: Optional[str] = None,
