@@ -142,6 +142,11 @@ fn rejects_absurd_and_non_finite_numbers() {
         &err(r#"{"start": {"x": 1e7, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
         &["start.x", "absurdly large"],
     );
+    // The value in scientific notation, the limit still in view (1e308 in full is 309 digits).
+    assert_names(
+        &err(r#"{"start": {"x": 1e308, "y": 0}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
+        &["start.x: absurdly large value 1e308 (limit |value| <= 1e6)"],
+    );
     assert_names(
         &err(r#"{"start": {"x": 0, "y": 0, "theta": -1e9}, "goal": {"x": 4, "y": 2}, "obstacles": []}"#),
         &["start.theta", "absurdly large"],

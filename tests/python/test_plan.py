@@ -204,6 +204,10 @@ def test_bad_options(simple_scene, kwargs, exc):
         (dict(goal_tolerance=0.0), "goal_tolerance"),
         (dict(shortcut=1), "shortcut must be True or False"),
         (dict(merge_pivot=True), "unknown plan option 'merge_pivot' (expected one of planner, search"),
+        # An integer past i64 is too large, not "not an integer"; its 51 digits are shortened.
+        (dict(max_nodes=10**50), "max_nodes is too large (at most 9223372036854775807), got 100000000000000000…"
+                                 "000000000000000000 (51 characters)"),
+        (dict(max_nodes=2**64 - 1), "max_nodes is too large"),
     ],
 )
 def test_option_errors_name_the_rule(simple_scene, kwargs, fragment):

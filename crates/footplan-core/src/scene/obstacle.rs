@@ -396,7 +396,8 @@ pub(crate) fn check_coordinate(v: f64) -> Result<f64, String> {
     if !v.is_finite() {
         Err(format!("must be a finite number, got {v}"))
     } else if v.abs() > MAX_COORDINATE {
-        Err(format!("absurdly large value {v} (limit |value| <= {MAX_COORDINATE:e})"))
+        // In scientific notation: 1e308 printed in full is 309 digits.
+        Err(format!("absurdly large value {v:e} (limit |value| <= {MAX_COORDINATE:e})"))
     } else {
         Ok(v)
     }
@@ -408,7 +409,7 @@ pub(crate) fn check_height(h: f64) -> Result<f64, String> {
     } else if h <= 0.0 {
         Err(format!("must be > 0, got {h}"))
     } else if h > MAX_HEIGHT {
-        Err(format!("absurdly large height {h} (limit {MAX_HEIGHT:e} m)"))
+        Err(format!("absurdly large height {h:e} (limit {MAX_HEIGHT:e} m)"))
     } else {
         Ok(h)
     }
