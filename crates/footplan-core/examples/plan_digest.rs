@@ -7,8 +7,9 @@
 //! sample with `tests/data/plan_digest.txt`.
 //!
 //! Usage: `cargo run -p footplan-core --example plan_digest -- [ROOMS] [ASSETS_DIR]` (300 rooms
-//! and `assets/scenes` by default; the guided rooms are always `tests/data/guided`). `FOOTPLAN_TIME=N` instead prints the median of N human-like
-//! runs on room20 (build with `--release` for a figure comparable with the benches).
+//! and `assets/scenes` by default; the guided rooms are always `tests/data/guided`).
+//! `FOOTPLAN_TIME=N` instead prints the median of N human-like runs on room20 (build with
+//! `--release` for a figure comparable with the benches).
 
 use footplan_core::planner::{Plan, PlanOptions, PlannerKind, RobotStepModel, SearchMode, StepModel};
 use footplan_core::robot::{Robot, WalkingParams};

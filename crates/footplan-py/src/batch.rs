@@ -20,8 +20,9 @@ use crate::scene::PyScene;
 const MAX_WORKERS: usize = 256;
 
 /// Plans every scene with the same robot and options on `workers` threads (None: one per
-/// core; at most one per scene and at most 256). Options are those of `plan` and are checked once, before any planning. Returns a
-/// list, in input order, of `(Plan, None)` or `(None, error message)`.
+/// core; at most one per scene and at most `MAX_WORKERS`). Options are those of `plan` and are
+/// checked once, before any planning. Returns a list, in input order, of `(Plan, None)` or
+/// `(None, error message)`.
 #[pyfunction]
 #[pyo3(
     signature = (scenes, robot = None, workers = None, **options),
@@ -49,7 +50,7 @@ pub(crate) fn plan_batch(
         Some(n) => {
             // No more threads than scenes, nor than MAX_WORKERS: starting thousands of threads
             // takes seconds that no budget counts.
-            let n = usize::try_from(n).unwrap_or(MAX_WORKERS).min(MAX_WORKERS).min(refs.len().max(1));
+            let n = usize::try_from(n).map_or(MAX_WORKERS, |n| n.min(MAX_WORKERS)).min(refs.len().max(1));
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()

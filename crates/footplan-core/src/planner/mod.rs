@@ -42,7 +42,7 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
         PlannerKind::AStar => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::AStar))?,
         PlannerKind::Greedy => astar::plan(scene, model, &astar_options(opts, astar::AStarMode::Greedy))?,
     };
-    name_the_budget(&mut plan, opts);
+    name_the_ground(&mut plan, opts);
     Ok(plan)
 }
 
@@ -50,34 +50,36 @@ pub fn plan_with_model(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions)
 /// answer is a claim, and this is its ground): which budget ran out — the caller's time
 /// limit, the caller's node budget, or the cap of the A* that ends the human-like chain — or,
 /// with no budget spent, which searches came up empty.
-fn name_the_budget(plan: &mut Plan, opts: &PlanOptions) {
+fn name_the_ground(plan: &mut Plan, opts: &PlanOptions) {
     if plan.found || plan.reason.is_some() {
         return;
     }
     let (ms, nodes) = (plan.stats.planning_time_ms, plan.stats.nodes);
-    let fallback = plan.stats.method == Some(PlanMethod::AStar) && opts.planner == PlannerKind::HumanLike;
-    let what = match plan.status {
-        PlanStatus::BudgetExhausted => match (opts.timeout_ms, opts.max_nodes) {
+    // The answer is the A* at the end of the human-like chain: the tree and the guided walks
+    // came first and found nothing.
+    let chain_astar = plan.stats.method == Some(PlanMethod::AStar) && opts.planner == PlannerKind::HumanLike;
+    const BEFORE_THE_ASTAR: &str = "the chapter's tree and the route-guided walks found no way, and the A* after them";
+    let what = match (plan.status, opts.planner) {
+        (PlanStatus::BudgetExhausted, _) => match (opts.timeout_ms, opts.max_nodes) {
             (Some(t), _) if ms >= t => format!("the time limit of {t} ms ran out"),
-            (_, m) if fallback && m.is_none_or(|m| nodes < m) => format!(
-                "the chapter's tree and the route-guided walks found no way, and the A* after them ran out of its \
-                 {FALLBACK_ASTAR_NODES} states"
-            ),
+            (_, m) if chain_astar && m.is_none_or(|m| nodes < m) => {
+                format!("{BEFORE_THE_ASTAR} ran out of its {FALLBACK_ASTAR_NODES} states")
+            }
             (_, Some(m)) => format!("the node budget of {m} ran out"),
             (_, None) => "planning was cancelled or a budget ran out".to_string(),
         },
-        PlanStatus::NoPath => match opts.planner {
-            _ if fallback => "the chapter's tree and the route-guided walks found no way, and the A* after them \
-                              reached every state it could without reaching the goal"
-                .to_string(),
-            PlannerKind::HumanLike if !opts.fallback => {
-                "the chapter's tree found no way (the fallback to the route-guided walks and the A* is off)".to_string()
-            }
-            PlannerKind::HumanLike => "the chapter's tree and the route-guided walks found no way".to_string(),
-            PlannerKind::AStar | PlannerKind::Greedy => {
-                "the search reached every lattice state it could without reaching the goal".to_string()
-            }
-        },
+        (PlanStatus::NoPath, _) if chain_astar => {
+            format!("{BEFORE_THE_ASTAR} reached every state it could without reaching the goal")
+        }
+        (PlanStatus::NoPath, PlannerKind::HumanLike) if !opts.fallback => {
+            "the chapter's tree found no way (the fallback to the route-guided walks and the A* is off)".to_string()
+        }
+        (PlanStatus::NoPath, PlannerKind::HumanLike) => {
+            "the chapter's tree and the route-guided walks found no way".to_string()
+        }
+        (PlanStatus::NoPath, PlannerKind::AStar | PlannerKind::Greedy) => {
+            "the search reached every lattice state it could without reaching the goal".to_string()
+        }
         _ => return,
     };
     plan.reason = Some(format!("{what} ({nodes} nodes, {ms:.0} ms)"));

@@ -36,7 +36,7 @@ use crate::robot::WalkingParams;
 pub use feet::StartFeet;
 use obstacle::check_coordinate;
 pub use obstacle::{MAX_COORDINATE, MAX_HEIGHT, MIN_CORNER_DISTANCE, MIN_CORNER_SINE, Obstacle, ObstacleType};
-pub use parse::MAX_DEPTH as MAX_NESTING;
+pub use parse::MAX_NESTING;
 
 /// Number of evenly spaced headings tried for a goal without `theta` (see
 /// [`Scene::validate_for`]).

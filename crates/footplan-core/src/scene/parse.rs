@@ -9,14 +9,14 @@
 
 use serde_json::{Map, Number, Value};
 
-/// Deepest nesting of arrays and objects accepted (serde_json's default is the same).
-/// Deepest nesting of arrays and objects a scene or plan document may have: JSON text deeper
-/// than this is refused, and so is a Python value converted by the bindings.
+/// Deepest nesting of arrays and objects a scene or plan document may have (serde_json's
+/// default is the same): JSON text deeper than this is refused, and so is a Python value
+/// converted by the bindings.
 ///
 /// ```
 /// assert_eq!(footplan_core::scene::MAX_NESTING, 128);
 /// ```
-pub const MAX_DEPTH: usize = 128;
+pub const MAX_NESTING: usize = 128;
 
 pub(super) fn parse_json(text: &str) -> Result<Value, String> {
     let mut r = Reader { s: text.as_bytes(), i: 0 };
@@ -82,7 +82,7 @@ impl Reader<'_> {
     }
 
     fn array(&mut self, depth: usize) -> Result<Value, String> {
-        if depth > MAX_DEPTH {
+        if depth > MAX_NESTING {
             return Err(self.err("nesting too deep"));
         }
         self.i += 1;
@@ -108,7 +108,7 @@ impl Reader<'_> {
     }
 
     fn object(&mut self, depth: usize) -> Result<Value, String> {
-        if depth > MAX_DEPTH {
+        if depth > MAX_NESTING {
             return Err(self.err("nesting too deep"));
         }
         self.i += 1;

@@ -128,8 +128,8 @@ def plan_many(
     result carries the error message instead of a plan.
 
     ``backend="local"`` plans on ``workers`` Rust threads (None: one per core; never more than
-    the scenes of a chunk, nor than 256) with the GIL released. ``backend="ray"`` sends chunks of scenes to Ray tasks (one CPU each), starting a
-    local Ray instance unless ``ray.init`` was already called (``pip install "footplan[ray]"``).
+    the scenes of a chunk, nor than 256) with the GIL released. ``backend="ray"`` sends chunks
+    of scenes to Ray tasks (one CPU each), starting a local Ray instance unless ``ray.init`` was already called (``pip install "footplan[ray]"``).
     ``progress`` shows a progress bar (tqdm if installed) on stderr; None: only on a terminal.
     """
     if backend not in BACKENDS:

@@ -219,8 +219,8 @@ pub(crate) fn plan(
         return plan;
     }
     // The tree's walks are built from placements usable by construction and are not asked of
-    // the stepping area one by one; where a construction misses (the first step of a walk
-    // whose other foot stands off the line can overreach), the plan fails here and the chain
+    // the stepping area one by one. Should a construction miss (as a walk's first step beside
+    // a foot off the line once did, `steps::walk_until`), the plan fails here and the chain
     // goes on to the guided legs, which check theirs, rather than hand out an illegal step.
     match crate::footstep::check_plan_with(&plan, scene, model, opts.goal_tolerance, opts.heading_tolerance) {
         Ok(()) => plan,
