@@ -144,3 +144,62 @@ fn the_whole_chain_keeps_one_node_budget() {
         }
     }
 }
+
+/// A scene from `start` (0, 0) heading +x to `goal` (3, 0.5), with `obstacles` as JSON.
+fn scene_with(obstacles: &str) -> Scene {
+    Scene::from_json(&format!(
+        r#"{{"start":{{"x":0,"y":0,"theta":0}},"goal":{{"x":3,"y":0.5}},"obstacles":[{obstacles}]}}"#
+    ))
+    .expect("valid scene")
+}
+
+#[test]
+fn a_wall_of_touching_boxes_plans_like_one_box() {
+    // Each box of a wall is an obstacle the tree branches on, so a wall of many touching boxes
+    // multiplies its alternatives: 50 boxes once spent the whole 5 M-footstep budget (3.8 s) and
+    // answered no plan. The tree's share of the budget hands such rooms to the route-guided
+    // legs, which walk round the wall as the single box would be walked round.
+    let robot = robot();
+    let one = scene_with(r#"{"corners":[[1,-5],[1.2,-5],[1.2,5],[1,5]],"height":0.5}"#);
+    let single = plan(&one, &robot, &PlanOptions::default()).expect("plans");
+    assert!(single.found);
+    for n in [20, 50, 100] {
+        let h = 10.0 / n as f64;
+        let boxes: Vec<String> = (0..n)
+            .map(|i| {
+                let (y0, y1) = (-5.0 + h * i as f64, -5.0 + h * (i + 1) as f64);
+                format!(r#"{{"corners":[[1,{y0}],[1.2,{y0}],[1.2,{y1}],[1,{y1}]],"height":0.5}}"#)
+            })
+            .collect();
+        let wall = scene_with(&boxes.join(","));
+        let p = plan(&wall, &robot, &PlanOptions::default()).expect("plans");
+        assert!(p.found, "{n} boxes: {:?} {:?}", p.status, p.reason);
+        let model = footplan_core::planner::RobotStepModel::new(&robot).expect("model");
+        footplan_core::planner::check_plan(&p, &wall, &model, 0.02).expect("a legal plan");
+        assert!(p.stats.nodes < 1_000_000, "{n} boxes: {} footsteps", p.stats.nodes);
+        // Walking round the wall's end is the one way: no dearer than twice the single box's.
+        assert!(p.cost <= 2 * single.cost, "{n} boxes: cost {} against {}", p.cost, single.cost);
+    }
+}
+
+#[test]
+fn a_bar_two_thousand_km_long_is_stepped_over() {
+    // Dodging this low bar means a pivot 1,000 km away, a walk no budget holds; that branch is
+    // dropped and the tree steps over the bar as it does a 10 m one (it once ended the whole
+    // tree after 13 nodes as `budget_exhausted`).
+    let robot = robot();
+    let bar = |half: f64| {
+        scene_with(&format!(r#"{{"corners":[[1,-{half}],[1.05,-{half}],[1.05,{half}],[1,{half}]],"height":0.05}}"#))
+    };
+    let short = plan(&bar(5.0), &robot, &PlanOptions::default()).expect("plans");
+    assert!(short.found);
+    assert!(
+        short.footsteps.iter().any(|f| f.kind == footplan_core::planner::StepKind::Enhanced),
+        "the 10 m bar is stepped over"
+    );
+    let long = plan(&bar(1e6), &robot, &PlanOptions::default()).expect("plans");
+    assert!(long.found, "{:?} {:?}", long.status, long.reason);
+    assert_eq!(long.status, PlanStatus::Found);
+    assert_eq!(long.cost, short.cost);
+    assert_eq!(long.stats.method, Some(footplan_core::planner::PlanMethod::Tree));
+}

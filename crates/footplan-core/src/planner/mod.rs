@@ -85,6 +85,10 @@ fn name_the_ground(plan: &mut Plan, opts: &PlanOptions) {
     plan.reason = Some(format!("{what} ({nodes} nodes, {ms:.0} ms)"));
 }
 
+/// The chapter tree's share of the node budget (footsteps generated) when the fallbacks are on.
+/// The trees of the bundled and the batch rooms stay far below it.
+const TREE_SHARE: usize = 250_000;
+
 /// Node budget of the A* at the end of the human-like chain (at most the caller's).
 const FALLBACK_ASTAR_NODES: usize = 300_000;
 
@@ -150,10 +154,16 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
         }
         route = Some(r);
     }
-    let tree_opts = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), ..*opts };
+    // With the fallbacks on, the tree gets a share of the node budget: obstacles that touch
+    // (a wall of boxes) multiply its branches, and the route-guided legs walk round them as one.
+    let left_nodes = opts.max_nodes.map(|m| m.saturating_sub(used));
+    let share = opts.fallback.then_some(TREE_SHARE).filter(|&s| left_nodes.is_none_or(|m| s < m));
+    let tree_opts = PlanOptions { max_nodes: share.or(left_nodes), ..*opts };
     let mut tree = humanlike::plan(scene, &world, model, &tree_opts, started);
-    // A search cut short by its budget proves nothing, and leaves no time for the fallbacks.
-    if tree.found || !opts.fallback || tree.status == PlanStatus::BudgetExhausted {
+    // A search cut short by the caller's budget proves nothing, and leaves nothing for the
+    // fallbacks; one cut short by its share hands over to them.
+    let out_of_share = share.is_some() && !budget.interrupted();
+    if tree.found || !opts.fallback || (tree.status == PlanStatus::BudgetExhausted && !out_of_share) {
         return Ok(tree);
     }
     used += tree.stats.nodes;

@@ -199,6 +199,9 @@ struct Search<'a> {
     early_close: f64,
     /// Footsteps of the trees of earlier, narrower searches (reported in the statistics).
     earlier_steps: usize,
+    /// A segment was dropped as too long for what is left of the node budget (see
+    /// `Search::reserve`): a search that then finds no way ran out of budget, it proves nothing.
+    dropped_for_budget: bool,
 }
 
 /// Runs the human-like planner in `world` (built for `scene` and `model`), its budget counted
@@ -301,6 +304,9 @@ pub(crate) fn plan_leg(
     }
     // The pass is bounded by the path's length; it must not turn a finished search into an
     // exhausted one.
+    if s.best.is_none() && s.dropped_for_budget {
+        s.budget.mark(crate::search::Exhausted::Nodes);
+    }
     let searched_out = s.budget.exhausted();
     let shortcut = if opts.shortcut { s.best.and_then(|b| s.shortcut(b)) } else { None };
     s.budget.restore(searched_out);
@@ -342,6 +348,7 @@ impl<'a> Search<'a> {
             roomy_everywhere: false,
             early_close: EARLY_CLOSE,
             earlier_steps: 0,
+            dropped_for_budget: false,
         }
     }
 }

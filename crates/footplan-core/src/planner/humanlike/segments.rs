@@ -232,10 +232,18 @@ impl Search<'_> {
         }
     }
 
-    /// Ends the search instead of generating a segment of `planned` footsteps that the node budget
-    /// cannot hold (a goal kilometres away), rather than filling memory with them.
+    /// Drops a segment of `planned` footsteps that the node budget cannot hold (a goal kilometres
+    /// away, a pivot round an obstacle kilometres long) instead of filling memory with them. The
+    /// search goes on with its other branches (stepping over that obstacle may still do); if none
+    /// finds a way, the tree reports its budget exhausted.
     pub(super) fn reserve(&mut self, planned: f64) -> Result<(), SegmentFail> {
-        if self.budget.reserve(self.generated, planned) { Ok(()) } else { Err(SegmentFail::NotApplicable) }
+        match self.budget.remaining_nodes(self.generated) {
+            Some(left) if planned > left as f64 => {
+                self.dropped_for_budget = true;
+                Err(SegmentFail::NotApplicable)
+            }
+            _ => Ok(()),
+        }
     }
 
     /// At the goal, turns in place to its heading, if it has one.
