@@ -171,3 +171,40 @@ proptest! {
         }
     }
 }
+
+/// The bundled sidecar with `field` set to the JSON `value`.
+fn saika_sidecar_with(field: &str, value: &str) -> String {
+    let mut doc: serde_json::Value = serde_json::from_str(SAIKA_SIDECAR).expect("sidecar JSON");
+    doc[field] = serde_json::from_str(value).expect("value JSON");
+    doc.to_string()
+}
+
+#[test]
+fn an_arm_link_below_a_hip_is_refused() {
+    // A foot named as an arm once put the arms at the floor (arm height -1.4e-17 m).
+    for link in ["l_foot", "r_shank", "l_thigh"] {
+        let sidecar = saika_sidecar_with("arm_links", &format!(r#"["l_forearm", "{link}"]"#));
+        match err(SAIKA_URDF, Some(&sidecar)) {
+            RobotError::Sidecar { message, .. } => {
+                assert!(message.contains(link) && message.contains("leg"), "{message}")
+            }
+            e => panic!("wrong error {e:?}"),
+        }
+    }
+    let arms = saika_sidecar_with("arm_links", r#"["l_forearm", "r_forearm"]"#);
+    assert!(Robot::from_urdf_str(SAIKA_URDF, Some(&arms)).is_ok());
+}
+
+#[test]
+fn a_short_sole_gets_walking_options_that_validate() {
+    // The default heel-to-toe roll (3 cm) is more than half a 5 cm sole.
+    let saika = Robot::saika3().expect("bundled");
+    let sole = format!(r#"{{"length": 0.05, "width": 0.04, "offset": [0, 0, {}]}}"#, -saika.ankle_height());
+    let r = Robot::from_urdf_str(SAIKA_URDF, Some(&saika_sidecar_with("sole", &sole))).expect("loads");
+    assert!((r.foot_length() - 0.05).abs() < 1e-9);
+    let o = footplan::walking::WalkOptions::for_robot(&r).expect("options");
+    o.validate().expect("valid");
+    assert!(o.heel_to_toe > 0.0 && o.heel_to_toe < 0.5 * r.foot_length());
+    // The bundled robot's sole keeps the default.
+    assert_eq!(footplan::walking::WalkOptions::for_robot(&saika).expect("options").heel_to_toe, 0.03);
+}

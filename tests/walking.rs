@@ -269,3 +269,75 @@ fn a_sole_grazing_a_tall_obstacle_is_not_a_step_over() {
     let r = walk_random(13_188_838_810_970_745_627, 14).expect("the planner finds this room");
     assert!(r.is_ok(), "{r:?}");
 }
+
+#[test]
+fn a_walk_too_long_to_sample_is_refused_before_it_is_sampled() {
+    // A 10 km trip once filled over 2 GB of samples; the limit answers before any is made.
+    use footplan::walking::{MAX_SAMPLES, WalkingError};
+    let (scene, p) = room20();
+    let mut o = options();
+    o.timing.single_support = 60.0;
+    o.timing.double_support = 60.0;
+    o.preview.dt = 0.001;
+    let e = WalkPattern::generate(&p, &scene, &o).unwrap_err();
+    let WalkingError::TooManySamples { samples, limit, .. } = e else { panic!("{e}") };
+    assert_eq!(limit, MAX_SAMPLES);
+    assert!(samples > MAX_SAMPLES as f64);
+    // The same plan at its usual timing is sampled whole.
+    let w = WalkPattern::generate(&p, &scene, &options()).expect("pattern");
+    assert!(w.t.len() <= MAX_SAMPLES);
+}
+
+/// The bundled URDF with every length (origins, box sizes, radii, cylinder lengths; not the
+/// joint axes) times `k`, and its sidecar's swing heights likewise.
+fn saika_scaled(k: f64) -> footplan::robot::Robot {
+    let urdf = include_str!("../assets/saika3.urdf");
+    let mut out = String::with_capacity(urdf.len());
+    let mut rest = urdf;
+    while let Some(at) =
+        ["xyz=\"", "size=\"", "radius=\"", "length=\""].iter().filter_map(|a| rest.find(a).map(|i| (i, a.len()))).min()
+    {
+        let (i, n) = at;
+        let end = rest[i + n..].find('"').expect("closing quote") + i + n;
+        let is_axis = rest[..i].trim_end().ends_with("<axis");
+        out.push_str(&rest[..i + n]);
+        let values = &rest[i + n..end];
+        if is_axis {
+            out.push_str(values);
+        } else {
+            let scaled: Vec<String> =
+                values.split_whitespace().map(|v| (v.parse::<f64>().expect("number") * k).to_string()).collect();
+            out.push_str(&scaled.join(" "));
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    let mut sidecar: serde_json::Value =
+        serde_json::from_str(include_str!("../assets/saika3.footplan.json")).expect("sidecar");
+    for posture in ["normal", "enhanced"] {
+        let h = sidecar["swing_height"][posture].as_f64().expect("swing height");
+        sidecar["swing_height"][posture] = (h * k).into();
+    }
+    footplan::robot::Robot::from_urdf_str(&out, Some(&sidecar.to_string())).expect("scaled robot")
+}
+
+#[test]
+fn a_tall_robot_starts_walking_without_a_jolt() {
+    // Three times Saika-3 (CoM 1.6 m high) once had its ZMP 0.44 m off the reference at
+    // t = 0.01 s, outside the soles: the default durations suit a short pendulum only.
+    let tall = saika_scaled(3.0);
+    let o = WalkOptions::for_robot(&tall).expect("options");
+    assert!(o.preview.com_height > 1.4, "CoM at {} m", o.preview.com_height);
+    let short = options();
+    assert!(o.timing.single_support > 1.5 * short.timing.single_support);
+    let scene =
+        Scene::from_json(r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":6,"y":0.5},"obstacles":[]}"#).expect("scene");
+    let p = plan(&scene, &tall, &PlanOptions::default()).expect("plans");
+    assert!(p.found);
+    let w = WalkPattern::generate(&p, &scene, &o).expect("pattern");
+    let c = w.checks();
+    assert_eq!(c.zmp_excursions, 0, "{c:?}");
+    assert!(c.max_tracking_error < 0.05, "{c:?}");
+    // The scaling leaves the bundled robot's durations as they are.
+    assert_eq!(short.timing, footplan::walking::TimingOptions::default());
+}

@@ -198,10 +198,15 @@ impl Robot {
             Some(list) => list
                 .iter()
                 .map(|n| {
-                    model.link_index(n).ok_or_else(|| RobotError::Sidecar {
-                        source_name: "arm_links".into(),
-                        message: format!("arm link '{n}' is not in the URDF"),
-                    })
+                    let bad = |message: String| RobotError::Sidecar { source_name: "arm_links".into(), message };
+                    let l = model.link_index(n).ok_or_else(|| bad(format!("arm link '{n}' is not in the URDF")))?;
+                    // A link below a hip would put the "arms" at the floor, and every obstacle
+                    // would reach them.
+                    let hips = [left.joint_idx[0], right.joint_idx[0]];
+                    if model.chain_to(l).iter().any(|j| hips.contains(j)) {
+                        return Err(bad(format!("arm link '{n}' is part of a leg (below a hip joint)")));
+                    }
+                    Ok(l)
                 })
                 .collect::<Result<Vec<_>, _>>()?,
             None => discover::upper_body_links(&model, &feet),

@@ -37,7 +37,7 @@ pub mod timing;
 pub mod whole_body;
 pub mod zmp;
 
-pub use pattern::{PatternChecks, WalkOptions, WalkPattern};
+pub use pattern::{MAX_SAMPLES, PatternChecks, WalkOptions, WalkPattern};
 pub use preview::{PreviewController, PreviewOptions};
 pub use swing::{SwingOptions, SwingPlan, SwingProfile, SwingTrajectory};
 pub use timing::{Phase, PhaseKind, TimedPlan, TimedStep, TimingOptions};
@@ -69,6 +69,20 @@ pub enum WalkingError {
         foot: &'static str,
         /// Obstacle id.
         obstacle: u32,
+    },
+    /// The pattern would hold more samples than [`MAX_SAMPLES`] (a trip of hours, or a tiny `dt`).
+    #[error(
+        "the walking pattern would hold {samples:.0} samples ({duration_s:.0} s at dt = {dt} s), more than the {limit} a pattern may hold: walk a shorter plan or sample more coarsely"
+    )]
+    TooManySamples {
+        /// Samples the pattern would hold.
+        samples: f64,
+        /// The walk's duration, seconds.
+        duration_s: f64,
+        /// The sample period, seconds.
+        dt: f64,
+        /// [`MAX_SAMPLES`].
+        limit: usize,
     },
     /// The preview-control gains could not be computed.
     #[error("preview control: {0}")]

@@ -50,7 +50,9 @@ impl Default for WalkOptions {
 
 impl WalkOptions {
     /// Defaults with the robot's dimensions: sole, ankle height, and the CoM heights of its
-    /// balanced normal and enhanced postures (pelvis height plus the CoM in the pelvis frame).
+    /// balanced normal and enhanced postures (pelvis height plus the CoM in the pelvis frame);
+    /// for a robot whose CoM stands higher than 0.55 m, phases lengthened by the square root of
+    /// the ratio, and for a sole shorter than 12 cm a heel-to-toe roll of a quarter of it.
     ///
     /// ```
     /// let o = footplan_core::walking::WalkOptions::for_robot(&footplan_core::robot::Robot::saika3().unwrap()).unwrap();
@@ -67,6 +69,19 @@ impl WalkOptions {
         o.swing.foot_length = robot.foot_length();
         o.swing.foot_width = robot.foot_width();
         o.swing.ankle_height = robot.ankle_height();
+        // A taller robot is a slower pendulum: its phases last longer by the square root of its
+        // CoM height over the one the default durations are made for (dynamic similarity), or
+        // the preview controller must start it with a jolt (5 times Saika-3: the ZMP 1.9 m off
+        // its reference at t = 0.01 s).
+        let slower = (o.preview.com_height / DURATIONS_COM_HEIGHT).sqrt().max(1.0);
+        let t = &mut o.timing;
+        for d in
+            [&mut t.single_support, &mut t.double_support, &mut t.initial_double_support, &mut t.final_double_support]
+        {
+            *d = (*d * slower).min(60.0);
+        }
+        // The roll stays well inside the sole: 3 cm, or a quarter of a shorter sole's length.
+        o.heel_to_toe = o.heel_to_toe.min(0.25 * o.swing.foot_length);
         Ok(o)
     }
 
@@ -123,6 +138,21 @@ pub struct PatternChecks {
     /// Smallest height of a sole above an obstacle it is over (`None`: never over one).
     pub min_sole_clearance: Option<f64>,
 }
+
+/// The CoM height, metres, that the default phase durations suit (Saika-3's is 0.53 m);
+/// [`WalkOptions::for_robot`] lengthens them for taller robots.
+const DURATIONS_COM_HEIGHT: f64 = 0.55;
+
+/// Most samples a [`WalkPattern`] holds: 2.8 hours of walking at the default 10 ms, some
+/// 300 MB of arrays. A longer walk is refused with [`WalkingError::TooManySamples`] before
+/// anything is allocated, rather than exhausting memory.
+///
+/// ```
+/// use footplan_core::walking::{MAX_SAMPLES, PreviewOptions};
+/// let hours = MAX_SAMPLES as f64 * PreviewOptions::default().dt / 3600.0;
+/// assert!(hours > 2.0);
+/// ```
+pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// The sampled walking pattern. Arrays are parallel, one entry per sample `t[k] = k · dt`.
 ///
@@ -182,6 +212,15 @@ impl WalkPattern {
         opts.validate()?;
         let controller = PreviewController::new(&opts.preview)?;
         let timed = TimedPlan::from_plan(plan, &opts.timing)?;
+        let samples = timed.duration / opts.preview.dt + 1.0;
+        if !samples.is_finite() || samples > MAX_SAMPLES as f64 {
+            return Err(WalkingError::TooManySamples {
+                samples,
+                duration_s: timed.duration,
+                dt: opts.preview.dt,
+                limit: MAX_SAMPLES,
+            });
+        }
         let swings = SwingPlan::new(&timed, &scene.obstacles, &opts.swing)?;
         let mut w = Self::sample(opts, &controller, timed, swings);
         w.checks = w.check(&scene.obstacles);
