@@ -208,6 +208,8 @@ def test_bad_options(simple_scene, kwargs, exc):
         (dict(max_nodes=10**50), "max_nodes is too large (at most 9223372036854775807), got 100000000000000000…"
                                  "000000000000000000 (51 characters)"),
         (dict(max_nodes=2**64 - 1), "max_nodes is too large"),
+        # Below i64 it is negative, not too large.
+        (dict(max_nodes=-10**30), "max_nodes must be a positive integer, got -1000000000000000000000000000000"),
     ],
 )
 def test_option_errors_name_the_rule(simple_scene, kwargs, fragment):

@@ -109,6 +109,14 @@ def test_non_finite_joint_vector_raises(robot):
         robot.forward_kinematics(q)
 
 
+@pytest.mark.parametrize("q", ["abc", [["a"]], {"q": 1}, None])
+def test_a_joint_vector_that_is_no_numbers_raises_robot_error(robot, q):
+    # Not numpy's bare ValueError: the library's error, saying what was expected and given.
+    for call in (robot.forward_kinematics, robot.center_of_mass, lambda q: robot.link_pose(robot.link_names[0], q)):
+        with pytest.raises(footplan.RobotError, match="q must be a 1-D sequence of joint positions"):
+            call(q)
+
+
 def test_unknown_link_raises(robot):
     with pytest.raises(footplan.RobotError) as info:
         robot.link_pose("no_such_link", [0.0] * len(robot.joint_names))

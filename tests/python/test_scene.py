@@ -182,6 +182,14 @@ def test_repr_is_readable():
     assert "name=None" in repr(footplan.Scene(start=(0, 0), goal=(1, 0)))
 
 
+@pytest.mark.parametrize("name, fragment", [("\ud800", "name: not valid Unicode text"), (5, "name: expected a string")])
+def test_a_name_that_is_no_text_is_a_scene_error(name, fragment):
+    # A lone surrogate once escaped as UnicodeEncodeError, a number as TypeError.
+    with pytest.raises(footplan.SceneError, match=fragment):
+        footplan.Scene(start=(0, 0), goal=(1, 0), name=name)
+    assert footplan.Scene(start=(0, 0), goal=(1, 0), name="caf\u00e9").name == "caf\u00e9"
+
+
 def test_a_value_that_contains_itself_is_a_scene_error_not_a_crash():
     loop = []
     loop.append(loop)

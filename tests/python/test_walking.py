@@ -117,6 +117,21 @@ def test_bad_options_raise_walking_error(room20):
         fv.timed(plan, scene, dt=0.0)
 
 
+def test_a_walk_too_long_to_sample_is_refused(room20, tmp_path):
+    # Hours of walking at 1 ms would fill gigabytes; the pattern refuses it before sampling,
+    # as a WalkingError from Python and a one-line error with exit status 2 from the CLI.
+    scene, plan = room20
+    with pytest.raises(_core.WalkingError, match="samples"):
+        fv.timed(plan, scene, dt=0.001, single_support=60.0, double_support=60.0)
+    far = footplan.Scene(start=(0.0, 0.0, 0.0), goal=(20000.0, 0.0), obstacles=[])
+    path = tmp_path / "far.json"
+    path.write_text(far.to_json())
+    r = subprocess.run([sys.executable, "-m", "footplan", "view", str(path), "-o", str(tmp_path / "v.html")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.count("\n") == 1 and "samples" in r.stderr, r.stderr
+
+
 def test_plan_json_round_trip(room20):
     _, plan = room20
     back = fv.plan_from_json(plan.to_json())

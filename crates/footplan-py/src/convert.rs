@@ -144,10 +144,29 @@ pub(crate) fn homogeneous<'py>(py: Python<'py>, t: &Isometry3<f64>) -> PyResult<
     PyArray1::from_vec(py, flat).reshape([4, 4])
 }
 
-/// A joint vector from any array-like of numbers (list, tuple, numpy array of any real dtype).
-/// Length and finiteness are checked by the core.
-pub(crate) fn joint_vector(q: PyArrayLike1<'_, f64, AllowTypeChange>) -> Vec<f64> {
-    q.as_array().to_vec()
+/// A joint vector from any array-like of numbers (list, tuple, numpy array of any real dtype);
+/// anything else raises `RobotError` naming what it got. Length and finiteness are checked by
+/// the core.
+pub(crate) fn joint_vector(q: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    match q.extract::<PyArrayLike1<'_, f64, AllowTypeChange>>() {
+        Ok(a) => Ok(a.as_array().to_vec()),
+        Err(_) => Err(crate::errors::RobotError::new_err(format!(
+            "q must be a 1-D sequence of joint positions (numbers), got {}",
+            short_repr(q)
+        ))),
+    }
+}
+
+/// `repr(v)`, its middle cut out past 40 characters (10**400 has 401 digits).
+pub(crate) fn short_repr(v: &Bound<'_, PyAny>) -> String {
+    let r = v.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
+    let chars: Vec<char> = r.chars().collect();
+    if chars.len() <= 40 {
+        return r;
+    }
+    let head: String = chars[..18].iter().collect();
+    let tail: String = chars[chars.len() - 18..].iter().collect();
+    format!("{head}…{tail} ({} characters)", chars.len())
 }
 
 /// A closed set of option strings naming core values (`"astar"` → `PlannerKind::AStar`).

@@ -13,7 +13,7 @@ use footplan_core::geometry::Foot;
 use footplan_core::planner::{PlanOptions, PlannerKind, SearchMode};
 use footplan_core::robot::{Posture, SteppingAreaOptions};
 
-use crate::convert::{Choice, Chosen};
+use crate::convert::{Choice, Chosen, short_repr};
 use crate::errors::{PlanError, RobotError};
 
 impl Choice for PlannerKind {
@@ -69,34 +69,26 @@ pub(crate) const PLAN_OPTION_NAMES: &[&str] = &[
 
 fn count(v: &Bound<'_, PyAny>, name: &str) -> PyResult<usize> {
     if v.cast::<pyo3::types::PyInt>().is_ok() && v.extract::<i64>().is_err() {
-        // An integer all the same, past what a budget or count can be.
-        return Err(PlanError::new_err(format!("{name} is too large (at most {}), got {}", i64::MAX, repr(v))));
+        // An integer all the same, past what a budget or count can be (or below zero).
+        if v.lt(0).unwrap_or(false) {
+            return Err(PlanError::new_err(format!("{name} must be a positive integer, got {}", short_repr(v))));
+        }
+        return Err(PlanError::new_err(format!("{name} is too large (at most {}), got {}", i64::MAX, short_repr(v))));
     }
-    let n: i64 = v.extract().map_err(|_| PlanError::new_err(format!("{name} must be an integer, got {}", repr(v))))?;
+    let n: i64 =
+        v.extract().map_err(|_| PlanError::new_err(format!("{name} must be an integer, got {}", short_repr(v))))?;
     usize::try_from(n).map_err(|_| PlanError::new_err(format!("{name} must be a positive integer, got {n}")))
 }
 
 fn number(v: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
     if v.cast::<PyString>().is_ok() {
-        return Err(PlanError::new_err(format!("{name} must be a number, got {}", repr(v))));
+        return Err(PlanError::new_err(format!("{name} must be a number, got {}", short_repr(v))));
     }
-    v.extract().map_err(|_| PlanError::new_err(format!("{name} must be a number, got {}", repr(v))))
+    v.extract().map_err(|_| PlanError::new_err(format!("{name} must be a number, got {}", short_repr(v))))
 }
 
 fn flag(v: &Bound<'_, PyAny>, name: &str) -> PyResult<bool> {
-    v.extract().map_err(|_| PlanError::new_err(format!("{name} must be True or False, got {}", repr(v))))
-}
-
-/// `repr(v)`, its middle cut out past 40 characters (10**400 has 401 digits).
-fn repr(v: &Bound<'_, PyAny>) -> String {
-    let r = v.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
-    let chars: Vec<char> = r.chars().collect();
-    if chars.len() <= 40 {
-        return r;
-    }
-    let head: String = chars[..18].iter().collect();
-    let tail: String = chars[chars.len() - 18..].iter().collect();
-    format!("{head}…{tail} ({} characters)", chars.len())
+    v.extract().map_err(|_| PlanError::new_err(format!("{name} must be True or False, got {}", short_repr(v))))
 }
 
 /// Sets option `name` from `v` (not None).

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
-use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
@@ -131,19 +131,15 @@ impl PyRobot {
         &self,
         py: Python<'py>,
         link: &str,
-        q: PyArrayLike1<'py, f64, AllowTypeChange>,
+        q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let t = self.inner.link_pose(link, &joint_vector(q)).py()?;
+        let t = self.inner.link_pose(link, &joint_vector(q)?).py()?;
         homogeneous(py, &t)
     }
 
     /// Every link's pose in the root frame: a dict link name -> (4, 4) matrix.
-    fn forward_kinematics<'py>(
-        &self,
-        py: Python<'py>,
-        q: PyArrayLike1<'py, f64, AllowTypeChange>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let poses = self.inner.forward_kinematics(&joint_vector(q)).py()?;
+    fn forward_kinematics<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+        let poses = self.inner.forward_kinematics(&joint_vector(q)?).py()?;
         let d = PyDict::new(py);
         for (name, t) in self.inner.link_names().iter().zip(&poses) {
             d.set_item(name, homogeneous(py, t)?)?;
@@ -152,12 +148,8 @@ impl PyRobot {
     }
 
     /// Whole-body centre of gravity in the root frame at `q`: shape (3,).
-    fn center_of_mass<'py>(
-        &self,
-        py: Python<'py>,
-        q: PyArrayLike1<'py, f64, AllowTypeChange>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let c = self.inner.center_of_mass(&joint_vector(q)).py()?;
+    fn center_of_mass<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let c = self.inner.center_of_mass(&joint_vector(q)?).py()?;
         Ok(PyArray1::from_vec(py, vec![c.x, c.y, c.z]))
     }
 

@@ -94,6 +94,21 @@ fn obstacle_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Va
 ///
 /// Immutable; pickling and `copy.deepcopy` go through `to_json` / `from_json`, which round
 /// trip exactly.
+/// The scene's name: text that UTF-8 can hold (no lone surrogate), else `SceneError` as the
+/// JSON loader would say it.
+fn scene_name(name: &Bound<'_, PyAny>) -> PyResult<String> {
+    let invalid = |message: String| {
+        SceneError::new_err(footplan_core::scene::SceneError::Invalid { path: "name".into(), message }.to_string())
+    };
+    let s = name
+        .cast::<pyo3::types::PyString>()
+        .map_err(|_| invalid(format!("expected a string, got {}", crate::convert::short_repr(name))))?;
+    match s.to_cow() {
+        Ok(text) => Ok(text.into_owned()),
+        Err(_) => Err(invalid("not valid Unicode text (a lone surrogate?)".into())),
+    }
+}
+
 #[pyclass(name = "Scene", module = "footplan", frozen)]
 pub(crate) struct PyScene {
     pub(crate) inner: Scene,
@@ -111,11 +126,11 @@ impl PyScene {
         start: &Bound<'_, PyAny>,
         goal: &Bound<'_, PyAny>,
         obstacles: Option<&Bound<'_, PyAny>>,
-        name: Option<String>,
+        name: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let mut map = serde_json::Map::new();
-        if let Some(name) = name {
-            map.insert("name".into(), serde_json::Value::String(name));
+        if let Some(name) = name.filter(|n| !n.is_none()) {
+            map.insert("name".into(), serde_json::Value::String(scene_name(name)?));
         }
         map.insert("start".into(), start_value(start)?);
         map.insert("goal".into(), pose_value(goal, "goal")?);
