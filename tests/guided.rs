@@ -122,6 +122,19 @@ fn of_the_two_guides_the_cheaper_walk_is_kept() {
     assert!(p.cost < 90, "cost {}", p.cost);
 }
 
+/// A room where the bare route's gap is too tight for legs that keep their first berth but not
+/// for legs that widen it: the roomy route's walk costs 140, the bare route's with widening legs
+/// 106. Narrow legs failing the bare guide must not leave the roomy walk as the answer.
+#[test]
+fn a_bare_guide_the_narrow_legs_fail_is_walked_with_widening_ones() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided/uniform_1500017.json");
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Guided)));
+    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
+    assert!(p.cost < 120, "cost {}", p.cost);
+}
+
 #[test]
 fn the_tree_answers_first_where_it_can() {
     let s = Scene::new(

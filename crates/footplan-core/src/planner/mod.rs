@@ -181,11 +181,17 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     // the next target, quicker than searching it out three times), then, if those walks fail,
     // with legs that do. Where the roomy guide's walk succeeds and the bare route is shorter
     // by more than a step (it threads a gap the roomy one walks round), the bare guide is walked
-    // too and the cheaper walk kept: either may be the dearer one.
+    // too — with widening legs as well if the narrow ones fail it — and the cheaper walk kept:
+    // either may be the dearer one.
     let mut walked: Option<Box<Plan>> = None;
+    let mut bare_failed = false;
     for widen in [false, true].into_iter().filter(|&w| !w || opts.widen) {
         for roomy_guide in [true, false] {
             let guide = if roomy_guide {
+                // Walked already, by narrower legs.
+                if walked.is_some() {
+                    continue;
+                }
                 let Some(r) = &roomy else { continue };
                 r
             } else {
@@ -228,12 +234,19 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                     p.stats = std::mem::take(&mut tree.stats);
                     return Ok(elapsed(p, used + nodes));
                 }
-                humanlike::Guided::Failed { nodes } => used += nodes,
+                humanlike::Guided::Failed { nodes } => {
+                    used += nodes;
+                    bare_failed |= !roomy_guide;
+                }
             }
         }
-        if let Some(first) = walked {
-            return Ok(elapsed(*first, used));
+        // With a walk in hand, the widening pass is only for a bare guide the narrow legs failed.
+        if walked.is_some() && (widen || !opts.widen || !bare_failed) {
+            break;
         }
+    }
+    if let Some(first) = walked {
+        return Ok(elapsed(*first, used));
     }
     // The A* gets what the tree and the legs left of the node budget (at most its own cap).
     let nodes = opts.max_nodes.map_or(FALLBACK_ASTAR_NODES, |n| n.saturating_sub(used).clamp(1, FALLBACK_ASTAR_NODES));
