@@ -107,7 +107,10 @@ pub struct PlanOptions {
     pub max_nodes: Option<usize>,
     /// Stop after this many milliseconds of planning.
     pub timeout_ms: Option<f64>,
-    /// Extra distance kept from obstacles by soles and pivots, metres.
+    /// Extra distance kept from obstacles, metres: by the human-like planner's pivots round the
+    /// corners it dodges and its step-overs' gaps, by the A*'s padded soles. A human-like walk
+    /// along an obstacle's side is checked by the collision mesh across the soles alone, so it
+    /// may pass that side closer than this (as the chapter's robot does).
     pub clearance: f64,
     /// How close the final body centre must be to the goal, metres.
     pub goal_tolerance: f64,

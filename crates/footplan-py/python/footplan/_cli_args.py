@@ -93,7 +93,9 @@ def _plan_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--timeout-ms", type=_positive_float, default=None, metavar="T",
                    help="stop after T milliseconds with the best plan so far (default: no limit)")
     g.add_argument("--clearance", type=_non_negative_float, default=None, metavar="M",
-                   help=f"extra distance kept from obstacles by soles and pivots, metres "
+                   help=f"extra distance kept from obstacles, metres: by the human-like pivots "
+                        f"round corners and step-over gaps, by the A*'s padded soles (a human-like "
+                        f"walk along a side is checked by the soles' mesh alone) "
                         f"(default: {D['clearance']})")
     g.add_argument("--goal-tolerance", type=_positive_float, default=None, metavar="M",
                    help=f"how close the final stance midpoint must come to the goal, metres "
