@@ -109,17 +109,23 @@ fn where_the_tree_finds_nothing_the_guided_legs_do() {
     assert_eq!(p.footsteps.iter().filter(|f| f.kind == footplan::planner::StepKind::Initial).count(), 2);
 }
 
+/// The guided plan of the saved room `name` (in `tests/data/guided/`), checked legal; its cost.
+fn guided_cost(name: &str) -> u32 {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/data/guided/{name}.json"));
+    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
+    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
+    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Guided)), "{name}");
+    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
+    p.cost
+}
+
 /// A room the tree finds no way through: walked along the roomy route (round a cluster, cost
 /// 109) and along the bare one (through the gap beside it, cost 73), the cheaper walk is the
 /// plan — a walk must not be kept only because its guide was tried first.
 #[test]
 fn of_the_two_guides_the_cheaper_walk_is_kept() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided/uniform_1400007.json");
-    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
-    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
-    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Guided)));
-    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
-    assert!(p.cost < 90, "cost {}", p.cost);
+    let cost = guided_cost("uniform_1400007");
+    assert!(cost < 90, "cost {cost}");
 }
 
 /// A room where the bare route's gap is too tight for legs that keep their first berth but not
@@ -127,12 +133,8 @@ fn of_the_two_guides_the_cheaper_walk_is_kept() {
 /// 106. Narrow legs failing the bare guide must not leave the roomy walk as the answer.
 #[test]
 fn a_bare_guide_the_narrow_legs_fail_is_walked_with_widening_ones() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/guided/uniform_1500017.json");
-    let scene = Scene::load(path.to_str().expect("utf-8 path")).expect("scene");
-    let p = plan(&scene, robot(), &PlanOptions::default()).expect("plans");
-    assert_eq!((p.found, p.stats.method), (true, Some(PlanMethod::Guided)));
-    check_plan(&p, &scene, robot_model(), 0.02).expect("legal");
-    assert!(p.cost < 120, "cost {}", p.cost);
+    let cost = guided_cost("uniform_1500017");
+    assert!(cost < 120, "cost {cost}");
 }
 
 #[test]
