@@ -97,9 +97,7 @@ fn obstacle_value(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<serde_json::Va
 /// The scene's name: text that UTF-8 can hold (no lone surrogate), else `SceneError` as the
 /// JSON loader would say it.
 fn scene_name(name: &Bound<'_, PyAny>) -> PyResult<String> {
-    let invalid = |message: String| {
-        SceneError::new_err(footplan_core::scene::SceneError::Invalid { path: "name".into(), message }.to_string())
-    };
+    let invalid = |message: String| scene_error(ValueError { path: "name".into(), message });
     let s = name
         .cast::<pyo3::types::PyString>()
         .map_err(|_| invalid(format!("expected a string, got {}", crate::convert::short_repr(name))))?;

@@ -169,23 +169,18 @@ impl Budget {
         self.exhausted.is_some_and(|e| e != Exhausted::Nodes)
     }
 
-    /// Claims room for `planned` more nodes beyond `nodes`: false (and exhausted) when the
-    /// node budget cannot hold them, so a search ends instead of generating what it would
-    /// discard.
+    /// True when the node budget can hold `planned` more nodes beyond `nodes` (always, without a
+    /// node budget). It marks nothing: a search drops the one piece of work that does not fit
+    /// (a walk kilometres long) and goes on with the rest.
     ///
     /// ```
-    /// let mut b = footplan_core::search::Budget::new(Some(100), None);
-    /// assert!(b.reserve(10, 50.0));
-    /// assert!(!b.reserve(60, 50.0));
+    /// let b = footplan_core::search::Budget::new(Some(100), None);
+    /// assert!(b.fits(10, 50.0));
+    /// assert!(!b.fits(60, 50.0));
+    /// assert!(b.exhausted().is_none());
     /// ```
-    pub fn reserve(&mut self, nodes: usize, planned: f64) -> bool {
-        if let Some(max) = self.max_nodes
-            && nodes as f64 + planned > max as f64
-        {
-            self.exhausted = Some(Exhausted::Nodes);
-            return false;
-        }
-        true
+    pub fn fits(&self, nodes: usize, planned: f64) -> bool {
+        self.max_nodes.is_none_or(|max| nodes as f64 + planned <= max as f64)
     }
 
     /// True when a deadline was set and has passed, or the plan was cancelled (does not mark

@@ -237,13 +237,11 @@ impl Search<'_> {
     /// search goes on with its other branches (stepping over that obstacle may still do); if none
     /// finds a way, the tree reports its budget exhausted.
     pub(super) fn reserve(&mut self, planned: f64) -> Result<(), SegmentFail> {
-        match self.budget.remaining_nodes(self.generated) {
-            Some(left) if planned > left as f64 => {
-                self.dropped_for_budget = true;
-                Err(SegmentFail::NotApplicable)
-            }
-            _ => Ok(()),
+        if self.budget.fits(self.generated, planned) {
+            return Ok(());
         }
+        self.dropped_for_budget = true;
+        Err(SegmentFail::NotApplicable)
     }
 
     /// At the goal, turns in place to its heading, if it has one.
