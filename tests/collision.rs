@@ -92,3 +92,93 @@ proptest! {
         }
     }
 }
+
+/// The type-3 obstacle of lowest index that the hull of the arm footprints at `before` and
+/// `after` meets, by a scan of every obstacle.
+fn arms_sweep_brute_force(world: &CollisionWorld, before: [Pose2; 2], after: [Pose2; 2]) -> Option<usize> {
+    let (a, b) = (world.arm_box(&before[0], &before[1]), world.arm_box(&after[0], &after[1]));
+    let mut pts = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]];
+    let hull = footplan::collision::Hull8::of(&mut pts);
+    (0..world.obstacles().len())
+        .find(|&i| world.obstacle_type(i) == ObstacleType::Tall && world.obstacles()[i].overlaps_polygon(&hull))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// The indexed arms sweep finds exactly what a scan of every obstacle finds, and never
+    /// less than the arms at either stance.
+    #[test]
+    fn arms_sweep_matches_brute_force(
+        seed in 0u64..10_000, count in 5usize..80,
+        x in 0.0f64..1.0, y in 0.0f64..1.0, heading in -3.2f64..3.2,
+        dx in -0.2f64..0.2, dy in -0.1f64..0.1, twist in -0.5f64..0.5, left_moves in any::<bool>(),
+    ) {
+        let p = WalkingParams::example();
+        let scene = random_room(count, seed, 0.5, &p).expect("room");
+        let world = CollisionWorld::new(&scene, &p);
+        let side = footplan::scene::generate::room_side(count, 0.5);
+        let body = Pose2::new(x * side, y * side, heading);
+        let left = body.compose(&Pose2::new(0.0, p.stance_width / 2.0, 0.0));
+        let right = body.compose(&Pose2::new(0.0, -p.stance_width / 2.0, 0.0));
+        let (moved, fixed) = if left_moves { (left, right) } else { (right, left) };
+        let landed = moved.compose(&Pose2::new(dx, dy, twist));
+        let before = [left, right];
+        let after = if left_moves { [landed, fixed] } else { [fixed, landed] };
+        let got = world.arms_sweep_overlap([&before[0], &before[1]], [&after[0], &after[1]]);
+        prop_assert_eq!(got, arms_sweep_brute_force(&world, before, after));
+        for st in [before, after] {
+            if world.arms_overlap(&st[0], &st[1]).is_some() {
+                prop_assert!(got.is_some());
+            }
+        }
+    }
+}
+
+/// A thin tall post that neither stance's arms touch but the arms sweep through on the way
+/// (the body turns past it): the step is illegal, whichever planner asks.
+#[test]
+fn a_step_whose_arms_sweep_through_a_post_is_illegal() {
+    use footplan::footstep::{PassOver, Stance, StepRules, SwingPosture, Violation, check_footstep};
+    use footplan::geometry::Foot;
+    use footplan::scene::{Goal, Obstacle, Scene};
+    let p = WalkingParams::example();
+    let stance = Stance::from_body(&Pose2::new(0.0, 0.0, 0.0), p.stance_width);
+    // The left foot turns on the spot by the largest twist: the body turns by half of it.
+    let to = Pose2::new(stance.left.x, stance.left.y, p.max_twist);
+    let mut after = stance;
+    after.set(Foot::Left, to);
+    let empty = Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(3.0, 0.0, None), vec![]).expect("scene");
+    let bare = CollisionWorld::new(&empty, &p);
+    let (a, b) = (bare.arm_box(&stance.left, &stance.right), bare.arm_box(&after.left, &after.right));
+    let mut pts = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]];
+    let hull = footplan::collision::Hull8::of(&mut pts);
+    // A point of the hull clear of both footprints by a post's half-width: on the chord
+    // between a corner of one footprint and the same corner turned.
+    let post = |c: nalgebra::Point2<f64>| {
+        let h = 0.002;
+        Obstacle::new(9, [[c.x - h, c.y - h], [c.x + h, c.y - h], [c.x + h, c.y + h], [c.x - h, c.y + h]], 1.5)
+            .expect("post")
+    };
+    let spot = (0..4)
+        .flat_map(|i| (0..4).map(move |j| (i, j)))
+        .map(|(i, j)| nalgebra::center(&a[i], &b[j]))
+        .find(|c| {
+            let o = post(*c);
+            o.overlaps_polygon(&hull) && !o.overlaps_polygon(&a) && !o.overlaps_polygon(&b)
+        })
+        .expect("a point the sweep alone covers");
+    let scene =
+        Scene::new(None, Pose2::new(0.0, 0.0, 0.0), Goal::new(3.0, 0.0, None), vec![post(spot)]).expect("scene");
+    let world = CollisionWorld::new(&scene, &p);
+    assert_eq!(world.arms_overlap(&stance.left, &stance.right), None);
+    assert_eq!(world.arms_overlap(&after.left, &after.right), None);
+    let rules = StepRules {
+        sole_margin: Some(0.0),
+        pass_over: PassOver::Nothing,
+        check_area: false,
+        lift: p.enhanced_swing_height,
+    };
+    let got = check_footstep(&world, &p, &stance, Foot::Left, &to, None, SwingPosture::Normal, &rules);
+    assert_eq!(got, Err(Violation::Arms(0)));
+}

@@ -222,9 +222,11 @@ fn alternatives_converging_on_a_pivot_are_counted_as_the_chapter_counts_them() {
     assert!(ours.stats.alternatives.is_some_and(|n| n >= ours.stats.paths));
 }
 
-/// A walk across a hall: the chain walks it leg by leg along the route, a legal plan within a
-/// tenth of the tree's own cost for a small part of its footsteps; the chapter's tree alone
-/// (`--no-fallback`) still walks straight at the goal.
+/// A walk across a hall: the chain walks it leg by leg along the route, a legal plan within an
+/// eighth of the tree's own cost for a small part of its footsteps; the chapter's tree alone
+/// (`--no-fallback`) still walks straight at the goal. (Measured: 639 against 577, 1.107; 587
+/// against 569 while the arms were checked only where the body stops, three of the legs' turns
+/// then swinging them through tall obstacles.)
 #[test]
 fn a_long_trip_is_walked_leg_by_leg_along_the_route() {
     let r = robot();
@@ -238,7 +240,12 @@ fn a_long_trip_is_walked_leg_by_leg_along_the_route() {
     check_plan(&legs, &scene, robot_model(), 0.02).expect("legal");
     let tree = plan(&scene, r, &PlanOptions { fallback: false, ..Default::default() }).expect("tree");
     assert!(tree.found && tree.stats.method == Some(PlanMethod::Tree));
-    assert!(f64::from(legs.cost) <= 1.10 * f64::from(tree.cost), "legs {} against the tree's {}", legs.cost, tree.cost);
+    assert!(
+        f64::from(legs.cost) <= 1.125 * f64::from(tree.cost),
+        "legs {} against the tree's {}",
+        legs.cost,
+        tree.cost
+    );
     assert!(legs.stats.nodes * 10 < tree.stats.nodes, "{} against {}", legs.stats.nodes, tree.stats.nodes);
 }
 

@@ -572,6 +572,43 @@ impl CollisionWorld {
         });
         best
     }
+
+    /// The lowest-index type-3 obstacle the arms sweep into while the body moves from the
+    /// stance `before` to the stance `after` (each `[left, right]`), if any: the hull of the two
+    /// arm footprints, as the swing sweep is the hull of the two soles. Checking the arms only
+    /// where the body stops would let it jump through a gap narrower than the arms.
+    ///
+    /// ```
+    /// # use footplan_core::{collision::CollisionWorld, scene::Scene, robot::WalkingParams, geometry::Pose2};
+    /// // A tall post between two stances 0.3 m apart: clear at both, hit on the way.
+    /// let s = Scene::from_json(r#"{"start":{"x":-1,"y":0},"goal":{"x":3,"y":0},
+    ///   "obstacles":[{"id":1,"corners":[[-0.02,0.2],[0.02,0.2],[0.02,0.22],[-0.02,0.22]],"height":1.0}]}"#).unwrap();
+    /// let w = CollisionWorld::new(&s, &WalkingParams::example());
+    /// let at = |x: f64| [Pose2::new(x, 0.08, 0.0), Pose2::new(x, -0.08, 0.0)];
+    /// let (a, b) = (at(-0.15), at(0.15));
+    /// assert_eq!(w.arms_overlap(&a[0], &a[1]), None);
+    /// assert_eq!(w.arms_overlap(&b[0], &b[1]), None);
+    /// assert_eq!(w.arms_sweep_overlap([&a[0], &a[1]], [&b[0], &b[1]]), Some(0));
+    /// ```
+    pub fn arms_sweep_overlap(&self, before: [&Pose2; 2], after: [&Pose2; 2]) -> Option<usize> {
+        let a = self.arm_box(before[0], before[1]);
+        let b = self.arm_box(after[0], after[1]);
+        let mut pts = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]];
+        let bb = aabb_of(&pts);
+        // The hull only once some tall obstacle's box meets the two footprints' box.
+        let mut hull: Option<Hull8> = None;
+        let mut best: Option<usize> = None;
+        self.tall_index.for_each_meeting(&bb, |k| {
+            let i = self.tall_ids[k] as usize;
+            if best.is_none_or(|b| i < b) {
+                let h = hull.get_or_insert_with(|| Hull8::of(&mut pts));
+                if self.obstacles[i].overlaps_polygon(h) {
+                    best = Some(i);
+                }
+            }
+        });
+        best
+    }
 }
 
 /// How far a bounded mesh scan may go: see [`CollisionWorld::mesh_first_hit_within`].

@@ -91,7 +91,7 @@ pub enum Violation {
     SolesOverlap,
     /// The placement lies outside the usable stepping area.
     Area,
-    /// At the new stance the arms hit this type-3 obstacle.
+    /// On the way to the new stance the arms hit this type-3 obstacle.
     Arms(usize),
 }
 
@@ -124,8 +124,8 @@ fn soles_may_touch(a: &Pose2, b: &Pose2, p: &WalkingParams) -> bool {
 /// (if [`StepRules::sole_margin`]); the swing sweep (the hull of the old and new sole), which
 /// may pass only over admitted low type-1 obstacles and only in the enhanced posture; the
 /// bare sole where the sweep passed over something; the two soles apart; the stepping area
-/// (if asked, or for a step the sweep made enhanced); the arms clear of type-3 obstacles at
-/// the new stance. The first failure is returned, reporting the lowest-index obstacle at
+/// (if asked, or for a step the sweep made enhanced); the arms clear of type-3 obstacles on
+/// the way from the old stance to the new (the hull of the two arm footprints). The first failure is returned, reporting the lowest-index obstacle at
 /// fault; on success, whether the step is enhanced.
 ///
 /// ```
@@ -224,7 +224,8 @@ pub fn check_footstep(
     if world.has_tall() {
         let mut st = *stance;
         st.set(foot, *pose);
-        if let Some(i) = world.arms_overlap(&st.left, &st.right) {
+        // The body moves from the old stance to the new one: the arms sweep what lies between.
+        if let Some(i) = world.arms_sweep_overlap([&stance.left, &stance.right], [&st.left, &st.right]) {
             return Err(Violation::Arms(i));
         }
     }

@@ -700,7 +700,7 @@ impl<'a> Search<'a> {
     /// True when set placement `i` of `swing` from `stance` to `new` lies on clear floor:
     /// no obstacle box meets the box around the padded landing sole and the lifted sole (which
     /// holds the sweep, their hull), nor — with tall obstacles about — a tall one's the box
-    /// around the arms at the new stance; and the two soles are well apart. Then
+    /// around the arms at the old and the new stance (which holds their sweep); and the two soles are well apart. Then
     /// `check_footstep` passes every test (each obstacle test starts by rejecting obstacles
     /// whose box misses the polygon's) and finds nothing crossed: a normal step (`clear`).
     fn clear_step(&self, stance: &Stance, swing: Foot, new: &Pose2, i: usize) -> bool {
@@ -718,9 +718,11 @@ impl<'a> Search<'a> {
         if !self.world.has_tall() {
             return true;
         }
+        // The arms sweep from the old body centre to the new one (`check_footstep`).
         let s = stance.foot(support);
         let (mx, my) = ((new.x + s.x) / 2.0, (new.y + s.y) / 2.0);
-        self.clear.clear((mx - ra, my - ra), (mx + ra, my + ra), true)
+        let (ox, oy) = ((old.x + s.x) / 2.0, (old.y + s.y) / 2.0);
+        self.clear.clear((mx.min(ox) - ra, my.min(oy) - ra), (mx.max(ox) + ra, my.max(oy) + ra), true)
     }
 
     fn f_of(&self, g: u32, h: f64) -> f64 {

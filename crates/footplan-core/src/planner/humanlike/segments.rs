@@ -307,7 +307,8 @@ impl Search<'_> {
         let p = self.p;
         let mut st = *stance;
         let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
-        let turned = self.scratch.len();
+        let mut turned = self.scratch.len();
+        let faced = st;
         let u_start = line.u(&st.left).min(line.u(&st.right)).min(0.0);
         let from = line.body_at(u_start);
         let to = line.body_at(0.0);
@@ -321,6 +322,17 @@ impl Search<'_> {
         if !steps::walk_until(&mut self.scratch, &mut st, &line, 0.0, prefer, &p, ends) {
             self.budget.mark(Exhausted::Time);
             return Err(SegmentFail::NotApplicable);
+        }
+        // The walk's first steps that still rotate a foot (an on-walk turn leaves the other foot
+        // to follow) finish the turn: the arms sweep round with them, so an obstacle they meet
+        // blocks this way of turning, not the segment.
+        let mut feet = faced;
+        for s in &self.scratch[turned..] {
+            if wrap_angle(s.pose.theta - feet.foot(s.foot).theta).abs() <= 1e-9 {
+                break;
+            }
+            feet.set(s.foot, s.pose);
+            turned += 1;
         }
         if hit.is_none() && target.is_goal {
             self.face_goal_heading(&mut st)?;
