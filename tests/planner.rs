@@ -344,3 +344,31 @@ fn a_turn_of_up_to_two_twists_is_made_on_walk() {
     assert_eq!(&kinds[..2], &[StepKind::Extended, StepKind::Extended], "{kinds:?}");
     assert!(kinds[2..].iter().all(|k| *k == StepKind::Straight), "{kinds:?}");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// On open floor a goal heading is faced by a pivot turn on arrival, two footsteps per
+    /// twist, not by a turn in place (four per chunk, which keeps the body put by turning about
+    /// each foot in turn): the walk aims beside the goal so that the pivot lands the body on it.
+    #[test]
+    fn a_goal_heading_is_faced_by_a_pivot_turn(
+        gx in 1.0f64..4.0, gy in -2.0f64..2.0, theta in -3.1f64..3.1, goal_theta in -3.1f64..3.1,
+    ) {
+        let s = Scene::new(None, Pose2::new(0.0, 0.0, theta), Goal::new(gx, gy, Some(goal_theta)), vec![])
+            .expect("scene");
+        let p = plan(&s, robot(), &PlanOptions::default()).expect("plans");
+        prop_assert!(p.found && p.stats.method == Some(PlanMethod::Tree));
+        check_plan(&p, &s, robot_model(), 0.02).map_err(TestCaseError::fail)?;
+        let steps = &p.footsteps;
+        let turning = steps.iter().rev().take_while(|f| f.kind == StepKind::Turning).count();
+        let last = steps.len() - 1;
+        if turning > 0 && turning < steps.len() - 2 {
+            let before = steps[last - turning].pose.theta;
+            let turned = footplan::geometry::wrap_angle(steps[last].pose.theta - before).abs();
+            let twist = robot().walking_params().expect("params").max_twist;
+            let chunks = (turned / twist - 1e-9).ceil();
+            prop_assert!(turning as f64 <= 2.0 * chunks, "{turning} turning steps for {turned:.3} rad");
+        }
+    }
+}

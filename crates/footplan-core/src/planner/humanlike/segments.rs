@@ -244,6 +244,27 @@ impl Search<'_> {
         Err(SegmentFail::NotApplicable)
     }
 
+    /// At the goal, faces its heading, if it has one: in place, or about `pivot`.
+    fn face_goal(&mut self, st: &mut Stance, pivot: Option<Foot>) -> Result<(), SegmentFail> {
+        match pivot {
+            None => self.face_goal_heading(st),
+            Some(pivot) => self.pivot_onto_goal(st, pivot),
+        }
+    }
+
+    /// Beside the goal, turns about `pivot` to its heading (see [`Self::arrive_to_pivot`]); the
+    /// body must end within the goal tolerance.
+    fn pivot_onto_goal(&mut self, st: &mut Stance, pivot: Foot) -> Result<(), SegmentFail> {
+        let Some(goal) = self.goal_theta else { return Ok(()) };
+        let theta = crate::footstep::final_heading(Some(goal), st.body().theta, self.opts.heading_tolerance);
+        self.reserve(4.0 * (wrap_angle(theta - st.foot(pivot).theta).abs() / self.p.max_twist).ceil() + 4.0)?;
+        steps::pivot_turn(&mut self.scratch, st, pivot, theta, &self.p);
+        if (st.body().position() - self.goal).norm() > self.opts.goal_tolerance {
+            return Err(SegmentFail::GoalDrift);
+        }
+        Ok(())
+    }
+
     /// At the goal, turns in place to its heading, if it has one.
     pub(super) fn face_goal_heading(&mut self, st: &mut Stance) -> Result<(), SegmentFail> {
         if let Some(goal) = self.goal_theta {
@@ -259,7 +280,12 @@ impl Search<'_> {
 
     /// The segment as a side-stepping walk, when the target is off the heading by less than a
     /// twist and side-stepping costs no more than turning would.
-    pub(super) fn drift_segment(&mut self, stance: &Stance, target: Target) -> Result<Segment, SegmentFail> {
+    pub(super) fn drift_segment(
+        &mut self,
+        stance: &Stance,
+        target: Target,
+        pivot: Option<Foot>,
+    ) -> Result<Segment, SegmentFail> {
         let p = self.p;
         let (turn, _) = steps::choose_turn(stance, &target.point, &p, self.opts.goal_tolerance)?;
         let body = stance.body();
@@ -287,7 +313,7 @@ impl Search<'_> {
             return Err(SegmentFail::NotApplicable);
         }
         if hit.is_none() && target.is_goal {
-            self.face_goal_heading(&mut st)?;
+            self.face_goal(&mut st, pivot)?;
         }
         Ok(Segment { from, turned: 0, hit })
     }
@@ -301,9 +327,90 @@ impl Search<'_> {
         target: Target,
         turn: Turn,
     ) -> Result<Segment, SegmentFail> {
-        if turn == Turn::Drift {
-            return self.drift_segment(stance, target);
+        if target.is_goal
+            && let Some(goal) = self.goal_theta
+        {
+            let mark = self.scratch.len();
+            if let Some(segment) = self.arrive_to_pivot(stance, target, turn, goal) {
+                return Ok(segment);
+            }
+            self.scratch.truncate(mark);
         }
+        self.segment_with(stance, target, turn, None)
+    }
+
+    /// The segment of `turn` toward `target`; its goal heading, if any, faced by a turn in
+    /// place (`pivot` = `None`) or by a pivot turn about `pivot` that must end with the body on
+    /// the goal (see [`Self::arrive_to_pivot`]).
+    fn segment_with(
+        &mut self,
+        stance: &Stance,
+        target: Target,
+        turn: Turn,
+        pivot: Option<Foot>,
+    ) -> Result<Segment, SegmentFail> {
+        if turn == Turn::Drift {
+            self.drift_segment(stance, target, pivot)
+        } else {
+            self.walk_segment(stance, target, turn, pivot)
+        }
+    }
+
+    /// The segment to a goal with a heading that ends with a pivot turn onto it, about the foot
+    /// on the side of the turn or the other, instead of a turn in place: the walk aims beside
+    /// the goal so that the turn brings the body onto it. A pivot turn takes half the footsteps
+    /// of a turn in place, which keeps the body put by turning about each foot in turn. `None`
+    /// when neither pivot lands the body within the goal tolerance, or the turn itself is
+    /// blocked (the caller then turns in place).
+    fn arrive_to_pivot(&mut self, stance: &Stance, target: Target, turn: Turn, goal: f64) -> Option<Segment> {
+        let p = self.p;
+        let mark = self.scratch.len();
+        let left_of = |h: f64| Vector2::new(-h.sin(), h.cos());
+        // The heading the walk takes toward a point: a side-step keeps the stance's; a turn is
+        // made on a copy to find it.
+        let heading_to = |s: &mut Self, aim: &Point2<f64>| -> Option<f64> {
+            if turn == Turn::Drift {
+                return Some(stance.body().theta);
+            }
+            let mut trial = *stance;
+            let line = s.turn_towards(&mut trial, aim, turn).ok().map(|(line, _)| line.heading);
+            s.scratch.truncate(mark);
+            line
+        };
+        let h0 = heading_to(self, &target.point)?;
+        let side = if wrap_angle(goal - h0) >= 0.0 { Foot::Left } else { Foot::Right };
+        for pivot in [side, side.other()] {
+            // The aim moves with the walk's heading: a few rounds settle it.
+            let mut aim = target.point;
+            let mut h = h0;
+            for _ in 0..3 {
+                let g = crate::footstep::final_heading(Some(goal), h, self.opts.heading_tolerance);
+                aim = target.point - (left_of(h) - left_of(g)) * (pivot.side() * p.stance_width / 2.0);
+                h = heading_to(self, &aim)?;
+            }
+            let aimed = Target { point: aim, ..target };
+            // Taken only when clear all the way, turn included: where the walk beside the goal
+            // is hindered, the walk straight at it is judged instead.
+            if let Ok(segment) = self.segment_with(stance, aimed, turn, Some(pivot))
+                && segment.hit.is_none()
+                && self.verify(stance, mark, self.scratch.len(), None, |_| true).0 == Verdict::Clear
+            {
+                return Some(segment);
+            }
+            self.scratch.truncate(mark);
+        }
+        None
+    }
+
+    /// The segment of a turn toward `target` and a walk along the line (see
+    /// [`Self::segment_with`]).
+    fn walk_segment(
+        &mut self,
+        stance: &Stance,
+        target: Target,
+        turn: Turn,
+        pivot: Option<Foot>,
+    ) -> Result<Segment, SegmentFail> {
         let p = self.p;
         let mut st = *stance;
         let (line, prefer) = self.turn_towards(&mut st, &target.point, turn)?;
@@ -335,7 +442,7 @@ impl Search<'_> {
             turned += 1;
         }
         if hit.is_none() && target.is_goal {
-            self.face_goal_heading(&mut st)?;
+            self.face_goal(&mut st, pivot)?;
         }
         Ok(Segment { from, turned, hit })
     }
