@@ -6,7 +6,8 @@
 //! [--astar-nodes N]` (0 skips the A* column; `FOOTPLAN_ROBOT=URDF` plans for another robot, its rooms
 //! drawn to its own walking parameters; `FOOTPLAN_BATCH_DUMP=DIR` writes the walkable rooms
 //! the human-like planner misses there as scene JSON, and with `FOOTPLAN_BATCH_SLOW_MS=T` also those
-//! it takes longer than T ms over). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
+//! it takes longer than T ms over; rooms whose human-like plan costs more than 1.30× a proven A*
+//! optimum are named on stderr and written there too). The default 300 rooms are 78 % 6 m rooms corner to corner at 20, 30 and 40
 //! obstacles (half from `random_room`, which keeps 0.3 m between obstacles, half placed
 //! uniformly with bounding circles merely disjoint), 17 % 6 m rooms of 30 obstacles with
 //! random start, goal and headings, and 5 % 15 m rooms of 200 obstacles. The human-like planner
@@ -20,6 +21,9 @@ use footplan_core::planner::{PlanMethod, PlanOptions, PlanStatus, PlannerKind, R
 use footplan_core::robot::{Robot, WalkingParams};
 use footplan_core::route::{Route, RouteError, RouteOptions, distance_to_obstacle, walkable};
 use footplan_core::scene::{Goal, Scene, generate::random_room};
+
+/// Cost ratio against a proven optimum above which a room is reported (issue 9's worst case).
+const DEAR_RATIO: f64 = 1.30;
 
 struct Kind {
     name: &'static str,
@@ -329,6 +333,19 @@ fn run(rooms: usize, seed: u64, astar_nodes: usize) -> footplan_core::Result<()>
                     let r = f64::from(p.cost) / f64::from(a.cost.max(1));
                     if optimal {
                         t.ratio.push(r);
+                        // Above the issue's worst-case target: named, and kept for a look.
+                        if r > DEAR_RATIO {
+                            eprintln!(
+                                "{} seed {s}: cost {} against the A* optimum {} ({r:.2})",
+                                kind.name, p.cost, a.cost
+                            );
+                            if let Some(dir) = std::env::var_os("FOOTPLAN_BATCH_DUMP") {
+                                let path = std::path::Path::new(&dir).join(format!("dear_{s}.json"));
+                                if let Err(e) = std::fs::write(&path, scene.to_json()) {
+                                    eprintln!("{}: {e}", path.display());
+                                }
+                            }
+                        }
                     } else {
                         t.ratio_known.push(r.max(1.0));
                     }
