@@ -89,6 +89,12 @@ fn name_the_ground(plan: &mut Plan, opts: &PlanOptions) {
 /// The trees of the bundled and the batch rooms stay far below it.
 const TREE_SHARE: usize = 250_000;
 
+/// How many times the nodes of the walk in hand a guided walk that can only better it may
+/// spend before it is given up. In the batch's rooms (seeds 1, 7, 23) the bare guide's walks
+/// that answered after a roomy one spent up to 12× the roomy walk's nodes; the slowest that
+/// failed, 40× and more.
+const SPECULATIVE_SHARE: usize = 16;
+
 /// Node budget of the A* at the end of the human-like chain (at most the caller's).
 const FALLBACK_ASTAR_NODES: usize = 300_000;
 
@@ -214,7 +220,11 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                 r
             };
             let left = PlanOptions { max_nodes: opts.max_nodes.map(|m| m.saturating_sub(used)), widen, ..*opts };
-            match humanlike::plan_guided(scene, &world, model, &left, guide, started) {
+            // A walk after one in hand only tries to better it: it may spend a few times what
+            // that walk spent (a bare guide through a gap the legs cannot walk fails slowly,
+            // leg after leg).
+            let give_up = walked.as_ref().map(|w| SPECULATIVE_SHARE * w.stats.nodes.max(1));
+            match humanlike::plan_guided(scene, &world, model, &left, guide, started, give_up) {
                 humanlike::Guided::Found(p) => {
                     used += p.stats.nodes;
                     let best = match walked.take() {

@@ -212,6 +212,10 @@ struct Frame {
 /// A depth-first walk over legs: from each stance reached, the farthest target in view, then
 /// nearer ones, then one or two beyond; when none can be reached from a stance (a pivot turn
 /// there sweeps into an obstacle), the leg that led there is replaced by its next option.
+///
+/// With `give_up_after`, the walk fails once its legs have spent that many nodes, checked
+/// between legs: a walk that ends within it answers as it would without it (the legs' own
+/// budgets are not touched, and a tree's search depends on its budget).
 pub(crate) fn plan_guided(
     scene: &Scene,
     world: &CollisionWorld,
@@ -219,6 +223,7 @@ pub(crate) fn plan_guided(
     opts: &PlanOptions,
     route: &Route,
     started: Instant,
+    give_up_after: Option<usize>,
 ) -> Guided {
     let p = *model.params();
     let margins = Margins::berths(&p);
@@ -253,6 +258,9 @@ pub(crate) fn plan_guided(
     // Legs that found no way: the target and the stance they started from.
     let mut failed: Vec<(usize, Stance)> = Vec::new();
     for _ in 0..MAX_LEGS {
+        if give_up_after.is_some_and(|g| nodes >= g) {
+            return Guided::Failed { nodes };
+        }
         let Some(top) = frames.last_mut() else { break };
         if top.k == top.n_tries {
             frames.pop();
@@ -471,6 +479,27 @@ mod tests {
             checked.1 += expect.len();
         }
         assert!(checked.1 > 300, "{checked:?}");
+    }
+
+    /// A walk given up after as many nodes as it spends answers as one never given up (the cap
+    /// is checked between legs and does not reach into them); a cap of none gives up at once.
+    #[test]
+    fn a_walk_given_up_only_past_its_own_nodes_answers_as_without() {
+        let p = WalkingParams::example();
+        let opts = PlanOptions::default();
+        let mut walks = 0;
+        for seed in 0..10u64 {
+            let scene = crate::scene::generate::random_room(40, seed, 40.0 / 36.0, &p).unwrap();
+            let world = CollisionWorld::new(&scene, &p);
+            let Ok(route) = Route::plan(&scene, &p, &crate::route::RouteOptions::for_params(&p)) else { continue };
+            let walk = |cap| plan_guided(&scene, &world, &p, &opts, &route, Instant::now(), cap);
+            let Guided::Found(free) = walk(None) else { continue };
+            let Guided::Found(capped) = walk(Some(free.stats.nodes)) else { panic!("room {seed}: given up") };
+            assert_eq!(capped.footsteps, free.footsteps, "room {seed}");
+            assert!(matches!(walk(Some(0)), Guided::Failed { nodes: 0 }), "room {seed}");
+            walks += 1;
+        }
+        assert!(walks >= 5, "{walks} walks");
     }
 
     #[test]
