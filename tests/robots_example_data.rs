@@ -187,6 +187,19 @@ fn simple_humanoid_plans_once_told_its_limits_are_wrong() {
     check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{e}"));
 }
 
+/// Bolt's feet are binary STL files whose header begins with "solid": they load (the robot
+/// is then refused for its three-joint legs, not for its meshes).
+#[test]
+fn bolt_is_refused_for_its_legs_not_for_its_solid_headed_binary_meshes() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    let e = Robot::from_urdf_file(dir.join("bolt_description/robots/bolt.urdf")).expect_err("3-joint legs");
+    let m = e.to_string();
+    assert!(m.contains("movable joints") && !m.contains("mesh"), "{m}");
+}
+
 #[test]
 fn quadrupeds_and_arms_are_refused_as_not_bipeds() {
     let Some(dir) = data_dir() else {

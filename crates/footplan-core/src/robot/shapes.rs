@@ -195,6 +195,13 @@ pub fn resolve_mesh(filename: &str, src: &MeshSource) -> Result<PathBuf, RobotEr
 fn load_vertices(path: &Path) -> Result<Vec<[f32; 3]>, RobotError> {
     let bytes = read_bytes_limited(path, max_file_bytes())?;
     let fail = |m: String| RobotError::Mesh { file: path.display().to_string(), message: m };
+    let is_stl = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("stl"));
+    if is_stl && let Some(v) = binary_stl_vertices(&bytes) {
+        if v.is_empty() || !v.iter().all(|p| p.iter().all(|c| c.is_finite())) {
+            return Err(fail("no vertices, or vertices that are not finite".into()));
+        }
+        return Ok(v);
+    }
     let loader = mesh_loader::Loader::default();
     // The mesh parsers are third-party: contain a panic on a hostile file.
     let scene = std::panic::catch_unwind(|| {
@@ -216,6 +223,25 @@ fn load_vertices(path: &Path) -> Result<Vec<[f32; 3]>, RobotError> {
     Ok(v)
 }
 
+/// The vertices of a binary STL file: an 80-byte header, a triangle count, then 50 bytes a
+/// triangle (normal, three corners, attribute). `None` unless the size is exactly that. Read
+/// here because exporters often begin a binary header with "solid", which makes the parser
+/// take the file for ASCII STL and fail on it (Bolt's feet in example-robot-data).
+fn binary_stl_vertices(bytes: &[u8]) -> Option<Vec<[f32; 3]>> {
+    let count = u32::from_le_bytes(bytes.get(80..84)?.try_into().ok()?) as usize;
+    if count.checked_mul(50)?.checked_add(84)? != bytes.len() {
+        return None;
+    }
+    let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+    let mut v = Vec::with_capacity(3 * count);
+    for tri in bytes[84..].chunks_exact(50) {
+        for corner in tri[12..48].chunks_exact(12) {
+            v.push([f(&corner[0..4]), f(&corner[4..8]), f(&corner[8..12])]);
+        }
+    }
+    Some(v)
+}
+
 /// True for a COLLADA document whose `<asset>` declares `<up_axis>Y_UP</up_axis>`.
 fn collada_y_up(bytes: &[u8]) -> bool {
     // The asset block comes first; look no further than its end.
@@ -228,6 +254,45 @@ fn collada_y_up(bytes: &[u8]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A binary STL whose header begins with "solid" (as many exporters write it) is read
+    /// as binary, whatever the parser would take it for; ASCII STL and other sizes are not.
+    #[test]
+    fn binary_stl_with_a_solid_header_is_read_as_binary() {
+        let tri = |c: [[f32; 3]; 3]| {
+            let mut b = vec![0u8; 12];
+            for p in c {
+                for x in p {
+                    b.extend_from_slice(&x.to_le_bytes());
+                }
+            }
+            b.extend_from_slice(&[0, 0]);
+            b
+        };
+        let mut bytes = b"solid foot".to_vec();
+        bytes.resize(80, b' ');
+        bytes.extend_from_slice(&2u32.to_le_bytes());
+        bytes.extend(tri([[0.0, 0.0, 0.0], [0.2, 0.0, 0.0], [0.0, 0.1, 0.0]]));
+        bytes.extend(tri([[0.2, 0.1, -0.05], [0.2, 0.0, 0.0], [0.0, 0.1, 0.0]]));
+        let v = binary_stl_vertices(&bytes).unwrap();
+        assert_eq!(v.len(), 6);
+        assert_eq!(v[3], [0.2, 0.1, -0.05]);
+        // Through the loader, from a file.
+        let path = std::env::temp_dir().join(format!("footplan-solid-{}.stl", std::process::id()));
+        std::fs::write(&path, &bytes).unwrap();
+        assert_eq!(load_vertices(&path).unwrap(), v);
+        // One byte more or less is not binary STL; nor is ASCII STL.
+        assert!(binary_stl_vertices(&bytes[..bytes.len() - 1]).is_none());
+        let ascii = b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+        assert!(binary_stl_vertices(ascii).is_none());
+        std::fs::write(&path, ascii).unwrap();
+        assert_eq!(load_vertices(&path).unwrap().len(), 3);
+        // A count that overflows the size arithmetic is refused, not read.
+        let mut huge = bytes.clone();
+        huge[80..84].copy_from_slice(&u32::MAX.to_le_bytes());
+        assert!(binary_stl_vertices(&huge).is_none());
+        let _ = std::fs::remove_file(&path);
+    }
 
     #[test]
     fn package_urls_resolve_by_every_rule() {
