@@ -170,6 +170,56 @@ fn a_turned_root_frame_gives_the_same_robot_walking_forward() {
     assert_same_params(&r, &original, 1e-12, "yaw 0");
 }
 
+/// The bundled URDF drawn with `up` pointing up: hung under a new massless root by the fixed
+/// turn that takes +z onto `up` (the inverse of `UpAxis::rpy`, a turn about one axis).
+fn drawn(up: footplan::robot::UpAxis) -> String {
+    let head = "<robot name=\"saika3\">";
+    let [r, p, y] = up.rpy().map(|a| -a);
+    SAIKA_URDF.replace(
+        head,
+        &format!(
+            r#"{head}<link name="drawing"/><joint name="drawn" type="fixed"><parent link="drawing"/><child link="pelvis"/><origin xyz="0 0 0" rpy="{r} {p} {y}"/></joint>"#
+        ),
+    )
+}
+
+#[test]
+fn a_model_drawn_another_axis_up_loads_upright_when_its_sidecar_says_so() {
+    use footplan::robot::UpAxis;
+    let original = Robot::saika3().expect("bundled");
+    let bare_original = bare();
+    let named: serde_json::Value = serde_json::from_str(SAIKA_SIDECAR).expect("sidecar json");
+    for up in UpAxis::ALL {
+        let urdf = drawn(up);
+        let what = format!("drawn {} up", up.name());
+        // The bundled sidecar with `up` added, and `up` alone (legs found from the tree).
+        let mut with_legs = named.clone();
+        with_legs["up"] = serde_json::Value::from(up.name());
+        let alone = format!(r#"{{"up": "{}"}}"#, up.name());
+        for (sidecar, reference) in [(with_legs.to_string(), &original), (alone, &bare_original)] {
+            let r = Robot::from_urdf_str(&urdf, Some(&sidecar)).unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert_eq!(r.foot_link_name(footplan::geometry::Foot::Left), "l_foot", "{what}");
+            assert_same_params(&r, reference, 1e-6, &what);
+        }
+        // Unasked, a model drawn sideways or upside down is refused (upside down its arms
+        // hang lowest, and no posture balances on them), not loaded lying down.
+        if up != UpAxis::PlusZ {
+            let e = Robot::from_urdf_str(&urdf, None).map(|r| r.name().to_string());
+            assert!(e.is_err(), "{what}: loaded unasked");
+        }
+    }
+    // A hint names an axis that does load: drawn +y up, it is the one.
+    match Robot::from_urdf_str(&drawn(UpAxis::PlusY), None) {
+        Err(e @ RobotError::NotUpright { up, .. }) => {
+            assert!(e.to_string().contains(r#""up": "+y""#), "{e}");
+            assert_eq!(up, "+y");
+        }
+        other => panic!("drawn +y up: expected the up-axis hint, got {:?}", other.map(|r| r.name().to_string())),
+    }
+    let bad = Robot::from_urdf_str(SAIKA_URDF, Some(r#"{"up": "y"}"#)).unwrap_err();
+    assert!(matches!(bad, RobotError::Sidecar { .. }), "{bad}");
+}
+
 #[test]
 fn a_sidecar_left_foot_on_the_robots_right_is_refused() {
     // Turned half a turn, the root's +y is the robot's right; a sidecar naming legs by the root

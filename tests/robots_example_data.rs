@@ -187,6 +187,33 @@ fn simple_humanoid_plans_once_told_its_limits_are_wrong() {
     check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{e}"));
 }
 
+/// The `human` model is drawn y-up (its legs hang along −y): refused with the axis named, it
+/// loads, balances and plans a valid walk once a sidecar says `"up": "+y"`.
+#[test]
+fn the_y_up_human_model_loads_once_its_sidecar_says_so() {
+    let Some(dir) = data_dir() else {
+        eprintln!("skipped: example-robot-data not found");
+        return;
+    };
+    let urdf = dir.join("human_description/robots/human.urdf");
+    match Robot::from_urdf_file(&urdf) {
+        Err(RobotError::NotUpright { up, .. }) => assert_eq!(up, "+y"),
+        other => panic!("expected the up-axis hint, got {:?}", other.map(|r| r.name().to_string())),
+    }
+    let side = std::env::temp_dir().join(format!("footplan-human-up-{}.json", std::process::id()));
+    std::fs::write(&side, r#"{"up": "+y"}"#).expect("sidecar");
+    let opts = footplan::robot::LoadOptions { sidecar: Some(side.clone()), ..Default::default() };
+    let r = Robot::from_urdf_file_with(&urdf, &opts).unwrap_or_else(|e| panic!("{e}"));
+    let _ = std::fs::remove_file(&side);
+    let p = r.walking_params().expect("params");
+    // A person's proportions: a sole about a quarter metre long, feet a hand apart.
+    assert!((0.2..0.35).contains(&p.foot_length) && (0.08..0.3).contains(&p.stance_width), "{p:?}");
+    let scene = around_a_box();
+    let result = plan(&scene, &r, &PlanOptions::default()).expect("plans");
+    assert!(result.found, "no plan ({:?})", result.status);
+    check_plan(&result, &scene, &RobotStepModel::new(&r).expect("model"), 0.02).unwrap_or_else(|e| panic!("{e}"));
+}
+
 /// Bolt's feet are binary STL files whose header begins with "solid": they load (the robot
 /// is then refused for its three-joint legs, not for its meshes).
 #[test]

@@ -77,6 +77,18 @@ pub enum RobotError {
         /// Their end links, comma-separated.
         chains: String,
     },
+    /// Not a biped read z-up, but one read with another axis up: a model drawn that way.
+    #[error(
+        "not a biped read z-up: found {count} leg chains ({chains}); read {up} up it has two legs: if it is drawn so, say \"up\": \"{up}\" in its sidecar"
+    )]
+    NotUpright {
+        /// The axis that shows two legs when taken as up (`"+y"`, …).
+        up: &'static str,
+        /// Number of lowest chains found read z-up.
+        count: usize,
+        /// Their end links, comma-separated.
+        chains: String,
+    },
     /// A mesh file named by the URDF cannot be found or read.
     #[error("mesh {file}: {message}")]
     Mesh {

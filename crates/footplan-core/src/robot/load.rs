@@ -8,8 +8,8 @@ use nalgebra::{Isometry3, Point3, Translation3};
 use super::heading::{self, SoleHint};
 use super::legs::Leg;
 use super::{
-    JointLimits, KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, area, bounds,
-    discover, foot_index, input, max_file_bytes,
+    JointLimits, KinematicModel, MeshSource, Posture, PosturesSpec, Robot, RobotError, Sidecar, Stance, UpAxis, area,
+    bounds, discover, foot_index, input, max_file_bytes,
 };
 use crate::geometry::{Foot, Pose2};
 
@@ -69,7 +69,9 @@ impl Robot {
                 .map(|d| if d.as_os_str().is_empty() { PathBuf::from(".") } else { d.to_path_buf() }),
             package_dirs: opts.package_dirs.clone(),
         };
-        Self::build(KinematicModel::from_urdf_str(&urdf)?, sidecar, src)
+        let up = sidecar.as_ref().map_or(UpAxis::PlusZ, |s| s.up);
+        let built = Self::build(KinematicModel::from_urdf_str_up(&urdf, up)?, sidecar, src);
+        upright_hint(&urdf, up, built)
     }
 
     /// Loads URDF text with optional sidecar JSON.
@@ -91,7 +93,9 @@ impl Robot {
     /// ```
     pub fn from_urdf_str_with(urdf: &str, sidecar_json: Option<&str>, src: MeshSource) -> Result<Robot, RobotError> {
         let sidecar = sidecar_json.map(|s| Sidecar::from_json(s, "(string)")).transpose()?;
-        Self::build(KinematicModel::from_urdf_str(urdf)?, sidecar, src)
+        let up = sidecar.as_ref().map_or(UpAxis::PlusZ, |s| s.up);
+        let built = Self::build(KinematicModel::from_urdf_str_up(urdf, up)?, sidecar, src);
+        upright_hint(urdf, up, built)
     }
 
     /// The bundled Saika-3-like model (`assets/saika3.urdf` + sidecar).
@@ -306,6 +310,27 @@ impl Robot {
 }
 
 /// True when a posture failed on a joint limit (the balance's own wording, `mod.rs`).
+/// A model refused as not a biped when read z-up (URDF's convention), with fewer than two leg
+/// chains, that shows exactly two when read with another axis up is refused with that axis
+/// named, for the sidecar's `up` to say. It is not loaded so unasked: an upper body stood on
+/// its arms would show two "legs" as well.
+fn upright_hint(urdf: &str, up: UpAxis, built: Result<Robot, RobotError>) -> Result<Robot, RobotError> {
+    let Err(RobotError::NotBiped { count, chains }) = built else { return built };
+    // Four legs read z-up are a quadruped (stood on two of them another way up); one or none,
+    // a model that may hang its legs along another axis.
+    if up != UpAxis::PlusZ || count >= 2 {
+        return Err(RobotError::NotBiped { count, chains });
+    }
+    let upright = UpAxis::ALL[1..]
+        .iter()
+        .copied()
+        .find(|&axis| KinematicModel::from_urdf_str_up(urdf, axis).is_ok_and(|m| discover::find_feet(&m).is_ok()));
+    Err(match upright {
+        Some(axis) => RobotError::NotUpright { up: axis.name(), count, chains },
+        None => RobotError::NotBiped { count, chains },
+    })
+}
+
 fn failed_on_a_limit(m: &str) -> bool {
     m.contains("outside [") || m.contains("leaves its limits")
 }

@@ -45,7 +45,7 @@ pub use load::LoadOptions;
 pub use model::{JointInfo, JointKind, KinematicModel, LinkInfo};
 pub use params::WalkingParams;
 pub use shapes::{MeshSource, Shape, resolve_mesh};
-pub use sidecar::{JointLimits, LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights};
+pub use sidecar::{JointLimits, LegSpec, LegsSpec, PostureSpec, PosturesSpec, Sidecar, SoleSpec, SwingHeights, UpAxis};
 pub use stability::{convex_hull, is_statically_stable, support_polygon};
 
 use crate::geometry::{Foot, Pose2, convex_overlap, sole_corners};

@@ -8,7 +8,7 @@ use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, V
 use super::error::{RobotError, one_line};
 use super::input::{MAX_XML_DEPTH, check_xml_structure, patch_for_urdf_rs};
 use super::shapes::Shape;
-use super::sidecar::JointLimits;
+use super::sidecar::{JointLimits, UpAxis};
 
 /// Kind of a URDF joint the model supports.
 ///
@@ -191,6 +191,25 @@ impl KinematicModel {
     /// assert!(matches!(e, footplan_core::robot::RobotError::Xml { .. }));
     /// ```
     pub fn from_urdf_str(urdf: &str) -> Result<Self, RobotError> {
+        Self::from_urdf_str_up(urdf, UpAxis::PlusZ)
+    }
+
+    /// [`Self::from_urdf_str`] for a model whose root frame has `up` pointing up: a new root
+    /// link above the model's own, joined by a fixed turn ([`UpAxis::rpy`]), stands it
+    /// upright, so that every frame of the model is read z-up.
+    ///
+    /// ```
+    /// use footplan_core::robot::{KinematicModel, UpAxis};
+    /// let urdf = r#"<robot name="r">
+    ///   <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    ///   <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    ///   <joint name="j" type="fixed"><origin xyz="0 -1 0"/><parent link="a"/><child link="b"/></joint></robot>"#;
+    /// let m = KinematicModel::from_urdf_str_up(urdf, UpAxis::PlusY).unwrap();
+    /// let b = m.links().iter().position(|l| l.name == "b").unwrap();
+    /// let t = m.forward_kinematics(&[]).unwrap();
+    /// assert!((t[b].translation.vector.z + 1.0).abs() < 1e-12); // b hangs below a
+    /// ```
+    pub fn from_urdf_str_up(urdf: &str, up: UpAxis) -> Result<Self, RobotError> {
         // urdf-rs parses recursively: refuse deep nesting (and a second root) before it runs.
         check_xml_structure(urdf, MAX_XML_DEPTH)?;
         let urdf = patch_for_urdf_rs(urdf);
@@ -205,6 +224,10 @@ impl KinematicModel {
                 return Err(RobotError::Xml { message: "XML parser failed on this input".into() });
             }
         };
+        let mut robot = robot;
+        if up != UpAxis::PlusZ {
+            stand_upright(&mut robot, up);
+        }
         Self::from_urdf_robot(&robot)
     }
 
@@ -695,4 +718,41 @@ fn check_inertia(name: &str, inertia: &Matrix3<f64>) -> Result<(), RobotError> {
         )));
     }
     Ok(())
+}
+
+/// Puts a massless root link above the model's only root, joined by the fixed turn that takes
+/// `up` onto +z. A model with no single root is left as it is, for the model's own checks to
+/// refuse.
+fn stand_upright(robot: &mut urdf_rs::Robot, up: UpAxis) {
+    let children: std::collections::HashSet<&str> = robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+    let roots: Vec<String> =
+        robot.links.iter().filter(|l| !children.contains(l.name.as_str())).map(|l| l.name.clone()).collect();
+    let [root] = roots.as_slice() else { return };
+    let unique = |base: &str, taken: &dyn Fn(&str) -> bool| {
+        (0..)
+            .map(|k| if k == 0 { base.to_string() } else { format!("{base}_{k}") })
+            .find(|n| !taken(n))
+            .unwrap_or_default()
+    };
+    let link = unique("footplan_upright", &|n| robot.links.iter().any(|l| l.name == n));
+    let joint = unique("footplan_upright", &|n| robot.joints.iter().any(|j| j.name == n));
+    robot.links.push(urdf_rs::Link {
+        name: link.clone(),
+        inertial: Default::default(),
+        visual: vec![],
+        collision: vec![],
+    });
+    robot.joints.push(urdf_rs::Joint {
+        name: joint,
+        joint_type: urdf_rs::JointType::Fixed,
+        origin: urdf_rs::Pose { xyz: urdf_rs::Vec3([0.0; 3]), rpy: urdf_rs::Vec3(up.rpy()) },
+        parent: urdf_rs::LinkName { link },
+        child: urdf_rs::LinkName { link: root.clone() },
+        axis: Default::default(),
+        limit: Default::default(),
+        calibration: None,
+        dynamics: None,
+        mimic: None,
+        safety_controller: None,
+    });
 }

@@ -15,7 +15,7 @@
 //! `sole` is optional when the foot links carry a `<collision><box>` (its bottom face is the
 //! sole); `legs` when the tree shows them; `postures` when the robot can take the default
 //! bends (see [`PosturesSpec::default`]); `swing_height` and `arm_links` are optional with the
-//! defaults of [`Sidecar::default`].
+//! defaults of [`Sidecar::default`]; `up` (see [`UpAxis`]) only for a model not drawn z-up.
 
 use serde::{Deserialize, Serialize};
 
@@ -51,6 +51,90 @@ pub struct Sidecar {
     /// or not (`"ignore"`, for a model whose limits are known to be wrong).
     #[serde(default)]
     pub joint_limits: JointLimits,
+    /// Which axis of the root link points up (`"+z"`, URDF's convention and the default;
+    /// `"+y"` for a model drawn y-up, and so on).
+    #[serde(default)]
+    pub up: UpAxis,
+}
+
+/// The axis of a URDF's root frame that points up. URDF is z-up; some models (biomechanics
+/// exports, game-engine rigs) are drawn y-up, their legs hanging along −y, and are loaded
+/// upright only when the sidecar says so.
+///
+/// ```
+/// use footplan_core::robot::UpAxis;
+/// let u: UpAxis = serde_json::from_str("\"+y\"").unwrap();
+/// assert_eq!(u, UpAxis::PlusY);
+/// assert_eq!(UpAxis::default(), UpAxis::PlusZ);
+/// assert_eq!("-x".parse::<UpAxis>().unwrap(), UpAxis::MinusX);
+/// assert!("up".parse::<UpAxis>().is_err());
+/// // The root frame turned so that the axis named points along +z.
+/// let r = UpAxis::PlusY.rpy();
+/// assert!((r[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12 && r[1] == 0.0 && r[2] == 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum UpAxis {
+    /// +z up (URDF's convention).
+    #[default]
+    #[serde(rename = "+z")]
+    PlusZ,
+    /// −z up.
+    #[serde(rename = "-z")]
+    MinusZ,
+    /// +y up.
+    #[serde(rename = "+y")]
+    PlusY,
+    /// −y up.
+    #[serde(rename = "-y")]
+    MinusY,
+    /// +x up.
+    #[serde(rename = "+x")]
+    PlusX,
+    /// −x up.
+    #[serde(rename = "-x")]
+    MinusX,
+}
+
+impl UpAxis {
+    /// Every axis, URDF's first.
+    pub const ALL: [UpAxis; 6] =
+        [UpAxis::PlusZ, UpAxis::MinusZ, UpAxis::PlusY, UpAxis::MinusY, UpAxis::PlusX, UpAxis::MinusX];
+
+    /// Roll, pitch and yaw of the fixed turn that takes this axis onto +z (what a new root
+    /// above the model's root applies).
+    pub fn rpy(self) -> [f64; 3] {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        match self {
+            UpAxis::PlusZ => [0.0, 0.0, 0.0],
+            UpAxis::MinusZ => [PI, 0.0, 0.0],
+            UpAxis::PlusY => [FRAC_PI_2, 0.0, 0.0],
+            UpAxis::MinusY => [-FRAC_PI_2, 0.0, 0.0],
+            UpAxis::PlusX => [0.0, -FRAC_PI_2, 0.0],
+            UpAxis::MinusX => [0.0, FRAC_PI_2, 0.0],
+        }
+    }
+
+    /// The sidecar's spelling: `"+z"`, `"-y"`, ….
+    pub fn name(self) -> &'static str {
+        match self {
+            UpAxis::PlusZ => "+z",
+            UpAxis::MinusZ => "-z",
+            UpAxis::PlusY => "+y",
+            UpAxis::MinusY => "-y",
+            UpAxis::PlusX => "+x",
+            UpAxis::MinusX => "-x",
+        }
+    }
+}
+
+impl std::str::FromStr for UpAxis {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        UpAxis::ALL
+            .into_iter()
+            .find(|u| u.name() == s)
+            .ok_or_else(|| format!("the up axis must be one of +z, -z, +y, -y, +x, -x, not '{s}'"))
+    }
 }
 
 /// Whether the URDF's joint limits bound what the robot may do.
