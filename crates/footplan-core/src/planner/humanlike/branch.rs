@@ -132,8 +132,9 @@ impl Search<'_> {
         };
         let order = if way(&sides[1].1[0]) < way(&sides[0].1[0]) { [1, 0] } else { [0, 1] };
         for (side, variants) in order.map(|i| sides[i]) {
-            // Arrivals of the first variant at each pivot of its chain.
-            let mut shared: Option<(Pivots, [Option<NodeId>; 4])> = None;
+            // What the first variant's search found at each pivot of its chain: an arrival, or
+            // (`Some(None)`) that it found none.
+            let mut shared: Option<(Pivots, [Option<Option<NodeId>>; 4])> = None;
             for (roomy, pivots) in variants.into_iter().enumerate() {
                 let Some(mut chain) = pivots else { continue };
                 let m = chain.len;
@@ -154,18 +155,26 @@ impl Search<'_> {
                             same: &mut bool|
                  -> Option<NodeId> {
                     let pivot = chain.at(s, j);
+                    // The same corner from the same node is the same search, whichever berth
+                    // named it: its answer, arrival or none, is taken over.
                     if *same
                         && let Some((c, arr)) = shared
                         && c.known(j) == Some(pivot)
-                        && let Some(a) = arr[j]
+                        && let Some(found) = arr[j]
                     {
-                        return Some(a);
+                        return found;
                     }
                     *same = false;
                     s.reach_best(from, pivot, &target, hist, depth, key(j))
                 };
-                let Some(mut a) = step(self, &mut chain, from, h, 0, &mut same) else { continue };
-                arrivals[0] = Some(a);
+                let first = step(self, &mut chain, from, h, 0, &mut same);
+                arrivals[0] = Some(first);
+                let Some(mut a) = first else {
+                    if shared.is_none() {
+                        shared = Some((chain, arrivals));
+                    }
+                    continue;
+                };
                 let mut next = 1;
                 loop {
                     let a_hist = self.nodes[a].hist;
@@ -173,9 +182,10 @@ impl Search<'_> {
                     let verdict = self.evaluate(&a_stance, target);
                     if verdict == Verdict::Blocked(o) && next < m {
                         // Still in the way: round its next corner on this side first.
-                        let Some(b) = step(self, &mut chain, a, a_hist, next, &mut same) else { break };
+                        let found = step(self, &mut chain, a, a_hist, next, &mut same);
+                        arrivals[next] = Some(found);
+                        let Some(b) = found else { break };
                         a = b;
-                        arrivals[next] = Some(a);
                         next += 1;
                         continue;
                     }

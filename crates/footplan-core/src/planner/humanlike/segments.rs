@@ -380,13 +380,18 @@ impl Search<'_> {
         let h0 = heading_to(self, &target.point)?;
         let side = if wrap_angle(goal - h0) >= 0.0 { Foot::Left } else { Foot::Right };
         for pivot in [side, side.other()] {
-            // The aim moves with the walk's heading: a few rounds settle it.
+            // The aim moves with the walk's heading: a few rounds settle it. An aim this turn
+            // cannot face gives the other pivot its chance.
             let mut aim = target.point;
-            let mut h = h0;
+            let mut h = Some(h0);
             for _ in 0..3 {
-                let g = crate::footstep::final_heading(Some(goal), h, self.opts.heading_tolerance);
-                aim = target.point - (left_of(h) - left_of(g)) * (pivot.side() * p.stance_width / 2.0);
-                h = heading_to(self, &aim)?;
+                let Some(now) = h else { break };
+                let g = crate::footstep::final_heading(Some(goal), now, self.opts.heading_tolerance);
+                aim = target.point - (left_of(now) - left_of(g)) * (pivot.side() * p.stance_width / 2.0);
+                h = heading_to(self, &aim);
+            }
+            if h.is_none() {
+                continue;
             }
             let aimed = Target { point: aim, ..target };
             // Taken only when clear all the way, turn included: where the walk beside the goal
