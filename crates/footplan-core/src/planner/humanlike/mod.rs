@@ -179,6 +179,8 @@ struct Search<'a> {
     steps: Vec<Footstep>,
     hist: Arena<HistEntry>,
     scratch: Vec<Footstep>,
+    /// A clear side-step's footsteps while other turns are tried (`Search::evaluate_fresh`).
+    drift_steps: Vec<Footstep>,
     arrivals: Vec<NodeId>,
     /// Per open pivot sub-search: the pivot and the cheapest arrival's cost so far.
     groups: Vec<(Point2<f64>, Option<u32>)>,
@@ -334,6 +336,7 @@ impl<'a> Search<'a> {
             steps: Vec::with_capacity(4096),
             hist: Arena::with_capacity(256),
             scratch: Vec::with_capacity(256),
+            drift_steps: Vec::with_capacity(256),
             arrivals: Vec::with_capacity(64),
             groups: Vec::with_capacity(32),
             complete: Vec::with_capacity(64),

@@ -37,6 +37,9 @@ pub(super) struct Segment {
     from: Pose2,
     turned: usize,
     hit: Option<crate::collision::MeshHit>,
+    /// It ends at a goal with a heading turned to in place: no pivot turn landed the body on
+    /// the goal (see `Search::arrive_to_pivot`).
+    in_place_arrival: bool,
 }
 
 impl Search<'_> {
@@ -66,6 +69,10 @@ impl Search<'_> {
 
     pub(super) fn evaluate_fresh(&mut self, stance: &Stance, target: Target) -> Verdict {
         let mut turn_blocked = None;
+        // A clear side-step onto a goal with a heading that it faces by turning in place: its
+        // cost, its footsteps kept in `drift_steps` while the turns after it are tried (a turn
+        // then a walk that pivots onto the heading may cost less).
+        let mut drift_in_place: Option<u32> = None;
         for turn in TURNS {
             self.scratch.clear();
             let Ok(segment) = self.build_segment(stance, target, turn) else { continue };
@@ -76,11 +83,26 @@ impl Search<'_> {
             if turn == Turn::Drift && verdict != Verdict::Clear {
                 continue;
             }
+            if turn == Turn::Drift && segment.in_place_arrival {
+                drift_in_place = Some(self.scratch.iter().map(|s| s.cost).sum());
+                self.drift_steps.clear();
+                self.drift_steps.extend_from_slice(&self.scratch);
+                continue;
+            }
             if verdict != Verdict::Clear && at < segment.turned {
                 turn_blocked.get_or_insert(verdict);
                 continue;
             }
+            let cost: u32 = self.scratch.iter().map(|s| s.cost).sum();
+            if drift_in_place.is_some_and(|d| verdict != Verdict::Clear || d <= cost) {
+                break;
+            }
             return verdict;
+        }
+        if drift_in_place.is_some() {
+            self.scratch.clear();
+            self.scratch.extend_from_slice(&self.drift_steps);
+            return Verdict::Clear;
         }
         self.scratch.clear();
         turn_blocked.unwrap_or(Verdict::Infeasible)
@@ -315,7 +337,7 @@ impl Search<'_> {
         if hit.is_none() && target.is_goal {
             self.face_goal(&mut st, pivot)?;
         }
-        Ok(Segment { from, turned: 0, hit })
+        Ok(Segment { from, turned: 0, hit, in_place_arrival: false })
     }
 
     /// Generates the segment into `scratch` with turning technique `turn`: face `target`, walk
@@ -335,6 +357,7 @@ impl Search<'_> {
                 return Ok(segment);
             }
             self.scratch.truncate(mark);
+            return self.segment_with(stance, target, turn, None).map(|s| Segment { in_place_arrival: true, ..s });
         }
         self.segment_with(stance, target, turn, None)
     }
@@ -449,7 +472,7 @@ impl Search<'_> {
         if hit.is_none() && target.is_goal {
             self.face_goal(&mut st, pivot)?;
         }
-        Ok(Segment { from, turned, hit })
+        Ok(Segment { from, turned, hit, in_place_arrival: false })
     }
 
     /// The nearest obstacle hindering the segment in `scratch`: the mesh's nearest hit, unless a
