@@ -321,10 +321,12 @@ fn upright_hint(urdf: &str, up: UpAxis, built: Result<Robot, RobotError>) -> Res
     if up != UpAxis::PlusZ || count >= 2 {
         return Err(RobotError::NotBiped { count, chains });
     }
+    // Parsed once (it parsed before), stood upright each other way.
+    let Ok(robot) = super::model::parse_urdf(urdf) else { return Err(RobotError::NotBiped { count, chains }) };
     let upright = UpAxis::ALL[1..]
         .iter()
         .copied()
-        .find(|&axis| KinematicModel::from_urdf_str_up(urdf, axis).is_ok_and(|m| discover::find_feet(&m).is_ok()));
+        .find(|&axis| KinematicModel::from_urdf_robot_up(&robot, axis).is_ok_and(|m| discover::find_feet(&m).is_ok()));
     Err(match upright {
         Some(axis) => RobotError::NotUpright { up: axis.name(), count, chains },
         None => RobotError::NotBiped { count, chains },

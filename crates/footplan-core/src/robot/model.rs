@@ -210,24 +210,17 @@ impl KinematicModel {
     /// assert!((t[b].translation.vector.z + 1.0).abs() < 1e-12); // b hangs below a
     /// ```
     pub fn from_urdf_str_up(urdf: &str, up: UpAxis) -> Result<Self, RobotError> {
-        // urdf-rs parses recursively: refuse deep nesting (and a second root) before it runs.
-        check_xml_structure(urdf, MAX_XML_DEPTH)?;
-        let urdf = patch_for_urdf_rs(urdf);
-        // The XML stack below urdf-rs is third-party; contain any panic on hostile input.
-        let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(&urdf));
-        let robot = match parsed {
-            Ok(Ok(r)) => r,
-            Ok(Err(e)) => {
-                return Err(RobotError::Xml { message: one_line(&e.to_string()) });
-            }
-            Err(_) => {
-                return Err(RobotError::Xml { message: "XML parser failed on this input".into() });
-            }
-        };
-        let mut robot = robot;
-        if up != UpAxis::PlusZ {
-            stand_upright(&mut robot, up);
+        Self::from_urdf_robot_up(&parse_urdf(urdf)?, up)
+    }
+
+    /// [`Self::from_urdf_robot`] stood upright with `up` pointing up (see
+    /// [`Self::from_urdf_str_up`]).
+    pub(crate) fn from_urdf_robot_up(robot: &urdf_rs::Robot, up: UpAxis) -> Result<Self, RobotError> {
+        if up == UpAxis::PlusZ {
+            return Self::from_urdf_robot(robot);
         }
+        let mut robot = robot.clone();
+        stand_upright(&mut robot, up);
         Self::from_urdf_robot(&robot)
     }
 
@@ -718,6 +711,19 @@ fn check_inertia(name: &str, inertia: &Matrix3<f64>) -> Result<(), RobotError> {
         )));
     }
     Ok(())
+}
+
+/// URDF text parsed by urdf-rs, after the structure checks it needs and inside a panic guard.
+pub(crate) fn parse_urdf(urdf: &str) -> Result<urdf_rs::Robot, RobotError> {
+    // urdf-rs parses recursively: refuse deep nesting (and a second root) before it runs.
+    check_xml_structure(urdf, MAX_XML_DEPTH)?;
+    let urdf = patch_for_urdf_rs(urdf);
+    // The XML stack below urdf-rs is third-party; contain any panic on hostile input.
+    match std::panic::catch_unwind(|| urdf_rs::read_from_string(&urdf)) {
+        Ok(Ok(r)) => Ok(r),
+        Ok(Err(e)) => Err(RobotError::Xml { message: one_line(&e.to_string()) }),
+        Err(_) => Err(RobotError::Xml { message: "XML parser failed on this input".into() }),
+    }
 }
 
 /// Puts a massless root link above the model's only root, joined by the fixed turn that takes

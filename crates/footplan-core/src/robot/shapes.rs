@@ -196,29 +196,33 @@ fn load_vertices(path: &Path) -> Result<Vec<[f32; 3]>, RobotError> {
     let bytes = read_bytes_limited(path, max_file_bytes())?;
     let fail = |m: String| RobotError::Mesh { file: path.display().to_string(), message: m };
     let is_stl = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("stl"));
-    if is_stl && let Some(v) = binary_stl_vertices(&bytes) {
-        if v.is_empty() || !v.iter().all(|p| p.iter().all(|c| c.is_finite())) {
-            return Err(fail("no vertices, or vertices that are not finite".into()));
-        }
-        return Ok(v);
+    let v = match binary_stl_vertices(&bytes).filter(|_| is_stl) {
+        Some(v) => v,
+        None => parsed_vertices(&bytes, path)?,
+    };
+    if v.is_empty() || !v.iter().all(|p| p.iter().all(|c| c.is_finite())) {
+        return Err(fail("no vertices, or vertices that are not finite".into()));
     }
+    Ok(v)
+}
+
+/// Every vertex of a mesh file through `mesh-loader` (COLLADA turned z-up).
+fn parsed_vertices(bytes: &[u8], path: &Path) -> Result<Vec<[f32; 3]>, RobotError> {
+    let fail = |m: String| RobotError::Mesh { file: path.display().to_string(), message: m };
     let loader = mesh_loader::Loader::default();
     // The mesh parsers are third-party: contain a panic on a hostile file.
     let scene = std::panic::catch_unwind(|| {
-        loader.load_from_slice_with_reader(&bytes, path, |p: &Path| {
+        loader.load_from_slice_with_reader(bytes, path, |p: &Path| {
             read_bytes_limited(p, max_file_bytes()).map_err(|e| std::io::Error::other(e.to_string()))
         })
     })
     .map_err(|_| fail("the mesh parser failed on this file".into()))?
     .map_err(|e| fail(super::error::one_line(&e.to_string())))?;
     let mut v: Vec<[f32; 3]> = scene.meshes.into_iter().flat_map(|m| m.vertices).collect();
-    if collada_y_up(&bytes) {
+    if collada_y_up(bytes) {
         // mesh-loader leaves COLLADA's up axis alone; URDF is z-up. Y_UP to Z_UP is a
         // quarter turn about x: (x, y, z) -> (x, -z, y). (iCub's feet are drawn y-up.)
         v.iter_mut().for_each(|p| *p = [p[0], -p[2], p[1]]);
-    }
-    if v.is_empty() || !v.iter().all(|p| p.iter().all(|c| c.is_finite())) {
-        return Err(fail("no vertices, or vertices that are not finite".into()));
     }
     Ok(v)
 }

@@ -84,7 +84,7 @@ impl Search<'_> {
                 continue;
             }
             if turn == Turn::Drift && segment.in_place_arrival {
-                drift_in_place = Some(self.scratch.iter().map(|s| s.cost).sum());
+                drift_in_place = Some(self.scratch_cost());
                 self.drift_steps.clear();
                 self.drift_steps.extend_from_slice(&self.scratch);
                 continue;
@@ -93,8 +93,7 @@ impl Search<'_> {
                 turn_blocked.get_or_insert(verdict);
                 continue;
             }
-            let cost: u32 = self.scratch.iter().map(|s| s.cost).sum();
-            if drift_in_place.is_some_and(|d| verdict != Verdict::Clear || d <= cost) {
+            if drift_in_place.is_some_and(|d| verdict != Verdict::Clear || d <= self.scratch_cost()) {
                 break;
             }
             return verdict;
@@ -106,6 +105,11 @@ impl Search<'_> {
         }
         self.scratch.clear();
         turn_blocked.unwrap_or(Verdict::Infeasible)
+    }
+
+    /// Table 1 cost of the footsteps in `scratch`.
+    fn scratch_cost(&self) -> u32 {
+        self.scratch.iter().map(|s| s.cost).sum()
     }
 
     /// Turns toward `target` with the given technique, pushing the turning steps into
