@@ -89,10 +89,10 @@ fn name_the_ground(plan: &mut Plan, opts: &PlanOptions) {
 /// The trees of the bundled and the batch rooms stay far below it.
 const TREE_SHARE: usize = 250_000;
 
-/// How many times the nodes of the walk in hand a guided walk that can only better it may
-/// spend before it is given up. In the batch's rooms (seeds 1, 7, 23) the bare guide's walks
-/// that answered after a roomy one spent up to 12× the roomy walk's nodes; the slowest that
-/// failed, 40× and more.
+/// How many times the nodes of the walk in hand the guided walks that can only better it may
+/// spend together (the bare guide's narrow legs, then its widening ones) before they are given
+/// up. In the batch's rooms (seeds 1, 7, 23) the bare walks that bettered a roomy one spent up
+/// to 15× the roomy walk's nodes, both walks counted; the slowest that failed, 40× and more.
 const SPECULATIVE_SHARE: usize = 16;
 
 /// Node budget of the A* at the end of the human-like chain (at most the caller's).
@@ -191,6 +191,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
     // either may be the dearer one.
     let mut walked: Option<Box<Plan>> = None;
     let mut bare_failed = false;
+    // Nodes the walks after the one in hand have spent.
+    let mut speculative = 0;
     for widen in [false, true].into_iter().filter(|&w| !w || opts.widen) {
         for roomy_guide in [true, false] {
             let guide = if roomy_guide {
@@ -223,7 +225,10 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
             // A walk after one in hand only tries to better it: it may spend a few times what
             // that walk spent (a bare guide through a gap the legs cannot walk fails slowly,
             // leg after leg).
-            let give_up = walked.as_ref().map(|w| SPECULATIVE_SHARE * w.stats.nodes.max(1));
+            let give_up = walked.as_ref().map(|w| (SPECULATIVE_SHARE * w.stats.nodes.max(1)).saturating_sub(speculative));
+            if give_up == Some(0) {
+                continue;
+            }
             match humanlike::plan_guided(scene, &world, model, &left, guide, started, give_up) {
                 humanlike::Guided::Found(p) => {
                     used += p.stats.nodes;
@@ -246,6 +251,9 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
                 }
                 humanlike::Guided::Failed { nodes } => {
                     used += nodes;
+                    if walked.is_some() {
+                        speculative += nodes;
+                    }
                     bare_failed |= !roomy_guide;
                 }
             }
