@@ -3,7 +3,7 @@
 //! Conventions (ROS REP-103): metres and radians, x and y on the floor, z up, angles
 //! counter-clockwise from +x.
 
-use nalgebra::{Point2, Rotation2, Vector2};
+use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 /// A planar pose: position on the floor and heading.
@@ -52,7 +52,8 @@ impl Pose2 {
     /// assert_eq!(p.forward().x, 1.0);
     /// ```
     pub fn forward(&self) -> Vector2<f64> {
-        Vector2::new(self.theta.cos(), self.theta.sin())
+        let (s, c) = sin_cos(self.theta);
+        Vector2::new(c, s)
     }
 
     /// Unit vector pointing to the left of the heading.
@@ -62,7 +63,8 @@ impl Pose2 {
     /// assert_eq!(p.left().y, 1.0);
     /// ```
     pub fn left(&self) -> Vector2<f64> {
-        Vector2::new(-self.theta.sin(), self.theta.cos())
+        let (s, c) = sin_cos(self.theta);
+        Vector2::new(-s, c)
     }
 
     /// `self ∘ other`: `other` expressed in this pose's frame, mapped to the world.
@@ -74,8 +76,7 @@ impl Pose2 {
     /// assert!(b.x.abs() < 1e-12 && b.y.abs() < 1e-12 && b.theta.abs() < 1e-12);
     /// ```
     pub fn compose(&self, other: &Pose2) -> Pose2 {
-        let r = Rotation2::new(self.theta);
-        let p = r * Vector2::new(other.x, other.y);
+        let p = rotate(self.theta, other.x, other.y);
         Pose2::new(self.x + p.x, self.y + p.y, wrap_angle(self.theta + other.theta))
     }
 
@@ -87,8 +88,7 @@ impl Pose2 {
     /// assert!((a.inverse().theta + 0.5).abs() < 1e-12);
     /// ```
     pub fn inverse(&self) -> Pose2 {
-        let r = Rotation2::new(-self.theta);
-        let p = r * Vector2::new(-self.x, -self.y);
+        let p = rotate(-self.theta, -self.x, -self.y);
         Pose2::new(p.x, p.y, wrap_angle(-self.theta))
     }
 
@@ -175,12 +175,44 @@ impl Foot {
 /// assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
 /// ```
 pub fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    let mut r = a.rem_euclid(2.0 * PI);
+    use std::f64::consts::{PI, TAU};
+    // `a.rem_euclid(TAU)` without the remainder call where the remainder is `a` itself (it is
+    // exact): the same bits, a fifth of the time.
+    let m = if a.abs() < TAU { a } else { a % TAU };
+    let mut r = if m < 0.0 { m + TAU } else { m };
     if r > PI {
-        r -= 2.0 * PI;
+        r -= TAU;
     }
     r
+}
+
+/// `theta.sin_cos()`, remembered per thread for the last headings seen (the same bits every
+/// time): a plan's poses share few headings — a walk's steps all face one way — and the
+/// legality rule, the sweeps and the frames ask for the same ones again and again.
+pub(crate) fn sin_cos(theta: f64) -> (f64, f64) {
+    use std::cell::Cell;
+    const SLOTS: usize = 256;
+    thread_local! {
+        // Each slot: the heading's bits, its sine and cosine (0.0 holds its own values).
+        static MEMO: [Cell<(u64, f64, f64)>; SLOTS] = const { [const { Cell::new((0, 0.0, 1.0)) }; SLOTS] };
+    }
+    let bits = theta.to_bits();
+    let slot = ((bits ^ (bits >> 31)).wrapping_mul(0x9e37_79b9_7f4a_7c15) >> 56) as usize % SLOTS;
+    MEMO.with(|m| {
+        let (k, s, c) = m[slot].get();
+        if k == bits {
+            return (s, c);
+        }
+        let (s, c) = theta.sin_cos();
+        m[slot].set((bits, s, c));
+        (s, c)
+    })
+}
+
+/// The vector `(x, y)` turned by `theta`, as `Rotation2::new(theta) * v` computes it.
+fn rotate(theta: f64, x: f64, y: f64) -> Vector2<f64> {
+    let (s, c) = sin_cos(theta);
+    Vector2::new(c * x - s * y, s * x + c * y)
 }
 
 /// The four corners of a sole rectangle (length along the heading, width across), counter-clockwise.
@@ -192,7 +224,7 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// ```
 pub fn sole_corners(pose: &Pose2, length: f64, width: f64) -> [Point2<f64>; 4] {
     let c = pose.position();
-    let (sn, cs) = pose.theta.sin_cos();
+    let (sn, cs) = sin_cos(pose.theta);
     let f = Vector2::new(cs, sn) * (length / 2.0);
     let l = Vector2::new(-sn, cs) * (width / 2.0);
     [c + f - l, c + f + l, c - f + l, c - f - l]
@@ -413,4 +445,67 @@ pub fn distance_to_outline(q: &Point2<f64>, c: &[Point2<f64>; 4]) -> f64 {
         }
     }
     if inside { 0.0 } else { best }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The reference the fast path must match bit for bit.
+    fn wrap_by_remainder(a: f64) -> f64 {
+        use std::f64::consts::PI;
+        let mut r = a.rem_euclid(2.0 * PI);
+        if r > PI {
+            r -= 2.0 * PI;
+        }
+        r
+    }
+
+    #[test]
+    fn wrap_angle_matches_the_remainder_at_its_edges() {
+        use std::f64::consts::{PI, TAU};
+        let edges = [0.0, -0.0, PI, -PI, TAU, -TAU, 3.0 * PI, -3.0 * PI, 1e-300, -1e-300, 1e9, -1e9];
+        for a in edges
+            .into_iter()
+            .flat_map(|a| [a, f64::from_bits(a.to_bits() + 1), f64::from_bits(a.to_bits().saturating_sub(1))])
+        {
+            assert_eq!(wrap_angle(a).to_bits(), wrap_by_remainder(a).to_bits(), "{a:e}");
+        }
+        for a in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(wrap_angle(a).is_nan() && wrap_by_remainder(a).is_nan());
+        }
+    }
+
+    #[test]
+    fn remembered_sines_are_the_computed_ones() {
+        // More headings than slots, asked twice in two orders: every answer, hit or miss,
+        // carries the bits `sin_cos` computes.
+        let headings: Vec<f64> = (0..2_000).map(|k| (k as f64 * 0.737).sin() * 7.0).collect();
+        for round in 0..2 {
+            for (i, &t) in headings.iter().enumerate() {
+                let t = if round == 0 { t } else { headings[headings.len() - 1 - i] };
+                let (s, c) = sin_cos(t);
+                let (s0, c0) = t.sin_cos();
+                assert_eq!((s.to_bits(), c.to_bits()), (s0.to_bits(), c0.to_bits()), "{t}");
+            }
+        }
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        assert!(sin_cos(f64::NAN).0.is_nan());
+    }
+
+    proptest! {
+        #[test]
+        fn wrap_angle_is_the_remainder(a in prop::num::f64::ANY) {
+            let (got, want) = (wrap_angle(a), wrap_by_remainder(a));
+            prop_assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()), "{a:e}: {got} vs {want}");
+        }
+
+        #[test]
+        fn poses_compose_as_the_rotation_does(x in -50.0..50.0f64, y in -50.0..50.0f64, t in -7.0..7.0f64, u in -3.0..3.0f64, v in -3.0..3.0f64) {
+            let r = nalgebra::Rotation2::new(t) * Vector2::new(u, v);
+            let p = Pose2::new(x, y, t).compose(&Pose2::new(u, v, 0.0));
+            prop_assert_eq!((p.x.to_bits(), p.y.to_bits()), ((x + r.x).to_bits(), (y + r.y).to_bits()));
+        }
+    }
 }

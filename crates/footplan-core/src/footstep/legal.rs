@@ -113,7 +113,7 @@ impl Violation {
 /// exceeds the other's rotated half-extent cannot overlap.
 fn soles_may_touch(a: &Pose2, b: &Pose2, p: &WalkingParams) -> bool {
     let rel = a.relative(b);
-    let (s, c) = rel.theta.sin_cos();
+    let (s, c) = crate::geometry::sin_cos(rel.theta);
     let reach = p.foot_width / 2.0 + (p.foot_length / 2.0) * s.abs() + (p.foot_width / 2.0) * c.abs();
     rel.y.abs() < reach
 }

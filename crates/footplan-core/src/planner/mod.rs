@@ -225,7 +225,8 @@ fn human_like(scene: &Scene, model: &dyn StepModel, opts: &PlanOptions) -> crate
             // A walk after one in hand only tries to better it: it may spend a few times what
             // that walk spent (a bare guide through a gap the legs cannot walk fails slowly,
             // leg after leg).
-            let give_up = walked.as_ref().map(|w| (SPECULATIVE_SHARE * w.stats.nodes.max(1)).saturating_sub(speculative));
+            let give_up =
+                walked.as_ref().map(|w| (SPECULATIVE_SHARE * w.stats.nodes.max(1)).saturating_sub(speculative));
             if give_up == Some(0) {
                 continue;
             }
