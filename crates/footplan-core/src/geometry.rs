@@ -270,6 +270,80 @@ pub fn convex_overlap(a: &[Point2<f64>], b: &[Point2<f64>], margin: f64) -> bool
     true
 }
 
+/// A convex quadrilateral prepared for many overlap tests: its edge normals (not normalised:
+/// the test compares extents along each, which scaling leaves in order) and its own extent
+/// along each, its half of every separating-axis test done once.
+///
+/// ```
+/// use footplan_core::geometry::{ConvexQuad, sole_corners, Pose2};
+/// let q = ConvexQuad::new(&sole_corners(&Pose2::new(0.0, 0.0, 0.3), 0.4, 0.2));
+/// assert!(q.overlaps(&sole_corners(&Pose2::new(0.3, 0.0, 0.0), 0.4, 0.2)));
+/// assert!(!q.overlaps(&sole_corners(&Pose2::new(0.0, 0.5, 0.0), 0.4, 0.2)));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvexQuad {
+    corners: [Point2<f64>; 4],
+    normals: [Vector2<f64>; 4],
+    lo: [f64; 4],
+    hi: [f64; 4],
+}
+
+impl ConvexQuad {
+    /// Prepares `corners`, a convex outline in boundary order (either sense).
+    ///
+    /// ```
+    /// use footplan_core::geometry::ConvexQuad;
+    /// use nalgebra::Point2;
+    /// let sq = [Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0)];
+    /// assert!(ConvexQuad::new(&sq).overlaps(&[Point2::new(0.5, 0.5), Point2::new(2.0, 0.5), Point2::new(2.0, 2.0)]));
+    /// ```
+    pub fn new(corners: &[Point2<f64>; 4]) -> ConvexQuad {
+        let mut q = ConvexQuad { corners: *corners, normals: [Vector2::zeros(); 4], lo: [0.0; 4], hi: [0.0; 4] };
+        for k in 0..4 {
+            let e = corners[(k + 1) % 4] - corners[k];
+            q.normals[k] = Vector2::new(-e.y, e.x);
+            (q.lo[k], q.hi[k]) = project(corners, &q.normals[k]);
+        }
+        q
+    }
+
+    /// True when the quadrilateral and the convex polygon `poly` (corners in boundary order)
+    /// overlap with positive area: [`convex_overlap`] with no margin, the quadrilateral's axes
+    /// taken as prepared. Touching does not count; fewer than three corners never overlap.
+    ///
+    /// ```
+    /// use footplan_core::geometry::ConvexQuad;
+    /// use nalgebra::Point2;
+    /// let sq = |x: f64| [Point2::new(x, 0.0), Point2::new(x + 1.0, 0.0), Point2::new(x + 1.0, 1.0), Point2::new(x, 1.0)];
+    /// assert!(!ConvexQuad::new(&sq(0.0)).overlaps(&sq(1.0))); // sharing an edge
+    /// assert!(ConvexQuad::new(&sq(0.0)).overlaps(&sq(0.999)));
+    /// ```
+    pub fn overlaps(&self, poly: &[Point2<f64>]) -> bool {
+        if poly.len() < 3 {
+            return false;
+        }
+        for k in 0..4 {
+            let (lo, hi) = project(poly, &self.normals[k]);
+            if hi <= self.lo[k] || self.hi[k] <= lo {
+                return false;
+            }
+        }
+        for (p, q) in edges(poly) {
+            let e = q - p;
+            if e.x == 0.0 && e.y == 0.0 {
+                continue;
+            }
+            let axis = Vector2::new(-e.y, e.x);
+            let (alo, ahi) = project(&self.corners, &axis);
+            let (blo, bhi) = project(poly, &axis);
+            if ahi <= blo || bhi <= alo {
+                return false;
+            }
+        }
+        true
+    }
+}
+
 fn project(poly: &[Point2<f64>], axis: &Vector2<f64>) -> (f64, f64) {
     poly.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
         let d = p.coords.dot(axis);
@@ -499,6 +573,29 @@ mod tests {
         fn wrap_angle_is_the_remainder(a in prop::num::f64::ANY) {
             let (got, want) = (wrap_angle(a), wrap_by_remainder(a));
             prop_assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()), "{a:e}: {got} vs {want}");
+        }
+
+        /// The prepared quadrilateral answers as the separating-axis test does wherever the
+        /// two are not within rounding of touching (random rectangles and sweeps of soles).
+        #[test]
+        fn a_prepared_quad_overlaps_as_the_axis_test_does(
+            q in (-1.0..1.0f64, -1.0..1.0f64, -4.0..4.0f64, 0.02..1.0f64, 0.02..1.0f64),
+            a in (-1.5..1.5f64, -1.5..1.5f64, -4.0..4.0f64),
+            b in (-1.5..1.5f64, -1.5..1.5f64, -4.0..4.0f64),
+        ) {
+            let quad = sole_corners(&Pose2::new(q.0, q.1, q.2), q.3, q.4);
+            let mut pts = [Point2::origin(); 8];
+            pts[..4].copy_from_slice(&sole_corners(&Pose2::new(a.0, a.1, a.2), 0.25, 0.12));
+            pts[4..].copy_from_slice(&sole_corners(&Pose2::new(b.0, b.1, b.2), 0.25, 0.12));
+            let mut hull = [Point2::origin(); 17];
+            let n = convex_hull_into(&mut pts, &mut hull, 1e-15);
+            let got = ConvexQuad::new(&quad).overlaps(&hull[..n]);
+            if convex_overlap(&quad, &hull[..n], 1e-9) {
+                prop_assert!(got, "clearly overlapping, called apart");
+            }
+            if !convex_overlap(&quad, &hull[..n], -1e-9) {
+                prop_assert!(!got, "clearly apart, called overlapping");
+            }
         }
 
         #[test]

@@ -15,7 +15,7 @@ use parry2d_f64::math::Vector as PVec;
 use parry2d_f64::query::{Ray, RayCast};
 use parry2d_f64::shape::Segment;
 
-use crate::geometry::{Pose2, sole_corners};
+use crate::geometry::{ConvexQuad, Pose2, sole_corners};
 use crate::robot::WalkingParams;
 use crate::scene::{Obstacle, ObstacleType, Scene};
 use index::ObstacleIndex;
@@ -99,6 +99,8 @@ pub struct CollisionWorld {
     tall_index: ObstacleIndex,
     tall_ids: Vec<u32>,
     has_tall: bool,
+    /// Each convex outline prepared for the overlap tests (`None`: not convex).
+    quads: Vec<Option<ConvexQuad>>,
 }
 
 thread_local! {
@@ -206,7 +208,19 @@ impl CollisionWorld {
         let tall_boxes: Vec<Aabb> = tall_ids.iter().map(|&i| outline_boxes[i as usize]).collect();
         let tall_index = ObstacleIndex::build(&tall_boxes, &mut stop)?;
         let has_tall = !tall_ids.is_empty();
-        Some(Self { params: *params, obstacles, types, edges, edge_boxes, index, tall_index, tall_ids, has_tall })
+        let quads = obstacles.iter().map(|o| o.is_convex().then(|| ConvexQuad::new(&o.corners))).collect();
+        Some(Self {
+            params: *params,
+            obstacles,
+            types,
+            edges,
+            edge_boxes,
+            index,
+            tall_index,
+            tall_ids,
+            has_tall,
+            quads,
+        })
     }
 
     /// True when the scene has a type-3 obstacle, i.e. when arm checks can fail at all.
@@ -407,11 +421,20 @@ impl CollisionWorld {
         let bb = aabb_of(poly);
         let mut best: Option<usize> = None;
         self.index.for_each_meeting(&bb, |i| {
-            if best.is_none_or(|b| i < b) && filter(i) && self.obstacles[i].overlaps_polygon(poly) {
+            if best.is_none_or(|b| i < b) && filter(i) && self.overlaps(i, poly) {
                 best = Some(i);
             }
         });
         best
+    }
+
+    /// [`Obstacle::overlaps_polygon`] of obstacle `i`, its outline prepared once if convex.
+    fn overlaps(&self, i: usize, poly: &[Point2<f64>]) -> bool {
+        let Some(q) = &self.quads[i] else { return self.obstacles[i].overlaps_polygon(poly) };
+        // The outline's own box test first, as `overlaps_polygon` does.
+        let (lo, hi) = self.obstacles[i].aabb();
+        let b = aabb_of(poly);
+        !(b.maxs.x <= lo.x || b.mins.x >= hi.x || b.maxs.y <= lo.y || b.mins.y >= hi.y) && q.overlaps(poly)
     }
 
     /// Calls `f` with every obstacle whose bounding box meets the box `lo`–`hi` (a BVH query,
@@ -447,7 +470,7 @@ impl CollisionWorld {
     pub fn for_each_overlap(&self, poly: &[Point2<f64>], mut f: impl FnMut(usize)) {
         let bb = aabb_of(poly);
         self.index.for_each_meeting(&bb, |i| {
-            if self.obstacles[i].overlaps_polygon(poly) {
+            if self.overlaps(i, poly) {
                 f(i);
             }
         });
@@ -531,7 +554,7 @@ impl CollisionWorld {
             return;
         }
         for &i in &near[..n] {
-            if self.obstacles[i as usize].overlaps_polygon(&hull) {
+            if self.overlaps(i as usize, &hull) {
                 f(i as usize);
             }
         }
@@ -566,7 +589,7 @@ impl CollisionWorld {
         let mut best: Option<usize> = None;
         self.tall_index.for_each_meeting(&aabb_of(&arms), |k| {
             let i = self.tall_ids[k] as usize;
-            if best.is_none_or(|b| i < b) && self.obstacles[i].overlaps_polygon(&arms) {
+            if best.is_none_or(|b| i < b) && self.overlaps(i, &arms) {
                 best = Some(i);
             }
         });
@@ -602,7 +625,7 @@ impl CollisionWorld {
             let i = self.tall_ids[k] as usize;
             if best.is_none_or(|b| i < b) {
                 let h = hull.get_or_insert_with(|| Hull8::of(&mut pts));
-                if self.obstacles[i].overlaps_polygon(h) {
+                if self.overlaps(i, h) {
                     best = Some(i);
                 }
             }

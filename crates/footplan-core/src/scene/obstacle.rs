@@ -5,7 +5,7 @@ use nalgebra::{Point2, Vector2};
 use serde::{Deserialize, Serialize};
 
 use super::SceneError;
-use crate::geometry::{convex_overlap, cross};
+use crate::geometry::{ConvexQuad, convex_overlap, cross};
 use crate::robot::WalkingParams;
 
 /// Largest accepted absolute value of any coordinate or angle in a scene, in metres (or
@@ -250,8 +250,9 @@ impl Obstacle {
 
     /// True when the obstacle and the convex polygon `convex` (corners in boundary order,
     /// e.g. a sole from [`crate::geometry::sole_corners`]) overlap with positive area.
-    /// Touching does not count. Non-convex outlines are handled by testing both triangles
-    /// of [`Obstacle::triangles`] with [`crate::geometry::convex_overlap`].
+    /// Touching does not count. A convex outline is tested whole
+    /// ([`crate::geometry::ConvexQuad`]), a non-convex one by both triangles of
+    /// [`Obstacle::triangles`] with [`crate::geometry::convex_overlap`].
     ///
     /// ```
     /// use footplan_core::geometry::{sole_corners, Pose2};
@@ -271,7 +272,10 @@ impl Obstacle {
         if phi.x <= lo.x || plo.x >= hi.x || phi.y <= lo.y || plo.y >= hi.y {
             return false;
         }
-        self.triangles().iter().any(|t| convex_overlap(t, convex, 0.0))
+        match reflex_corner(&self.corners) {
+            None => ConvexQuad::new(&self.corners).overlaps(convex),
+            Some(_) => self.triangles().iter().any(|t| convex_overlap(t, convex, 0.0)),
+        }
     }
 
     /// `(min, max)` of the corners' projections on `dir` (expected to be a unit vector).
