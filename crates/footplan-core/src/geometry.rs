@@ -549,6 +549,11 @@ mod tests {
         for a in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(wrap_angle(a).is_nan() && wrap_by_remainder(a).is_nan());
         }
+        // Every heading a search composes lies within two turns: a dense sweep of them.
+        for k in 0..200_000 {
+            let a = (k as f64 / 200_000.0 - 0.5) * 4.0 * TAU + 1e-7 * (k % 7) as f64;
+            assert_eq!(wrap_angle(a).to_bits(), wrap_by_remainder(a).to_bits(), "{a:e}");
+        }
     }
 
     #[test]

@@ -116,26 +116,10 @@ fn round_half_away(v: f64) -> i64 {
     }
 }
 
-/// [`wrap_angle`] without the `fmod` call for |a| < 2π (every heading the search composes):
-/// there `a % 2π` is `a` exactly, so the same two corrections give bitwise the same result
-/// (`tests::wrap_is_wrap_angle`); anything else goes to [`wrap_angle`].
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    // NaN too goes to `wrap_angle`.
-    if a.is_nan() || a.abs() >= TAU {
-        return wrap_angle(a);
-    }
-    let mut r = if a < 0.0 { a + TAU } else { a };
-    if r > PI {
-        r -= TAU;
-    }
-    r
-}
-
 /// `here.compose(rel)` with `here.theta.sin_cos()` given (computed once per expansion, not
 /// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
 fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
-    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap(here.theta + rel.theta))
+    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap_angle(here.theta + rel.theta))
 }
 
 /// Farthest the body centre can be from the support foot: half the farthest the swing foot
@@ -323,7 +307,7 @@ impl<'a> Search<'a> {
         let ix = round_half_away(((pose.x - self.lo.x) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
         let iy = round_half_away(((pose.y - self.lo.y) / self.opts.position_resolution).max(0.0)) as u64 & 0x0fff_ffff;
         let bins = i64::from(self.opts.heading_bins);
-        let ih = round_half_away(wrap(pose.theta) / std::f64::consts::TAU * bins as f64).rem_euclid(bins) as u64;
+        let ih = round_half_away(wrap_angle(pose.theta) / std::f64::consts::TAU * bins as f64).rem_euclid(bins) as u64;
         Some((ix << 35) | (iy << 7) | (ih << 1) | (foot == Foot::Right) as u64)
     }
 
@@ -691,7 +675,7 @@ impl<'a> Search<'a> {
             Ok(true) => Some((StepKind::Enhanced, p.enhanced_swing_height)),
             Ok(false) => {
                 let old = stance.foot(foot);
-                Some((step_kind(&rel, wrap(new.theta - old.theta)), p.normal_swing_height))
+                Some((step_kind(&rel, wrap_angle(new.theta - old.theta)), p.normal_swing_height))
             }
             Err(_) => None,
         }
@@ -791,7 +775,8 @@ impl<'a> Search<'a> {
         // The step's cheapest kind: the one it has unless the check finds it crossing something
         // (enhanced, the dearest).
         let old = n.stance.foot(swing);
-        let cheapest = if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap(new.theta - old.theta)) };
+        let cheapest =
+            if crossing_only { StepKind::Enhanced } else { step_kind(&rel, wrap_angle(new.theta - old.theta)) };
         // The state table first: a cell at least as cheap as this step at its cheapest needs
         // no heuristic nor collision query (it would be refused below), nor a closed one when
         // closed means optimal (A* on a consistent heuristic).

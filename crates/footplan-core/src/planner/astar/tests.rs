@@ -480,17 +480,6 @@ fn plan_in_full(s: &Scene, p: &WalkingParams) -> Plan {
 }
 
 /// The search's `wrap` is [`wrap_angle`] bit for bit, on headings the search makes and beyond.
-#[test]
-fn wrap_is_wrap_angle() {
-    use std::f64::consts::{PI, TAU};
-    let mut specials = vec![0.0, -0.0, PI, -PI, TAU, -TAU, 1e-300, -1e-300, f64::NAN, f64::INFINITY, 7.0, -7.0];
-    specials.extend([PI, TAU].iter().flat_map(|&v| [v.next_up(), v.next_down(), -v.next_up(), -v.next_down()]));
-    let sweep = (0..200_000).map(|k| (k as f64 / 200_000.0 - 0.5) * 4.0 * TAU + 1e-7 * (k % 7) as f64);
-    for a in specials.into_iter().chain(sweep) {
-        assert_eq!(wrap(a).to_bits(), wrap_angle(a).to_bits(), "{a}");
-    }
-}
-
 /// The heading table: 0 at the goal stance, and facing away from the goal heading at the goal
 /// costs turning steps; a table cut short by its budget stays below the complete one.
 #[test]
