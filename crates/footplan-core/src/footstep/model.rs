@@ -130,8 +130,15 @@ impl std::hash::Hasher for BitsHasher {
     fn finish(&self) -> u64 {
         self.0
     }
+    /// Word by word: an array of float bits hashes as one slice of its bytes.
     fn write(&mut self, bytes: &[u8]) {
-        for b in bytes {
+        let mut words = bytes.chunks_exact(8);
+        for w in &mut words {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(w);
+            self.write_u64(u64::from_le_bytes(b));
+        }
+        for b in words.remainder() {
             self.write_u64(u64::from(*b));
         }
     }
