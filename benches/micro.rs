@@ -1,6 +1,8 @@
 //! Micro-benchmarks of the planner's building blocks: one collision-mesh query (27 lines) and
-//! one sole-overlap query in a 2,000-obstacle world, building that world's BVHs, and one
-//! human-like plan (tree expansion) on a small 3-obstacle scene.
+//! one sole-overlap query in a 2,000-obstacle world, one swing sweep tested against an
+//! obstacle (the outline split in two triangles, and prepared whole as a
+//! [`footplan::geometry::ConvexQuad`]), one footstep through the legality rule, building that
+//! world's BVHs, and one human-like plan (tree expansion) on a small 3-obstacle scene.
 //!
 //! Queries cycle through 256 fixed poses spread over the room, so the figures are averages over
 //! hits and misses, not one lucky case. Besides criterion's report this writes the `micro`
@@ -16,8 +18,9 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use footplan::collision::CollisionWorld;
-use footplan::geometry::Pose2;
+use footplan::collision::{CollisionWorld, Hull8};
+use footplan::footstep::{PassOver, Stance, StepRules, SwingPosture, check_footstep};
+use footplan::geometry::{ConvexQuad, Foot, Pose2, convex_overlap};
 use footplan::planner::{PlanOptions, plan};
 use footplan::robot::Robot;
 use footplan::scene::Scene;
@@ -90,6 +93,46 @@ fn micro(c: &mut Criterion) {
     let hits = poses.iter().filter(|(a, b)| world.mesh_first_hit(a, b, 27).is_some()).count();
     let long_hits = long.iter().filter(|(a, b)| world.mesh_first_hit(a, b, 27).is_some()).count();
     let sole_hits = poses.iter().filter(|(a, _)| world.sole_overlap(a).is_some()).count();
+    // Every (swing sweep, obstacle) pair whose boxes meet, over the 256 short moves: the pairs
+    // the legality rule tests exactly.
+    let mut sweeps: Vec<(Hull8, usize)> = Vec::new();
+    for (a, b) in &poses {
+        let hull = world.swing_hull(a, b);
+        let (lo, hi) = hull.iter().fold(
+            (
+                nalgebra::Point2::new(f64::INFINITY, f64::INFINITY),
+                nalgebra::Point2::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+            ),
+            |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+        );
+        world.for_each_in_box(&lo, &hi, |i| sweeps.push((hull, i)));
+    }
+    assert!(!sweeps.is_empty(), "some sweeps must meet an obstacle's box");
+    let obstacles = world.obstacles();
+    let quads: Vec<ConvexQuad> = obstacles.iter().map(|o| ConvexQuad::new(&o.corners)).collect();
+    let by_triangles = |(h, i): &(Hull8, usize)| obstacles[*i].triangles().iter().any(|t| convex_overlap(t, h, 0.0));
+    let sweep_hits = sweeps.iter().filter(|q| by_triangles(q)).count();
+    assert_eq!(sweeps.iter().filter(|(h, i)| quads[*i].overlaps(h)).count(), sweep_hits);
+    // One step of a stance at each pose, the right foot swinging 0.25 m ahead: the rule as the
+    // human-like planner asks it (no padding, nothing passed over, no area test).
+    let steps: Vec<(Stance, Pose2)> = poses
+        .iter()
+        .map(|(a, _)| {
+            let st = Stance::from_body(a, params.stance_width);
+            let f = a.theta.sin_cos();
+            (st, Pose2::new(st.right.x + 0.25 * f.1, st.right.y + 0.25 * f.0, a.theta))
+        })
+        .collect();
+    let rules = StepRules {
+        sole_margin: None,
+        pass_over: PassOver::Nothing,
+        check_area: false,
+        lift: params.enhanced_swing_height,
+    };
+    let legal = |(st, to): &(Stance, Pose2)| {
+        check_footstep(&world, &params, st, Foot::Right, to, None, SwingPosture::Normal, &rules)
+    };
+    let legal_steps = steps.iter().filter(|s| legal(s).is_ok()).count();
 
     // Own timings for RESULTS.md.
     let mesh_ns = time_ns(51, 2_000, |k| {
@@ -102,6 +145,16 @@ fn micro(c: &mut Criterion) {
     });
     let sole_ns = time_ns(51, 5_000, |k| {
         black_box(world.sole_overlap(black_box(&poses[k % poses.len()].0)));
+    });
+    let tri_ns = time_ns(51, 5_000, |k| {
+        black_box(by_triangles(black_box(&sweeps[k % sweeps.len()])));
+    });
+    let quad_ns = time_ns(51, 5_000, |k| {
+        let (h, i) = &sweeps[k % sweeps.len()];
+        black_box(quads[*i].overlaps(black_box(h)));
+    });
+    let rule_ns = time_ns(51, 5_000, |k| {
+        black_box(legal(black_box(&steps[k % steps.len()])).ok());
     });
     let build_ns = time_ns(21, 3, |_| {
         black_box(CollisionWorld::new(black_box(&room), &params));
@@ -132,6 +185,19 @@ fn micro(c: &mut Criterion) {
         fmt_ns(long_ns)
     );
     let _ = writeln!(md, "| `CollisionWorld::sole_overlap`, 2,000 obstacles | {} |", fmt_ns(sole_ns));
+    let _ = writeln!(
+        md,
+        "| a swing sweep against an obstacle whose box it meets ({} pairs, {sweep_hits} overlapping): two triangles, `convex_overlap` each | {} |",
+        sweeps.len(),
+        fmt_ns(tri_ns)
+    );
+    let _ =
+        writeln!(md, "| the same pairs, the outline prepared whole (`ConvexQuad::overlaps`) | {} |", fmt_ns(quad_ns));
+    let _ = writeln!(
+        md,
+        "| `check_footstep`, a 0.25 m step from a stance at each pose ({legal_steps}/256 legal), 2,000 obstacles | {} |",
+        fmt_ns(rule_ns)
+    );
     let _ = writeln!(md, "| `CollisionWorld::new`, 2,000 obstacles (8,000 edges) | {} |", fmt_ns(build_ns));
     let _ = writeln!(
         md,
@@ -169,6 +235,28 @@ fn micro(c: &mut Criterion) {
         b.iter(|| {
             k = (k + 1) % poses.len();
             world.sole_overlap(black_box(&poses[k].0))
+        })
+    });
+    let mut k = 0usize;
+    group.bench_function("sweep against obstacle, two triangles", |b| {
+        b.iter(|| {
+            k = (k + 1) % sweeps.len();
+            by_triangles(black_box(&sweeps[k]))
+        })
+    });
+    let mut k = 0usize;
+    group.bench_function("sweep against obstacle, ConvexQuad", |b| {
+        b.iter(|| {
+            k = (k + 1) % sweeps.len();
+            let (h, i) = &sweeps[k];
+            quads[*i].overlaps(black_box(h))
+        })
+    });
+    let mut k = 0usize;
+    group.bench_function("check_footstep 2000 obstacles", |b| {
+        b.iter(|| {
+            k = (k + 1) % steps.len();
+            legal(black_box(&steps[k])).ok()
         })
     });
     group.bench_function("plan humanlike 3 obstacles", |b| b.iter(|| plan(black_box(&small), &robot, &opts)));
