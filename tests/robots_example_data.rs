@@ -57,6 +57,15 @@ fn around_a_box() -> Scene {
         .expect("scene")
 }
 
+/// `r` plans a walk around the box that passes the plan check (`what` names it in failures).
+fn walks_around_a_box(r: &Robot, what: &str) {
+    let scene = around_a_box();
+    let result = plan(&scene, r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{what}: {e}"));
+    assert!(result.found, "{what}: no plan ({:?})", result.status);
+    let model = RobotStepModel::new(r).expect("model");
+    check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{what}: {e}"));
+}
+
 #[test]
 fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
     let Some(dir) = data_dir() else {
@@ -65,7 +74,6 @@ fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
         );
         return;
     };
-    let scene = around_a_box();
     for f in HUMANOIDS {
         let r = Robot::from_urdf_file(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
         let p = r.walking_params().unwrap_or_else(|e| panic!("{f}: {e}"));
@@ -76,10 +84,7 @@ fn every_humanoid_loads_gets_plausible_parameters_and_plans() {
             p.max_step_length, p.step_over_width, p.max_twist, p.stance_width
         );
         assert!((0.05..=0.6).contains(&ratio), "{f}: step {} for leg {leg}", p.max_step_length);
-        let result = plan(&scene, &r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{f}: {e}"));
-        assert!(result.found, "{f}: no plan ({:?})", result.status);
-        let model = RobotStepModel::new(&r).expect("model");
-        check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{f}: {e}"));
+        walks_around_a_box(&r, f);
     }
 }
 
@@ -180,11 +185,7 @@ fn simple_humanoid_plans_once_told_its_limits_are_wrong() {
         p.max_step_length, p.step_over_width, p.max_twist
     );
     assert!((0.05..=0.6).contains(&ratio), "step {} for leg {}", p.max_step_length, r.leg_length());
-    let scene = around_a_box();
-    let result = plan(&scene, &r, &PlanOptions::default()).unwrap_or_else(|e| panic!("{e}"));
-    assert!(result.found, "no plan ({:?})", result.status);
-    let model = RobotStepModel::new(&r).expect("model");
-    check_plan(&result, &scene, &model, 0.02).unwrap_or_else(|e| panic!("{e}"));
+    walks_around_a_box(&r, "simple_humanoid");
 }
 
 /// The `human` model is drawn y-up (its legs hang along −y): refused with the axis named, it
@@ -208,10 +209,7 @@ fn the_y_up_human_model_loads_once_its_sidecar_says_so() {
     let p = r.walking_params().expect("params");
     // A person's proportions: a sole about a quarter metre long, feet a hand apart.
     assert!((0.2..0.35).contains(&p.foot_length) && (0.08..0.3).contains(&p.stance_width), "{p:?}");
-    let scene = around_a_box();
-    let result = plan(&scene, &r, &PlanOptions::default()).expect("plans");
-    assert!(result.found, "no plan ({:?})", result.status);
-    check_plan(&result, &scene, &RobotStepModel::new(&r).expect("model"), 0.02).unwrap_or_else(|e| panic!("{e}"));
+    walks_around_a_box(&r, "human");
 }
 
 /// Bolt's feet are binary STL files whose header begins with "solid": they load (the robot

@@ -428,13 +428,9 @@ impl CollisionWorld {
         best
     }
 
-    /// [`Obstacle::overlaps_polygon`] of obstacle `i`, its outline prepared once if convex.
+    /// [`Obstacle::overlaps_polygon`] of obstacle `i`, its outline prepared once.
     fn overlaps(&self, i: usize, poly: &[Point2<f64>]) -> bool {
-        let Some(q) = &self.quads[i] else { return self.obstacles[i].overlaps_polygon(poly) };
-        // The outline's own box test first, as `overlaps_polygon` does.
-        let (lo, hi) = self.obstacles[i].aabb();
-        let b = aabb_of(poly);
-        !(b.maxs.x <= lo.x || b.mins.x >= hi.x || b.maxs.y <= lo.y || b.mins.y >= hi.y) && q.overlaps(poly)
+        self.obstacles[i].overlaps_polygon_prepared(self.quads[i].as_ref(), poly)
     }
 
     /// Calls `f` with every obstacle whose bounding box meets the box `lo`–`hi` (a BVH query,

@@ -264,6 +264,14 @@ impl Obstacle {
     /// assert!(dart.overlaps_polygon(&on_body));
     /// ```
     pub fn overlaps_polygon(&self, convex: &[Point2<f64>]) -> bool {
+        let quad = self.is_convex().then(|| ConvexQuad::new(&self.corners));
+        self.overlaps_polygon_prepared(quad.as_ref(), convex)
+    }
+
+    /// [`Obstacle::overlaps_polygon`] with the outline already prepared: `quad` is
+    /// `ConvexQuad::new(&self.corners)` for a convex outline, `None` for a non-convex one (a
+    /// collision world prepares each obstacle once).
+    pub(crate) fn overlaps_polygon_prepared(&self, quad: Option<&ConvexQuad>, convex: &[Point2<f64>]) -> bool {
         if convex.len() < 3 {
             return false;
         }
@@ -272,9 +280,9 @@ impl Obstacle {
         if phi.x <= lo.x || plo.x >= hi.x || phi.y <= lo.y || plo.y >= hi.y {
             return false;
         }
-        match reflex_corner(&self.corners) {
-            None => ConvexQuad::new(&self.corners).overlaps(convex),
-            Some(_) => self.triangles().iter().any(|t| convex_overlap(t, convex, 0.0)),
+        match quad {
+            Some(q) => q.overlaps(convex),
+            None => self.triangles().iter().any(|t| convex_overlap(t, convex, 0.0)),
         }
     }
 

@@ -479,7 +479,6 @@ fn plan_in_full(s: &Scene, p: &WalkingParams) -> Plan {
     plan(s, p, &AStarOptions::default()).expect("valid options")
 }
 
-/// The search's `wrap` is [`wrap_angle`] bit for bit, on headings the search makes and beyond.
 /// The heading table: 0 at the goal stance, and facing away from the goal heading at the goal
 /// costs turning steps; a table cut short by its budget stays below the complete one.
 #[test]
