@@ -189,6 +189,9 @@ impl CollisionWorld {
         let mut edges = Vec::with_capacity(n * 4);
         let mut edge_boxes = Vec::with_capacity(n * 4);
         let mut outline_boxes = Vec::with_capacity(n);
+        // Prepared in the loop that checks the budget: over 20,000 obstacles this is
+        // milliseconds.
+        let mut quads = Vec::with_capacity(n);
         for (i, o) in scene.obstacles.iter().enumerate() {
             if i % index::TILE == index::TILE - 1 && stop() {
                 return None;
@@ -201,6 +204,7 @@ impl CollisionWorld {
             }
             outline_boxes.push(aabb_of(&o.corners));
             types.push(o.classify(params));
+            quads.push(o.is_convex().then(|| ConvexQuad::new(&o.corners)));
             obstacles.push(*o);
         }
         let index = ObstacleIndex::build(&outline_boxes, &mut stop)?;
@@ -208,7 +212,6 @@ impl CollisionWorld {
         let tall_boxes: Vec<Aabb> = tall_ids.iter().map(|&i| outline_boxes[i as usize]).collect();
         let tall_index = ObstacleIndex::build(&tall_boxes, &mut stop)?;
         let has_tall = !tall_ids.is_empty();
-        let quads = obstacles.iter().map(|o| o.is_convex().then(|| ConvexQuad::new(&o.corners))).collect();
         Some(Self {
             params: *params,
             obstacles,

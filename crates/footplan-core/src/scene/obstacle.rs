@@ -264,22 +264,35 @@ impl Obstacle {
     /// assert!(dart.overlaps_polygon(&on_body));
     /// ```
     pub fn overlaps_polygon(&self, convex: &[Point2<f64>]) -> bool {
+        // Most callers scan many obstacles for one polygon: the boxes part before the outline
+        // is prepared.
+        if self.boxes_apart(convex) {
+            return false;
+        }
         let quad = self.is_convex().then(|| ConvexQuad::new(&self.corners));
-        self.overlaps_polygon_prepared(quad.as_ref(), convex)
+        self.outline_overlaps(quad.as_ref(), convex)
+    }
+
+    /// True when `convex` has fewer than three corners or its bounding box and the outline's
+    /// at most touch: then the two cannot overlap.
+    fn boxes_apart(&self, convex: &[Point2<f64>]) -> bool {
+        if convex.len() < 3 {
+            return true;
+        }
+        let (lo, hi) = self.aabb();
+        let (plo, phi) = points_aabb(convex);
+        phi.x <= lo.x || plo.x >= hi.x || phi.y <= lo.y || plo.y >= hi.y
     }
 
     /// [`Obstacle::overlaps_polygon`] with the outline already prepared: `quad` is
     /// `ConvexQuad::new(&self.corners)` for a convex outline, `None` for a non-convex one (a
     /// collision world prepares each obstacle once).
     pub(crate) fn overlaps_polygon_prepared(&self, quad: Option<&ConvexQuad>, convex: &[Point2<f64>]) -> bool {
-        if convex.len() < 3 {
-            return false;
-        }
-        let (lo, hi) = self.aabb();
-        let (plo, phi) = points_aabb(convex);
-        if phi.x <= lo.x || plo.x >= hi.x || phi.y <= lo.y || plo.y >= hi.y {
-            return false;
-        }
+        !self.boxes_apart(convex) && self.outline_overlaps(quad, convex)
+    }
+
+    /// The exact test behind the two above, once the bounding boxes overlap.
+    fn outline_overlaps(&self, quad: Option<&ConvexQuad>, convex: &[Point2<f64>]) -> bool {
         match quad {
             Some(q) => q.overlaps(convex),
             None => self.triangles().iter().any(|t| convex_overlap(t, convex, 0.0)),
