@@ -6,8 +6,14 @@ import os
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 os.environ.setdefault("MPLBACKEND", "Agg")
+
+# .ci/test selects "ci": the same examples on every run, so the gate judges the commit and a
+# failure reproduces; without it each run draws fresh examples.
+settings.register_profile("ci", derandomize=True)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 import footplan  # noqa: E402
 

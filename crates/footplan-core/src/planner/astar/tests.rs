@@ -187,6 +187,14 @@ fn coarse() -> AStarOptions {
     AStarOptions { epsilon: 1.0, position_resolution: 0.02, heading_bins: 32, ..Default::default() }
 }
 
+/// How much dearer than Dijkstra an A* on an admissible heuristic may come out on the 2 cm
+/// lattice: one turning step. Which stance a cell keeps depends on the order the cells are
+/// reached in, so two searches may keep stances of different futures. In 260 random goals
+/// (both tests below) A* was dearer twice, by 1 and by 2 (that case saved in
+/// proptest-regressions; even a quarter of the heuristic gives 16 against Dijkstra's 14 there,
+/// and a 1 cm lattice gives 14 for every weight), and never by more.
+const LATTICE_SLACK: u32 = 2;
+
 /// The search of `s` run to the end, with the heuristic scaled by `h_scale` (0: Dijkstra).
 fn searched<'a>(
     s: &Scene,
@@ -248,12 +256,12 @@ proptest::proptest! {
         // A* with the heuristic finds the optimum too, up to the lattice's duplicate detection:
         // a cell keeps the first stance of least cost to reach it, and two searches that reach
         // a cell in another order may keep two stances of equal cost but different futures
-        // (shrunk cases: Dijkstra 25, A* 24; Dijkstra 19, A* 17). So the A* may come out
-        // cheaper, and is held to at most one unit dearer: a heuristic that overestimated would
-        // make it dearer by far more on some case.
+        // (shrunk cases: Dijkstra 25, A* 24; Dijkstra 19, A* 17; Dijkstra 14, A* 16). So the A*
+        // may come out cheaper, and is held to at most LATTICE_SLACK dearer: a heuristic that
+        // overestimated would make it dearer by far more on some case.
         let a = searched(&s, &p, &o, &set, &world, 1.0);
         let ga = a.solution.map(|i| a.nodes[i].g);
-        proptest::prop_assert!(ga.is_some_and(|g| g <= c + 1), "A* {:?} against Dijkstra {}", ga, c);
+        proptest::prop_assert!(ga.is_some_and(|g| g <= c + LATTICE_SLACK), "A* {:?} against Dijkstra {}", ga, c);
     }
 }
 
@@ -299,11 +307,11 @@ proptest::proptest! {
             let hc = coarse_table.eval(&n.stance.foot(n.support), n.support, &s.goal.position(), goal_theta);
             proptest::prop_assert!(hc <= f64::from(c - n.g) + 1e-9, "coarse {} > cost-to-go {}", hc, c - n.g);
         }
-        // Duplicate detection may make either search the luckier; only a dearer A* would say
-        // the heuristic overestimates (see the test above).
+        // Duplicate detection may make either search the luckier; only an A* dearer by more
+        // than LATTICE_SLACK would say the heuristic overestimates (see the test above).
         let a = searched(&s, &p, &o, &set, &world, 1.0);
         let ga = a.solution.map(|i| a.nodes[i].g);
-        proptest::prop_assert!(ga.is_some_and(|g| g <= c + 1), "A* {:?} against Dijkstra {}", ga, c);
+        proptest::prop_assert!(ga.is_some_and(|g| g <= c + LATTICE_SLACK), "A* {:?} against Dijkstra {}", ga, c);
     }
 }
 
