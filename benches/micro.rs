@@ -156,6 +156,10 @@ fn micro(c: &mut Criterion) {
     let rule_ns = time_ns(51, 5_000, |k| {
         black_box(legal(black_box(&steps[k % steps.len()])).ok());
     });
+    let valid = room.validate_for(&params).is_ok();
+    let validate_ns = time_ns(31, 20, |_| {
+        black_box(black_box(&room).validate_for(&params).is_ok());
+    });
     let build_ns = time_ns(21, 3, |_| {
         black_box(CollisionWorld::new(black_box(&room), &params));
     });
@@ -197,6 +201,11 @@ fn micro(c: &mut Criterion) {
         md,
         "| `check_footstep`, a 0.25 m step from a stance at each pose ({legal_steps}/256 legal), 2,000 obstacles | {} |",
         fmt_ns(rule_ns)
+    );
+    let _ = writeln!(
+        md,
+        "| `Scene::validate_for`, 2,000 obstacles (start and goal stances against each; valid: {valid}) | {} |",
+        fmt_ns(validate_ns)
     );
     let _ = writeln!(md, "| `CollisionWorld::new`, 2,000 obstacles (8,000 edges) | {} |", fmt_ns(build_ns));
     let _ = writeln!(
@@ -260,6 +269,11 @@ fn micro(c: &mut Criterion) {
         })
     });
     group.bench_function("plan humanlike 3 obstacles", |b| b.iter(|| plan(black_box(&small), &robot, &opts)));
+    // The scene's own check before any planning (start and goal stances against every
+    // obstacle, outside the planner's clock): a scan that must stay a bounding-box scan.
+    group.bench_function("Scene::validate_for 2000 obstacles", |b| {
+        b.iter(|| black_box(&room).validate_for(&params).is_ok())
+    });
     group.sample_size(20);
     group.bench_function("CollisionWorld::new 2000 obstacles", |b| {
         b.iter(|| CollisionWorld::new(black_box(&room), &params))
