@@ -1,7 +1,9 @@
 //! The crate-wide error type: every fallible public function returns [`Result`].
 //!
 //! Each module owns a typed error enum; [`Error`] wraps them so callers can match on the
-//! module that failed or simply print the one-line message.
+//! module that failed or simply print the one-line message. The planners' [`PlanError`] is
+//! defined here (and re-exported as `planner::PlanError`), so that this module, which the
+//! footstep kernel uses, imports nothing from the planners above it.
 
 /// Any error footplan can report. The `Display` text is a single line suitable for a CLI.
 ///
@@ -21,7 +23,21 @@ pub enum Error {
     Scene(#[from] crate::scene::SceneError),
     /// The planner was given an invalid configuration.
     #[error(transparent)]
-    Plan(#[from] crate::planner::PlanError),
+    Plan(#[from] PlanError),
+}
+
+/// Errors from planner configuration.
+///
+/// ```
+/// let e = footplan_core::planner::PlanError::Config("mesh_lines must be odd".into());
+/// assert!(e.to_string().contains("odd"));
+/// ```
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// An option is out of range.
+    #[error("invalid planner option: {0}")]
+    Config(String),
 }
 
 /// `Result` with footplan's [`Error`].

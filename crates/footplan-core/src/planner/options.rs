@@ -2,19 +2,7 @@
 
 use std::str::FromStr;
 
-/// Errors from planner configuration.
-///
-/// ```
-/// let e = footplan_core::planner::PlanError::Config("mesh_lines must be odd".into());
-/// assert!(e.to_string().contains("odd"));
-/// ```
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum PlanError {
-    /// An option is out of range.
-    #[error("invalid planner option: {0}")]
-    Config(String),
-}
+pub use crate::error::PlanError;
 
 /// Which planner to run.
 ///

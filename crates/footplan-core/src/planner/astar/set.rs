@@ -30,7 +30,8 @@ pub struct FootstepSet {
 
 impl FootstepSet {
     /// A set from placements relative to a left stance foot. Placements the model does not
-    /// accept are skipped when planning (see [`plan_with_set`]).
+    /// accept are skipped when planning (see [`AStarOptions::set`](super::AStarOptions::set)
+    /// and [`crate::baseline::plan_with_set`]).
     ///
     /// ```
     /// use footplan_core::planner::astar::FootstepSet;
