@@ -52,7 +52,14 @@ impl Search<'_> {
         // re-walking the tree's segments): a segment depends only on where it starts and ends.
         let key = SegmentKey::new(stance, &target);
         if let Some(&(verdict, lo, hi)) = self.segment_memo.get(&key) {
-            // Reused footsteps still count against the node budget: they enter the tree.
+            // Reused footsteps still count against the node budget: they enter the tree. So a
+            // reuse the budget cannot hold is refused as a fresh segment is (`reserve`): a
+            // fuzzed sliver 2.7 km long gave one segment of 15,832 footsteps, which fitted
+            // once, and its reuse took the tree to 32,133 under a budget of 20,000.
+            if self.reserve(f64::from(hi - lo)).is_err() {
+                self.scratch.clear();
+                return Verdict::Infeasible;
+            }
             self.generated += (hi - lo) as usize;
             self.scratch.clear();
             self.scratch.extend_from_slice(&self.memo_steps[lo as usize..hi as usize]);
