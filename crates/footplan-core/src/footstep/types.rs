@@ -140,8 +140,9 @@ impl PlanStatus {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct PlanStats {
     /// Nodes generated (tree nodes for the human-like planner, states for A*): for the
-    /// human-like chain, every link's that ran (tree, guided legs, A*), which is what
-    /// `max_nodes` bounds.
+    /// human-like chain, every link's that ran (tree, guided legs, A*). `max_nodes` bounds
+    /// these and, in a tree, also the footsteps of segments it generated and dropped (a walk
+    /// an obstacle hindered), so a tree may stop for its budget with fewer nodes than that.
     pub nodes: usize,
     /// Nodes expanded.
     pub expanded: usize,
