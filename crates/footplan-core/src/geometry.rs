@@ -76,7 +76,13 @@ impl Pose2 {
     /// assert!(b.x.abs() < 1e-12 && b.y.abs() < 1e-12 && b.theta.abs() < 1e-12);
     /// ```
     pub fn compose(&self, other: &Pose2) -> Pose2 {
-        let p = rotate(self.theta, other.x, other.y);
+        self.compose_turned(sin_cos(self.theta), other)
+    }
+
+    /// [`Pose2::compose`] with this pose's `theta.sin_cos()` given: a caller composing many
+    /// poses onto one (the A*'s successors of a state) turns by it once.
+    pub(crate) fn compose_turned(&self, sc: (f64, f64), other: &Pose2) -> Pose2 {
+        let p = rotate(sc, other.x, other.y);
         Pose2::new(self.x + p.x, self.y + p.y, wrap_angle(self.theta + other.theta))
     }
 
@@ -88,7 +94,7 @@ impl Pose2 {
     /// assert!((a.inverse().theta + 0.5).abs() < 1e-12);
     /// ```
     pub fn inverse(&self) -> Pose2 {
-        let p = rotate(-self.theta, -self.x, -self.y);
+        let p = rotate(sin_cos(-self.theta), -self.x, -self.y);
         Pose2::new(p.x, p.y, wrap_angle(-self.theta))
     }
 
@@ -209,9 +215,9 @@ pub(crate) fn sin_cos(theta: f64) -> (f64, f64) {
     })
 }
 
-/// The vector `(x, y)` turned by `theta`, as `Rotation2::new(theta) * v` computes it.
-fn rotate(theta: f64, x: f64, y: f64) -> Vector2<f64> {
-    let (s, c) = sin_cos(theta);
+/// The vector `(x, y)` turned by the angle whose sine and cosine are `(s, c)`, as
+/// `Rotation2::new(theta) * v` computes it.
+fn rotate((s, c): (f64, f64), x: f64, y: f64) -> Vector2<f64> {
     Vector2::new(c * x - s * y, s * x + c * y)
 }
 

@@ -116,12 +116,6 @@ fn round_half_away(v: f64) -> i64 {
     }
 }
 
-/// `here.compose(rel)` with `here.theta.sin_cos()` given (computed once per expansion, not
-/// once per successor); bitwise the same pose (`tests::compose_rotated_is_compose`).
-fn compose_rotated(here: &Pose2, (s, c): (f64, f64), rel: &Pose2) -> Pose2 {
-    Pose2::new(here.x + (c * rel.x + -s * rel.y), here.y + (s * rel.x + c * rel.y), wrap_angle(here.theta + rel.theta))
-}
-
 /// Farthest the body centre can be from the support foot: half the farthest the swing foot
 /// can stand from it (after a set step `moves`, or at a root `swing_at_start`), at least half
 /// the stance width.
@@ -732,7 +726,7 @@ impl<'a> Search<'a> {
             let mut news = [(Pose2::default(), None::<u64>); BATCH];
             for (slot, i) in news.iter_mut().zip(chunk..end) {
                 let rel = self.moves[side][i].0;
-                let new = compose_rotated(&here, (s, c), &rel);
+                let new = here.compose_turned((s, c), &rel);
                 *slot = (new, self.key(&new, swing));
             }
             let mut cells = [None::<Cell>; BATCH];

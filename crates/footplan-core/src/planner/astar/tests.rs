@@ -153,14 +153,14 @@ fn amortised_rate_is_below_the_per_step_bound() {
 }
 
 #[test]
-fn compose_rotated_is_compose() {
+fn compose_turned_is_compose() {
     let mut x = 0.123_f64;
     for _ in 0..200 {
         x = (x * 7.31 + 0.377).fract();
         let here = Pose2::new(10.0 * x - 5.0, 3.0 * x, 13.0 * x - 6.0);
         let rel = Pose2::new(0.2 - x / 3.0, -0.16 - x / 10.0, 0.5 - x);
         let a = here.compose(&rel);
-        let b = compose_rotated(&here, here.theta.sin_cos(), &rel);
+        let b = here.compose_turned(here.theta.sin_cos(), &rel);
         assert_eq!(
             (a.x.to_bits(), a.y.to_bits(), a.theta.to_bits()),
             (b.x.to_bits(), b.y.to_bits(), b.theta.to_bits())
